@@ -1,0 +1,1 @@
+"""One module per `urma` subcommand; each defines ``register(app)``."""

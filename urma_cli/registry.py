@@ -1,0 +1,222 @@
+"""The robot registry: robots are data, a folder each.
+
+A robot folder ``robots/<name>/`` holds (all written by ``urma add-robot``):
+
+``model.xml``
+    MJCF that compiles in MuJoCo and MJX: a floor, the trunk body with a free joint, one
+    position actuator per controlled joint (named like the joint, in the order of
+    ``robot.yaml: joints``, which is also the qpos order), primitive collision geoms only,
+    named foot geoms, self-collisions off. Visual meshes are referenced as
+    ``package://<pkg>/<path>`` and resolved when loading (never absolute paths).
+``robot.yaml``
+    name, display_name, morphology, held_out, source {file, format, pose, command}, trunk,
+    joints, feet [{name, body, geom}], foot_observations, symmetry_pairs, nominal_pose,
+    nominal_height, termination {kind: trunk_contact|height, min_height}, can_stand, stand_note.
+``description.yaml``
+    the raw (un-normalised) description data in the nominal pose, trunk frame: bbox {min, max},
+    mass, size [L, W, H], joints [{name, position, axis, child_joints, nominal, torque_limit,
+    velocity_limit, damping, armature, stiffness, friction, range}], feet [{name, position}].
+``control.yaml``   kp, kd, sigma_a.
+``rewards.yaml``   coefficients {T1..T14 by name}, curriculum_steps, scaffolded_from.
+``randomization.yaml``   SPEC §7 ranges, grouped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import UrmaError
+from .paths import resolve_uri, robot_search_path
+from .yamlio import load_yaml
+
+MORPHOLOGIES = ("quadruped", "biped", "humanoid", "hexapod", "other")
+ROBOT_FILES = ("model.xml", "robot.yaml", "description.yaml", "control.yaml", "rewards.yaml",
+               "randomization.yaml")
+
+# Reward terms T1..T14 (paper table 2), in order; rewards.yaml names its coefficients so.
+REWARD_TERMS = (
+    "xy_velocity", "yaw_rate", "z_velocity", "ang_vel_rp", "orientation", "nominal_pose",
+    "joint_limits", "joint_acc", "torque", "action_rate", "height", "collisions", "air_time",
+    "symmetry",
+)
+
+
+@dataclass
+class Robot:
+    """One onboarded robot, read from its folder."""
+
+    name: str
+    path: Path
+    info: dict[str, Any]
+    description: dict[str, Any]
+    control: dict[str, Any]
+    rewards: dict[str, Any]
+    randomization: dict[str, Any]
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def model_path(self) -> Path:
+        return self.path / "model.xml"
+
+    @property
+    def morphology(self) -> str:
+        return self.info["morphology"]
+
+    @property
+    def joints(self) -> list[str]:
+        return list(self.info["joints"])
+
+    @property
+    def feet(self) -> list[dict[str, str]]:
+        return list(self.info.get("feet", []))
+
+    @property
+    def held_out(self) -> bool:
+        return bool(self.info.get("held_out", False))
+
+    @property
+    def mass(self) -> float:
+        return float(self.description["mass"])
+
+    @property
+    def size(self) -> list[float]:
+        return [float(x) for x in self.description["size"]]
+
+    @cached_property
+    def nominal_qpos(self) -> np.ndarray:
+        pose = self.info["nominal_pose"]
+        return np.array([float(pose[j]) for j in self.joints])
+
+    def load_model(self, visual: bool = False):
+        return load_model(self.model_path, visual=visual)
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "display_name": self.info.get("display_name", self.name),
+            "morphology": self.morphology,
+            "joints": len(self.joints),
+            "feet": len(self.feet),
+            "foot_observations": bool(self.info.get("foot_observations", True)),
+            "mass": round(self.mass, 3),
+            "size": [round(x, 3) for x in self.size],
+            "source": self.info.get("source", {}).get("file", ""),
+            "held_out": self.held_out,
+            "path": str(self.path),
+        }
+
+
+def _robot_dirs() -> dict[str, Path]:
+    found: dict[str, Path] = {}
+    for root in robot_search_path():
+        if not root.is_dir():
+            continue
+        for d in sorted(root.iterdir()):
+            if d.is_dir() and (d / "robot.yaml").is_file() and d.name not in found:
+                found[d.name] = d
+    return found
+
+
+def robot_names() -> list[str]:
+    return sorted(_robot_dirs())
+
+
+def robot_path(name: str) -> Path | None:
+    return _robot_dirs().get(name)
+
+
+def load_robot(name_or_path: str | Path) -> Robot:
+    p = Path(name_or_path)
+    path = p if (p / "robot.yaml").is_file() else robot_path(str(name_or_path))
+    if path is None:
+        known = ", ".join(robot_names()) or "none"
+        raise UrmaError(f"unknown robot '{name_or_path}' (registered: {known})")
+    for f in ROBOT_FILES:
+        if not (path / f).is_file():
+            raise UrmaError(f"robot folder is missing {f}", path=path)
+    info = load_yaml(path / "robot.yaml")
+    if not isinstance(info, dict) or "joints" not in info:
+        raise UrmaError("not a robot description (no 'joints')", path=path / "robot.yaml")
+    return Robot(
+        name=info.get("name", path.name),
+        path=path,
+        info=info,
+        description=load_yaml(path / "description.yaml"),
+        control=load_yaml(path / "control.yaml"),
+        rewards=load_yaml(path / "rewards.yaml"),
+        randomization=load_yaml(path / "randomization.yaml"),
+    )
+
+
+GROUPS = {
+    "quadrupeds": ("quadruped",),
+    "bipeds": ("biped",),
+    "humanoids": ("humanoid",),
+    "hexapods": ("hexapod",),
+    "legged": ("quadruped", "biped", "humanoid", "hexapod", "other"),
+}
+
+
+def resolve_robot_set(spec: str, exclude: str | list[str] | None = None) -> list[Robot]:
+    """``all`` (every robot not tagged held_out), a group (``quadrupeds``, ``humanoids`` ...) or
+    a comma-separated list of names; held-out robots enter only when named."""
+    if isinstance(exclude, str):
+        exclude = [e.strip() for e in exclude.split(",") if e.strip()]
+    exclude = list(exclude or [])
+    names = robot_names()
+    for e in exclude:
+        if e not in names:
+            raise UrmaError(f"--exclude names an unknown robot '{e}'")
+    spec = spec.strip()
+    if spec == "all" or spec in GROUPS:
+        robots = [load_robot(n) for n in names]
+        robots = [r for r in robots if not r.held_out]
+        if spec != "all":
+            robots = [r for r in robots if r.morphology in GROUPS[spec]]
+    else:
+        wanted = [s.strip() for s in spec.split(",") if s.strip()]
+        robots = [load_robot(n) for n in dict.fromkeys(wanted)]
+    robots = [r for r in robots if r.name not in exclude]
+    if not robots:
+        raise UrmaError(f"the robot set '{spec}' is empty" + (f" after --exclude {','.join(exclude)}" if exclude else ""))
+    return robots
+
+
+def load_spec(model_path: str | Path, visual: bool = False):
+    """MjSpec of a robot's model.xml with ``package://`` meshes resolved.
+
+    ``visual=False`` drops every mesh geom and mesh asset (collisions are primitives anyway),
+    which makes compiling fast and is what training uses.
+    """
+    import mujoco
+
+    model_path = Path(model_path)
+    try:
+        spec = mujoco.MjSpec.from_file(str(model_path))
+    except Exception as exc:  # mujoco raises ValueError with its own message
+        raise UrmaError(f"MuJoCo cannot read the model: {str(exc).splitlines()[0]}", path=model_path) from None
+    if visual:
+        for mesh in spec.meshes:
+            if mesh.file:
+                mesh.file = str(resolve_uri(mesh.file, model_path.parent))
+    else:
+        for geom in list(spec.geoms):
+            if geom.type == mujoco.mjtGeom.mjGEOM_MESH:
+                spec.delete(geom)
+        for mesh in list(spec.meshes):
+            spec.delete(mesh)
+    return spec
+
+
+def load_model(model_path: str | Path, visual: bool = False):
+    """Compiled MjModel of a robot's model.xml (see :func:`load_spec`)."""
+    spec = load_spec(model_path, visual=visual)
+    try:
+        return spec.compile()
+    except Exception as exc:
+        raise UrmaError(f"MuJoCo cannot compile the model: {str(exc).splitlines()[0]}", path=model_path) from None
