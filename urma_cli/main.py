@@ -26,6 +26,11 @@ app = typer.Typer(
 
 # command modules, in the order `urma --help` lists them
 COMMAND_MODULES: list[str] = [
+    "add_robot",
+    "robots",
+    "train",
+    "check",
+    "bench",
 ]
 
 for _mod in COMMAND_MODULES:

@@ -56,7 +56,9 @@ def package_share_dir(package: str) -> Path | None:
         return None
     robots = Path(str(dist.locate_file("cmeel.prefix/share/example-robot-data/robots")))
     if package in ("example-robot-data", "example_robot_data"):
-        return robots.parent if robots.is_dir() else None
+        # ``package://example-robot-data/robots/<pkg>/...``: the package folder is
+        # ``share/example-robot-data``, so the root that holds it is ``share``.
+        return robots.parent.parent if robots.is_dir() else None
     return robots if (robots / package).is_dir() else None
 
 

@@ -1,0 +1,26 @@
+name: anymal_b
+display_name: anymal_b
+morphology: quadruped
+held_out: false
+source: {file: 'package://anymal_b_simple_description/robots/anymal.urdf', format: urdf, pose: 'package://anymal_b_simple_description/srdf/anymal.srdf#standing',
+  command: 'urma add-robot package://anymal_b_simple_description/robots/anymal.urdf --name anymal_b'}
+trunk: base
+joints: [LF_HAA, LF_HFE, LF_KFE, RF_HAA, RF_HFE, RF_KFE, LH_HAA, LH_HFE, LH_KFE, RH_HAA, RH_HFE, RH_KFE]
+feet:
+- {name: LF_FOOT, body: LF_SHANK, geom: LF_FOOT}
+- {name: RF_FOOT, body: RF_SHANK, geom: RF_FOOT}
+- {name: LH_FOOT, body: LH_SHANK, geom: LH_FOOT}
+- {name: RH_FOOT, body: RH_SHANK, geom: RH_FOOT}
+foot_observations: true
+symmetry_pairs:
+- [LF_FOOT, RF_FOOT]
+- [LH_FOOT, RH_FOOT]
+nominal_pose: {LF_HAA: -0.1, LF_HFE: 0.7, LF_KFE: -1.0, RF_HAA: 0.1, RF_HFE: 0.7, RF_KFE: -1.0, LH_HAA: -0.1,
+  LH_HFE: -0.7, LH_KFE: 1.0, RH_HAA: 0.1, RH_HFE: -0.7, RH_KFE: 1.0}
+nominal_height: 0.488097
+locked: {}
+termination: {kind: trunk_contact}
+can_stand: true
+stand_note: "holds the nominal pose for 1 s under PD (height 0.4645 of 0.4881 m, tilt 0.04\xB0)"
+repairs: []
+notes: []

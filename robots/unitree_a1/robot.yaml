@@ -1,0 +1,28 @@
+name: unitree_a1
+display_name: unitree_a1
+morphology: quadruped
+held_out: false
+source: {file: 'package://a1_description/urdf/a1.urdf', format: urdf, pose: 'package://a1_description/srdf/a1.srdf#standing',
+  command: 'urma add-robot package://a1_description/urdf/a1.urdf --name unitree_a1'}
+trunk: trunk
+joints: [FR_hip_joint, FR_thigh_joint, FR_calf_joint, FL_hip_joint, FL_thigh_joint, FL_calf_joint, RR_hip_joint,
+  RR_thigh_joint, RR_calf_joint, RL_hip_joint, RL_thigh_joint, RL_calf_joint]
+feet:
+- {name: FR_foot, body: FR_calf, geom: FR_foot}
+- {name: FL_foot, body: FL_calf, geom: FL_foot}
+- {name: RR_foot, body: RR_calf, geom: RR_foot}
+- {name: RL_foot, body: RL_calf, geom: RL_foot}
+foot_observations: true
+symmetry_pairs:
+- [FL_foot, FR_foot]
+- [RL_foot, RR_foot]
+nominal_pose: {FR_hip_joint: 0.0, FR_thigh_joint: 0.8, FR_calf_joint: -1.81, FL_hip_joint: 0.0, FL_thigh_joint: 0.8,
+  FL_calf_joint: -1.81, RR_hip_joint: 0.0, RR_thigh_joint: 0.8, RR_calf_joint: -1.81, RL_hip_joint: 0.0,
+  RL_thigh_joint: 0.8, RL_calf_joint: -1.81}
+nominal_height: 0.265713
+locked: {}
+termination: {kind: trunk_contact}
+can_stand: true
+stand_note: "holds the nominal pose for 1 s under PD (height 0.1948 of 0.2657 m, tilt 6.44\xB0)"
+repairs: []
+notes: []

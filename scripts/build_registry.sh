@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Rebuild the registry robots that come from the example-robot-data package.
+# Usage: scripts/build_registry.sh [extra add-robot options, e.g. --out DIR]
+# Each line is exactly the command stored in the robot's robot.yaml (source.command).
+set -euo pipefail
+OPTS=("--force" "$@")
+urma add-robot package://a1_description/urdf/a1.urdf --name unitree_a1 "${OPTS[@]}"
+urma add-robot package://go1_description/urdf/go1.urdf --name unitree_go1 "${OPTS[@]}"
+urma add-robot package://go2_description/urdf/go2.urdf --name unitree_go2 "${OPTS[@]}"
+urma add-robot package://b1_description/urdf/b1.urdf --name unitree_b1 "${OPTS[@]}"
+urma add-robot package://anymal_b_simple_description/robots/anymal.urdf --name anymal_b "${OPTS[@]}"
+urma add-robot package://anymal_c_simple_description/urdf/anymal.urdf --name anymal_c "${OPTS[@]}"
+urma add-robot package://solo_description/robots/solo12.urdf --name solo12 "${OPTS[@]}"
+urma add-robot package://hyq_description/robots/hyq_no_sensors.urdf --name hyq "${OPTS[@]}"
+urma add-robot package://bolt_description/robots/bolt.urdf --name bolt "${OPTS[@]}"
+# Talos: 32 joints in talos_reduced; the paper's 24 = legs 12 + torso 2 + arms 2 x 5 (head, grippers, wrists locked)
+urma add-robot package://talos_data/robots/talos_reduced.urdf --name talos --fix 'head_*,gripper_*,arm_*_6_joint,arm_*_7_joint' "${OPTS[@]}"
+# G1: 29 dof; the paper's 23 = Unitree's 23-dof layout (waist roll/pitch and wrist pitch/yaw locked)
+urma add-robot package://g1_description/urdf/g1_29dof_rev_1_0.urdf --name unitree_g1 --fix 'waist_roll_joint,waist_pitch_joint,*_wrist_pitch_joint,*_wrist_yaw_joint' "${OPTS[@]}"
+# Romeo: head, neck, wrists, hands and fingers locked (21 joints left)
+urma add-robot package://romeo_description/urdf/romeo.urdf --name romeo --fix 'Neck*,Head*,*Wrist*,?Hand,?Finger*,?Thumb*' "${OPTS[@]}"
+# iCub: head/neck and wrists locked (23 joints left); this URDF has no eye or finger joints
+urma add-robot package://icub_description/robots/icub.urdf --name icub --fix 'neck_*,*_wrist_*' "${OPTS[@]}"

@@ -1,0 +1,174 @@
+"""`urma check` on real registry robots: hold test, zero-action sag, broken models, --json."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+import typer
+from defusedxml import ElementTree as SafeET
+from typer.testing import CliRunner
+from xml.etree import ElementTree as ET
+
+from urma_cli.check import CheckConfig, check_robot, compute_feedforward
+from urma_cli.registry import load_robot, robot_names
+
+SECONDS = 2.0
+FAST = CheckConfig(seconds=SECONDS, mjx_step=False)
+
+
+def _need(name: str):
+    names = robot_names()
+    if not names:
+        pytest.skip("the robot registry (robots/) is empty: no robot onboarded yet")
+    if name not in names:
+        pytest.skip(f"robot '{name}' is not in the registry (registered: {', '.join(names)})")
+    return load_robot(name)
+
+
+@pytest.fixture(scope="module")
+def a1_result():
+    return check_robot(_need("unitree_a1"), FAST)
+
+
+def _copy_robot(name: str, tmp_path: Path) -> Path:
+    src = _need(name).path
+    dst = tmp_path / f"{name}_broken"
+    shutil.copytree(src, dst)
+    return dst
+
+
+def _edit_model(folder: Path, edit) -> None:
+    """Parse model.xml safely, apply edit(root), write it back."""
+    tree = SafeET.parse(folder / "model.xml")
+    edit(tree.getroot())
+    ET.ElementTree(tree.getroot()).write(folder / "model.xml")
+
+
+def _set_kp(root, kp: float) -> None:
+    """Every position-type actuator (and actuator default) gets proportional gain kp."""
+    n = 0
+    for el in root.iter():
+        if el.tag == "position":
+            el.set("kp", str(kp))
+            n += 1
+        elif el.tag == "general" and el.get("biastype") == "affine":
+            kv = (el.get("biasprm") or "0 0 0").split()
+            kv = kv[2] if len(kv) > 2 else "0"
+            el.set("gainprm", str(kp))
+            el.set("biasprm", f"0 {-kp} {kv}")
+            n += 1
+    assert n, "no position actuator found to edit"
+
+
+@pytest.mark.parametrize("name", ["unitree_a1", "anymal_c"])
+def test_hold_passes_on_registry_robot(name):
+    res = check_robot(_need(name), FAST)
+    assert res.compile.passed, res.compile.reasons
+    hold = res.hold
+    assert hold.passed, hold.reasons
+    assert hold.metrics["min_height_ratio"] >= 0.9
+    assert hold.metrics["max_height_ratio"] <= 1.1
+    assert 0.0 <= hold.metrics["torque_margin"] <= 1.0
+    assert hold.metrics["max_tilt"] < 0.3
+    assert hold.metrics["simulated_seconds"] == pytest.approx(SECONDS, abs=0.01)
+
+
+def test_zero_action_sags_more_than_hold(a1_result):
+    zero, hold = a1_result.zero_action, a1_result.hold
+    assert zero.passed, zero.reasons
+    assert zero.metrics["final_height_ratio"] < hold.metrics["final_height_ratio"]
+    # the issue's reference: A1 with kp 20 sags to about 68 % under PD alone
+    assert 0.4 < zero.metrics["final_height_ratio"] < 0.9
+
+
+def test_feedforward_carries_the_weight():
+    robot = _need("unitree_a1")
+    ff = compute_feedforward(robot, robot.load_model())
+    assert ff.source == "pinocchio", ff.notes
+    assert not ff.reasons
+    assert sum(ff.foot_forces.values()) == pytest.approx(ff.weight, rel=1e-6)
+    assert min(ff.foot_forces.values()) > 0.1 * ff.weight / len(ff.foot_forces)
+    assert ff.margin > 0
+
+
+def test_weak_gains_fail_the_hold_test(tmp_path):
+    folder = _copy_robot("unitree_a1", tmp_path)
+    _edit_model(folder, lambda root: _set_kp(root, 1.0))
+    res = check_robot(load_robot(folder), FAST)
+    assert res.compile.passed, res.compile.reasons
+    assert not res.hold.passed
+    assert res.hold.metrics["min_height_ratio"] < 0.9
+    assert not res.passed
+
+
+def test_model_without_feet_fails(tmp_path):
+    folder = _copy_robot("unitree_a1", tmp_path)
+    feet = {f["geom"] for f in load_robot(folder).feet}
+
+    def drop_feet(root):
+        for parent in root.iter():
+            for child in list(parent):
+                if child.tag == "geom" and child.get("name") in feet:
+                    parent.remove(child)
+
+    _edit_model(folder, drop_feet)
+    res = check_robot(load_robot(folder), FAST)
+    assert not res.passed
+    assert not res.hold.passed
+    assert res.hold.reasons
+
+
+def _app() -> typer.Typer:
+    from urma_cli.commands import check as check_cmd
+
+    app = typer.Typer()
+
+    @app.callback()
+    def _root() -> None:  # keeps `check` a subcommand even when it is the only one
+        pass
+
+    check_cmd.register(app)
+    return app
+
+
+def test_json_schema_and_exit_codes(tmp_path):
+    _need("unitree_a1")
+    runner = CliRunner()
+    ok = runner.invoke(_app(), ["check", "unitree_a1", "--json", "--seconds", str(SECONDS), "--no-mjx-step"])
+    assert ok.exit_code == 0, ok.output
+    data = json.loads(ok.stdout)
+    assert isinstance(data, list) and len(data) == 1
+    obj = data[0]
+    assert obj["name"] == "unitree_a1" and obj["passed"] is True
+    for test in ("compile", "hold", "zero_action"):
+        assert isinstance(obj[test]["passed"], bool)
+        assert isinstance(obj[test]["reasons"], list)
+    for test in ("hold", "zero_action"):
+        assert 0.0 < obj[test]["min_height_ratio"] <= obj[test]["final_height_ratio"] + 1e-9
+    assert 0.0 < obj["hold"]["torque_margin"] <= 1.0
+
+    folder = _copy_robot("unitree_a1", tmp_path)
+    _edit_model(folder, lambda root: _set_kp(root, 1.0))
+    bad = runner.invoke(_app(), ["check", str(folder), "--json", "--seconds", "1", "--no-mjx-step"])
+    assert bad.exit_code == 1
+    obj = json.loads(bad.stdout)[0]
+    assert obj["passed"] is False and obj["hold"]["passed"] is False and obj["hold"]["reasons"]
+
+
+def test_table_output():
+    _need("unitree_a1")
+    res = CliRunner().invoke(_app(), ["check", "unitree_a1", "--seconds", "0.5", "--no-mjx-step"])
+    assert res.exit_code == 0, res.output
+    assert "unitree_a1" in res.stdout and "settled" in res.stdout and "yes" in res.stdout
+
+
+def test_unknown_robot_is_a_user_error():
+    from urma_cli.errors import UrmaError
+
+    if not robot_names():
+        pytest.skip("the robot registry (robots/) is empty: no robot onboarded yet")
+    res = CliRunner().invoke(_app(), ["check", "no_such_robot_xyz"])
+    assert isinstance(res.exception, UrmaError)

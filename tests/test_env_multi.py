@@ -1,0 +1,260 @@
+"""MultiRobotEnv on robots of the registry: shapes, padding, terminations, instability, noise,
+dropout, determinism, curriculum and descriptions under randomisation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from urma_cli.env import EnvConfig, MultiRobotEnv
+from urma_cli.env.config import GROUPS
+from urma_cli.registry import load_robot, robot_names
+
+KP_COL, TORQUE_COL = 16, 8   # columns of kp and torque limit in the 23-value joint description
+
+
+def _only(*groups, **kw) -> EnvConfig:
+    """Evaluation config with just ``groups`` switched on."""
+    return EnvConfig.evaluation(**{g: True for g in groups}, **kw)
+
+
+@pytest.fixture(scope="module")
+def a1():
+    return load_robot("unitree_a1")
+
+
+@pytest.fixture(scope="module")
+def other(a1):
+    """A registry robot whose joint count differs from the A1's (padding)."""
+    for name in robot_names():
+        r = load_robot(name)
+        if len(r.joints) != len(a1.joints) and not r.held_out:
+            return r
+    pytest.skip("the registry has no robot with a joint count other than 12 yet")
+
+
+def _random_actions(env, rng, scale=0.5):
+    return (rng.normal(size=(env.num_envs, env.J_max)) * scale).astype(np.float32)
+
+
+def test_shapes_masks_and_padding(a1, other):
+    n = 3
+    with MultiRobotEnv([a1, other], EnvConfig(envs_per_robot=n), seed=0) as env:
+        obs = env.reset()
+        B, J, F = env.num_envs, env.J_max, env.F_max
+        assert B == 2 * n and J == max(len(a1.joints), len(other.joints))
+        assert obs.joint_obs.shape == (B, J, 3) and obs.joint_desc.shape == (B, J, 23)
+        assert obs.foot_obs.shape == (B, F, 2) and obs.foot_desc.shape == (B, F, 10)
+        assert obs.general.shape == (B, 16) and obs.critic_general.shape == (B, 20)
+        np.testing.assert_array_equal(env.robot_index, [0] * n + [1] * n)
+        np.testing.assert_array_equal(obs.joint_mask.sum(1), [len(a1.joints)] * n + [len(other.joints)] * n)
+        rng = np.random.default_rng(0)
+        for _ in range(3):
+            res = env.step(_random_actions(env, rng))
+        for o in (obs, res.obs):
+            pad = ~o.joint_mask
+            assert np.all(o.joint_obs[pad] == 0) and np.all(o.joint_desc[pad] == 0)
+            assert np.all(o.foot_obs[~o.foot_mask] == 0) and np.all(o.foot_desc[~o.foot_mask] == 0)
+            assert o.joint_obs.dtype == np.float32 and o.joint_mask.dtype == bool
+        # real joints carry observations and descriptions
+        assert np.abs(res.obs.joint_desc[res.obs.joint_mask]).sum(-1).min() > 0
+        assert res.reward.shape == (B,) and res.terminated.dtype == bool
+        assert set(res.info["reward_terms"]) >= {"xy_velocity", "symmetry"}
+
+
+def test_padding_actions_are_ignored(a1, other):
+    obs = []
+    for pad_value in (0.0, 100.0):
+        with MultiRobotEnv([a1, other], EnvConfig(envs_per_robot=2), seed=5) as env:
+            env.reset()
+            rng = np.random.default_rng(1)
+            for _ in range(4):
+                a = _random_actions(env, rng)
+                a[~env.joint_mask] = pad_value
+                o = env.step(a).obs
+            obs.append(o)
+    for x, y in zip(obs[0], obs[1]):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_robot_without_foot_observations_has_false_mask():
+    names = [n for n in robot_names() if not load_robot(n).info.get("foot_observations", True)]
+    if not names:
+        pytest.skip("no robot with foot_observations: false in the registry yet")
+    r = load_robot(names[0])
+    with MultiRobotEnv([r], EnvConfig(envs_per_robot=2), seed=0) as env:
+        obs = env.step(np.zeros((2, env.J_max), np.float32)).obs
+        assert not obs.foot_mask.any()
+        assert np.all(obs.foot_obs == 0) and np.all(obs.foot_desc == 0)
+
+
+def test_determinism_same_seed_same_actions(a1):
+    runs = []
+    for threads in (1, 2):
+        with MultiRobotEnv([a1], EnvConfig(envs_per_robot=6, threads=threads), seed=11) as env:
+            seq = [env.reset()]
+            rng = np.random.default_rng(3)
+            rewards = []
+            for _ in range(25):
+                res = env.step(_random_actions(env, rng, 1.0))
+                seq.append(res.obs)
+                rewards.append(res.reward)
+            runs.append((seq, rewards))
+    for o1, o2 in zip(runs[0][0], runs[1][0]):
+        for x, y in zip(o1, o2):
+            np.testing.assert_array_equal(x, y)
+    np.testing.assert_array_equal(np.array(runs[0][1]), np.array(runs[1][1]))
+    with MultiRobotEnv([a1], EnvConfig(envs_per_robot=6), seed=12) as env:
+        assert not np.array_equal(env.reset().joint_desc, runs[0][0][0].joint_desc)
+
+
+def test_trunk_contact_terminates(a1):
+    with MultiRobotEnv([a1], _only(envs_per_robot=2), seed=0) as env:
+        env.reset()
+        qpos, _ = env.physics_state(0)
+        qpos[2] = 0.04
+        qpos[3:7] = [0.0, 1.0, 0.0, 0.0]     # upside down, trunk on the floor
+        env.set_physics_state(0, qpos=qpos)
+        res = env.step(np.zeros((2, env.J_max), np.float32))
+        np.testing.assert_array_equal(res.terminated, [True, False])
+        assert res.info["done"][0] and res.info["episode_length"][0] == 1
+        assert env.episode_step[0] == 0 and env.episode_step[1] == 1   # row 0 was reset
+
+
+def test_height_termination():
+    names = [n for n in robot_names() if (load_robot(n).info.get("termination") or {}).get("kind") == "height"]
+    if not names:
+        pytest.skip("no robot with a height termination in the registry yet")
+    r = load_robot(names[0])
+    min_h = float(r.info["termination"].get("min_height", 0.5 * r.info["nominal_height"]))
+    with MultiRobotEnv([r], _only(envs_per_robot=2), seed=0) as env:
+        env.reset()
+        qpos, _ = env.physics_state(1)
+        qpos[2] = 0.5 * min_h                # trunk well below the threshold
+        env.set_physics_state(1, qpos=qpos)
+        res = env.step(np.zeros((2, env.J_max), np.float32))
+        assert res.terminated[1] and not res.terminated[0]
+
+
+def test_unstable_environment_is_reset_and_counted(a1):
+    with MultiRobotEnv([a1], EnvConfig(envs_per_robot=4), seed=0) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        env.step(_random_actions(env, rng))
+        qpos, qvel = env.physics_state(1)
+        qvel[6:] = 1e7                       # exploding joint velocities
+        env.set_physics_state(1, qvel=qvel)
+        qpos, _ = env.physics_state(3)
+        qpos[7] = np.nan                     # NaN in the state
+        env.set_physics_state(3, qpos=qpos)
+        res = env.step(_random_actions(env, rng))
+        assert res.info["unstable"] == 2
+        np.testing.assert_array_equal(res.info["unstable_mask"], [False, True, False, True])
+        assert res.terminated[1] and res.terminated[3]
+        assert res.reward[1] == 0 and res.reward[3] == 0
+        for x in res.obs:
+            assert np.isfinite(x).all()
+        for k, v in res.info["reward_terms"].items():
+            assert np.isfinite(v).all(), k
+        assert env.episode_step[1] == 0 and env.episode_step[3] == 0
+        qpos, qvel = env.physics_state(3)
+        assert np.isfinite(qpos).all() and np.abs(qvel).max() < 10
+        # the batch goes on
+        for _ in range(3):
+            res = env.step(_random_actions(env, rng))
+            assert res.info["unstable"] == 0
+
+
+def test_descriptions_follow_randomised_kp_and_torque_limit(a1):
+    with MultiRobotEnv([a1], _only("control", "joints", envs_per_robot=8), seed=2) as env:
+        obs = env.reset()
+        models = env.slots[0].phys.models
+        kp_model = np.array([m.actuator_gainprm[0, 0] for m in models])
+        tl_model = np.array([m.actuator_forcerange[0, 1] for m in models])
+        np.testing.assert_allclose(obs.joint_desc[:, 0, KP_COL], kp_model / 50.0 - 1.0, atol=1e-5)
+        np.testing.assert_allclose(obs.joint_desc[:, 0, TORQUE_COL], tl_model / 500.0 - 1.0, atol=1e-5)
+        kp_nom = float(a1.control["kp"])
+        assert np.ptp(kp_model) > 0.5 and np.all(np.abs(kp_model - kp_nom) <= 3.0 + 1e-9)
+        np.testing.assert_allclose(obs.general[:, 9], kp_model / 50.0 - 1.0, atol=1e-5)
+    with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=2), seed=2) as env:
+        obs = env.reset()
+        np.testing.assert_allclose(obs.joint_desc[:, :, KP_COL], float(a1.control["kp"]) / 50.0 - 1.0, atol=1e-6)
+
+
+def test_observation_noise_rates(a1):
+    with MultiRobotEnv([a1], _only("observation_noise", envs_per_robot=32), seed=4) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        dq, dqd, dw = [], [], []
+        for _ in range(30):
+            o = env.step(_random_actions(env, rng)).obs
+            dq.append(o.joint_obs[:, :, 0] - (env.q - env.q_nominal))
+            dqd.append(o.joint_obs[:, :, 1] / 0.1 - env.qd)
+            dw.append(o.general[:, :3] / 0.25 - env.ang_vel)
+        dq, dqd, dw = np.concatenate(dq).ravel(), np.concatenate(dqd).ravel(), np.concatenate(dw).ravel()
+        for d, amp in ((dq, 0.01), (dqd, 1.5), (dw, 0.2)):
+            assert np.abs(d).max() <= amp * 1.001
+            assert np.std(d) == pytest.approx(amp / np.sqrt(3), rel=0.08)   # uniform +-amp
+            assert abs(np.mean(d)) < 0.05 * amp
+
+
+def test_observation_dropout_rate(a1):
+    with MultiRobotEnv([a1], _only("observation_dropout", envs_per_robot=32), seed=6) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        env.step(_random_actions(env, rng))
+        zj, zf = [], []
+        for _ in range(40):
+            o = env.step(_random_actions(env, rng)).obs
+            zj.append((o.joint_obs == 0).all(-1)[o.joint_mask])
+            # a dropped foot is all zero; a foot in the air has time > 0, in contact flag 1
+            zf.append((o.foot_obs == 0).all(-1)[o.foot_mask])
+        assert np.mean(np.concatenate(zj)) == pytest.approx(0.05, abs=0.01)
+        assert np.mean(np.concatenate(zf)) == pytest.approx(0.05, abs=0.02)
+    with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=8), seed=6) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        env.step(_random_actions(env, rng))
+        o = env.step(_random_actions(env, rng)).obs
+        assert not (o.joint_obs == 0).all(-1)[o.joint_mask].any()
+
+
+def test_curriculum_scales_penalties(a1):
+    T = float(a1.rewards["curriculum_steps"])
+    out = {}
+    for frac in (0.5, 1.0):
+        with MultiRobotEnv([a1], EnvConfig(envs_per_robot=4), seed=9) as env:
+            env.set_global_step(frac * T)
+            np.testing.assert_allclose(env.curriculum(), frac)
+            env.reset()
+            rng = np.random.default_rng(2)
+            for _ in range(5):
+                res = env.step(_random_actions(env, rng))
+            out[frac] = res.info["reward_terms"]
+    for name in ("z_velocity", "torque", "action_rate", "height", "joint_acc"):
+        np.testing.assert_allclose(out[0.5][name], 0.5 * out[1.0][name], rtol=1e-5, atol=1e-9)
+    np.testing.assert_allclose(out[0.5]["xy_velocity"], out[1.0]["xy_velocity"])
+    assert (out[1.0]["torque"] < 0).all()
+
+
+def test_rewards_match_coefficients(a1):
+    """With the final coefficients, the reward is max(sum of weighted terms, 0) and terms are
+    non-positive penalties / non-negative tracking values as the robot's file says."""
+    with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=4), seed=1) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        for _ in range(10):
+            res = env.step(_random_actions(env, rng))
+            total = sum(res.info["reward_terms"].values())
+            np.testing.assert_allclose(res.reward, np.maximum(total, 0.0), rtol=1e-5, atol=1e-7)
+        coefs = a1.rewards["coefficients"]
+        for name in ("z_velocity", "torque", "height", "joint_acc", "action_rate"):
+            assert (res.info["reward_terms"][name] <= 0).all()
+            if coefs[name] > 0:
+                assert (res.info["reward_terms"][name] < 0).any(), name
+
+
+def test_groups_switch_off():
+    cfg = EnvConfig.evaluation()
+    assert not any(cfg.group_on(g) for g in GROUPS) and not cfg.curriculum
+    assert all(EnvConfig().group_on(g) for g in GROUPS)

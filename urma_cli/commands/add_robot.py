@@ -1,0 +1,106 @@
+"""`urma add-robot PATH`: onboard a URDF/MJCF robot into the registry (see urma_cli/onboarding)."""
+
+from __future__ import annotations
+
+import shlex
+import time
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+
+def _split(s: Optional[str]) -> list[str]:
+    return [x.strip() for x in (s or "").split(",") if x.strip()]
+
+
+def _command(path: str, **opts) -> str:
+    """The exact command that builds this robot (without --out/--force, which change nothing)."""
+    parts = ["urma", "add-robot", path]
+    for key, val in opts.items():
+        if val is None or val is False:
+            continue
+        flag = "--" + key.replace("_", "-")
+        parts.extend([flag] if val is True else [flag, str(val)])
+    return shlex.join(parts)
+
+
+def add_robot(
+    path: str = typer.Argument(..., help="URDF or MJCF file, or package://<pkg>/<path> of the installed example-robot-data."),
+    name: Optional[str] = typer.Option(None, "--name", help="Registry name (default: the file's stem)."),
+    like: Optional[str] = typer.Option(None, "--like", help="Scaffold control/rewards from this robot instead of the nearest one."),
+    morphology: Optional[str] = typer.Option(None, "--morphology", help="quadruped, biped, humanoid, hexapod or other (default: detected)."),
+    feet: Optional[str] = typer.Option(None, "--feet", help="Comma-separated foot links (default: lowest leaf of each leg)."),
+    trunk: Optional[str] = typer.Option(None, "--trunk", help="Trunk link (a link of the floating base; default: first link with mass)."),
+    pose: Optional[str] = typer.Option(None, "--pose", help="SRDF group_state for the nominal pose (default: standing / half_sitting / ...)."),
+    srdf: Optional[str] = typer.Option(None, "--srdf", help="SRDF file (default: ../srdf/<name>.srdf beside the model)."),
+    fix: Optional[str] = typer.Option(None, "--fix", help="Comma-separated joint globs to lock at their nominal value (hands, head, ...)."),
+    out: Optional[str] = typer.Option(None, "--out", help="Folder to write <name>/ into (default: the registry robots/)."),
+    force: bool = typer.Option(False, "--force", help="Overwrite an existing robot of that name."),
+    kp: Optional[float] = typer.Option(None, "--kp", help="Override the scaffolded kp."),
+    kd: Optional[float] = typer.Option(None, "--kd", help="Override the scaffolded kd."),
+    sigma_a: Optional[float] = typer.Option(None, "--sigma-a", help="Override the scaffolded action scale sigma_a."),
+    held_out: bool = typer.Option(False, "--held-out", help="Tag the robot held out (left out of 'all' training sets)."),
+    json_out: bool = typer.Option(False, "--json", help="Print the result as JSON."),
+) -> None:
+    """Onboard a legged robot: MJCF for MuJoCo/MJX, description data, scaffolded YAML.
+
+    Reads the URDF/MJCF safely, takes the nominal pose from the SRDF beside it, detects trunk,
+    feet and morphology, writes robots/<name>/ (model.xml, robot.yaml, description.yaml,
+    control.yaml, rewards.yaml, randomization.yaml) atomically and checks that the model
+    compiles in MuJoCo and MJX and holds its pose for a second.
+    """
+    from ..onboarding.pipeline import AddRobotOptions
+    from ..onboarding.pipeline import add_robot as run
+
+    console = Console(stderr=json_out)
+    command = _command(path, name=name, like=like, morphology=morphology, feet=feet, trunk=trunk, pose=pose,
+                       srdf=srdf, fix=fix, kp=kp, kd=kd, sigma_a=sigma_a, held_out=held_out)
+    opts = AddRobotOptions(path=path, name=name, like=like, morphology=morphology, feet=_split(feet) or None,
+                           trunk=trunk, pose=pose, srdf=srdf, fix=_split(fix), out=out, force=force, kp=kp,
+                           kd=kd, sigma_a=sigma_a, held_out=held_out, command=command)
+    t0 = time.perf_counter()
+    with console.status("onboarding") as status:
+        res = run(opts, progress=lambda msg: status.update(msg))
+    seconds = time.perf_counter() - t0
+    st, info, desc = res.structure, res.info, res.description
+    if json_out:
+        import json
+
+        typer.echo(json.dumps({
+            "name": res.name, "path": str(res.path), "morphology": st.morphology, "trunk": st.trunk,
+            "joints": info["joints"], "feet": [f["name"] for f in info["feet"]], "mass": round(float(desc["mass"]), 4),
+            "size": [round(float(x), 4) for x in desc["size"]], "nominal_height": round(st.nominal_height, 4),
+            "pose": res.pose_source, "locked": sorted(st.locked), "control": res.control,
+            "scaffold": {"chosen": res.scaffold_chosen, "distance": res.scaffold_distance},
+            "can_stand": info["can_stand"], "stand": res.stand, "repairs": info["repairs"],
+            "notes": res.notes, "seconds": round(seconds, 3)}, indent=2))
+        return
+    t = Table(title=f"{res.name}  →  {res.path}", show_header=False)
+    t.add_column(style="bold")
+    t.add_column()
+    t.add_row("source", f"{info['source']['file']} ({info['source']['format']})")
+    t.add_row("morphology", st.morphology)
+    t.add_row("trunk", st.trunk)
+    t.add_row("joints", f"{len(st.joints)} controlled" + (f", {len(st.locked)} locked" if st.locked else ""))
+    t.add_row("feet", ", ".join(f"{f.name} ({f.geom.kind})" for f in st.feet))
+    t.add_row("mass", f"{desc['mass']:.2f} kg")
+    t.add_row("size L×W×H", " × ".join(f"{x:.2f}" for x in desc["size"]) + " m")
+    t.add_row("nominal pose", res.pose_source)
+    t.add_row("nominal height", f"{st.nominal_height:.3f} m")
+    if res.control:
+        t.add_row("control", f"kp {res.control.get('kp')}  kd {res.control.get('kd')}  sigma_a {res.control.get('sigma_a')}")
+    if res.scaffold_chosen:
+        t.add_row("scaffolded from", f"{res.scaffold_chosen} (distance {res.scaffold_distance:.3f})")
+    t.add_row("stands", ("[green]yes[/] " if info["can_stand"] else "[yellow]no[/] ") + info["stand_note"])
+    for r in info["repairs"]:
+        t.add_row("[yellow]repaired[/]", r)
+    for n in res.notes:
+        t.add_row("[cyan]note[/]", n)
+    t.add_row("time", f"{seconds:.2f} s")
+    console.print(t)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("add-robot")(add_robot)

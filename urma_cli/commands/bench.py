@@ -1,0 +1,57 @@
+"""`urma bench ...`: speed figures. `urma bench env` measures the environment against raw
+batched MuJoCo physics; further benchmarks (e.g. `urma bench learner`) add commands to
+``bench_app`` below."""
+
+from __future__ import annotations
+
+import json
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+bench_app = typer.Typer(
+    name="bench",
+    help="Speed benchmarks (environment, ...). Figures, never pass/fail tests.",
+    no_args_is_help=True,
+    add_completion=False,
+)
+
+
+@bench_app.command("env")
+def bench_env_cmd(
+    robots: str = typer.Option("unitree_a1", "--robots", "-r",
+                               help="Robot set: 'all', a group (quadrupeds, humanoids, ...) or a comma-separated list."),
+    envs_per_robot: int = typer.Option(32, "--envs-per-robot", "-n", min=1, help="Environments per robot."),
+    seconds: float = typer.Option(5.0, "--seconds", "-s", min=0.1, help="Seconds measured for each of raw and env."),
+    threads: int = typer.Option(0, "--threads", "-t", min=0, help="Physics threads (0 = all CPU cores)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the environment and the random actions."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object instead of a table."),
+) -> None:
+    """Env steps per second of (a) raw batched physics (mujoco.rollout, same models, substeps and
+    threads) and (b) the full environment with every randomisation on, and their ratio."""
+    from ..env.bench import bench_env
+    from ..registry import resolve_robot_set
+
+    robot_list = resolve_robot_set(robots)
+    err = Console(stderr=True)
+    progress = None if json_out else (lambda what: err.print(f"[dim]measuring {what}, {seconds:g} s each ...[/]"))
+    res = bench_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, threads=threads, seed=seed,
+                    progress=progress)
+    if json_out:
+        typer.echo(json.dumps(res.to_dict()))
+        return
+    t = Table(title=f"urma bench env: {len(res.robots)} robot(s) × {res.envs_per_robot} envs, "
+                    f"{res.threads} thread(s), {res.substeps} substeps")
+    t.add_column("measure")
+    t.add_column("env steps/s", justify="right")
+    t.add_row("raw physics (mujoco.rollout)", f"{res.raw_steps_per_s:,.0f}")
+    t.add_row("environment (all randomisation on)", f"{res.env_steps_per_s:,.0f}")
+    t.add_row("ratio env / raw", f"{res.ratio:.3f}")
+    Console().print(t)
+    if res.unstable:
+        err.print(f"[yellow]{res.unstable} unstable environment(s) were reset during the run[/]")
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(bench_app, name="bench")

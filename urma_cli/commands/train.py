@@ -1,0 +1,158 @@
+"""`urma train`: train URMA (or a baseline) with PPO on a set of registry robots."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console, Group
+from rich.live import Live
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.table import Table
+
+from ..errors import UrmaError
+
+console = Console()
+
+HELP = """Train one locomotion policy for a set of robots with PPO (SPEC §5).
+
+With no options besides --robots it picks the preset for the hardware (paper on a GPU, cpu when JAX runs on the CPU), writes to runs/<YYYYmmdd-HHMMSS>-<arch> and runs until the preset's step budget. Steps are counted per robot, like the paper ("100M steps per robot").
+
+[bold]--preset paper[/]: paper table 4 exactly: 3 envs/robot x 10,880-step rollouts (522,240 samples for 16 robots), minibatch 2,040 samples/robot (16 minibatches), 10 epochs, lr 4e-4 -> 0 over 100M steps/robot, checkpoint every 5M steps/robot.
+
+[bold]--preset cpu[/]: sized by measurement on this project's 2-core machine, where the URMA update ran at ~6.9k samples/s per epoch and env + policy inference at a few thousand steps/s (the learner is the bottleneck): 32 envs/robot x 64-step rollouts, 4 epochs x 4 minibatches, 20M steps/robot, checkpoint every 250k steps/robot.
+
+Explicit options override the preset. The run folder holds config.yaml, metrics.csv, tensorboard/, checkpoints/ and curves.png. Ctrl-C (or SIGTERM) saves a checkpoint and exits; --resume continues from the newest one.
+"""
+
+
+def _robot_table(trainer, row) -> Table:
+    t = Table(show_edge=False, pad_edge=False, header_style="bold")
+    t.add_column("robot")
+    t.add_column("return", justify="right")
+    t.add_column("ep. length", justify="right")
+    t.add_column("xy track", justify="right")
+
+    def f(v, fmt="{:.2f}"):
+        return "–" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
+
+    for name in trainer.robot_names:
+        t.add_row(name, f(row.get(f"return/{name}")), f(row.get(f"episode_length/{name}"), "{:.0f}"),
+                  f(row.get(f"xy_tracking_fraction/{name}"), "{:.0%}"))
+    if len(trainer.robot_names) > 1:
+        t.add_row("[bold]mean[/]", f(row.get("mean_return")), f(row.get("mean_episode_length"), "{:.0f}"),
+                  f(row.get("xy_tracking_fraction"), "{:.0%}"))
+    return t
+
+
+def _summary_line(row) -> str:
+    return (f"iter {row['iteration']}  steps/s {row['steps_per_second']:.0f}  "
+            f"(rollout {row['rollout_seconds']:.1f}s, update {row['update_seconds']:.1f}s)  "
+            f"KL {row['approx_kl']:.4f}  clip {row['clip_fraction']:.2f}  "
+            f"EV {row['explained_variance']:.2f}  std {row['action_std']:.2f}  lr {row['learning_rate']:.2e}")
+
+
+def run_training(trainer, quiet: bool = False, max_iterations: int | None = None) -> str:
+    """Run ``trainer`` with a rich live view (progress bar + per-robot table) or plain lines."""
+    cfg = trainer.cfg
+    progress = Progress(TextColumn("[bold]training[/]"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("steps/robot"), TextColumn("{task.fields[sps]} steps/s"),
+                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    task = progress.add_task("train", total=cfg.steps, completed=trainer.steps_per_robot, sps="–")
+    live_view = console.is_terminal and not quiet
+    last_print = [0.0]
+
+    if live_view:
+        live = Live(Group(progress, ""), console=console, refresh_per_second=4)
+
+        def on_iter(tr, row):
+            progress.update(task, completed=min(tr.steps_per_robot, cfg.steps), sps=f"{row['steps_per_second']:.0f}")
+            live.update(Group(progress, _summary_line(row), _robot_table(tr, row)))
+
+        with live:
+            return trainer.train(on_iter, max_iterations=max_iterations)
+
+    def on_line(tr, row):
+        now = time.monotonic()
+        if quiet or now - last_print[0] < 10.0 and not tr.done:
+            return
+        last_print[0] = now
+        frac = tr.steps_per_robot / cfg.steps
+        console.print(f"{tr.steps_per_robot}/{cfg.steps} steps/robot ({frac:.1%})  "
+                      f"return {row['mean_return']:.2f}  ep.len {row['mean_episode_length']:.0f}  "
+                      f"xy {row['xy_tracking_fraction']:.0%}  " + _summary_line(row), highlight=False)
+
+    return trainer.train(on_line, max_iterations=max_iterations)
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("train", help=HELP)
+    def train(
+        robots: str = typer.Option("all", "--robots", "-r",
+                                   help="all | quadrupeds | humanoids | bipeds | hexapods | NAME,NAME"),
+        exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
+        arch: Optional[str] = typer.Option(None, "--arch", help="urma | multi_head | padding | single [default: urma]"),
+        preset: Optional[str] = typer.Option(None, "--preset", help="paper | cpu [default: by jax backend]"),
+        steps: Optional[int] = typer.Option(None, "--steps", help="step budget per robot"),
+        envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="parallel envs per robot"),
+        rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration"),
+        epochs: Optional[int] = typer.Option(None, "--epochs", help="PPO epochs per iteration"),
+        minibatches: Optional[int] = typer.Option(None, "--minibatches", help="PPO minibatches per epoch"),
+        seed: Optional[int] = typer.Option(None, "--seed", help="random seed [default: 0]"),
+        run_dir: Optional[Path] = typer.Option(None, "--run-dir",
+                                               help="run folder [default: runs/<YYYYmmdd-HHMMSS>-<arch>]"),
+        resume: bool = typer.Option(False, "--resume",
+                                    help="continue the run in --run-dir (default: the newest under runs/)"),
+        checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every",
+                                                       help="steps per robot between checkpoints"),
+        no_layer_norm: bool = typer.Option(False, "--no-layer-norm", help="LayerNorm ablation (paper appendix)"),
+        threads: Optional[int] = typer.Option(None, "--threads", help="physics threads [default: all cores]"),
+        max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
+    ) -> None:
+        from ..learn.config import default_preset, preset_config, with_overrides
+        from ..learn.trainer import Trainer, default_run_dir, load_run_config, newest_run_dir
+        from ..registry import resolve_robot_set
+
+        overrides = dict(steps=steps, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, seed=seed,
+                         checkpoint_every=checkpoint_every, epochs=epochs, minibatches=minibatches,
+                         env_threads=threads)
+        if resume:
+            if run_dir is None:
+                run_dir = newest_run_dir()
+                if run_dir is None:
+                    raise UrmaError("--resume: no run with a checkpoint under runs/ (give --run-dir)")
+            if not (run_dir / "config.yaml").is_file():
+                raise UrmaError("--resume: not a run folder (no config.yaml)", path=run_dir)
+            cfg = load_run_config(run_dir)
+            if arch is not None and arch != cfg.arch:
+                raise UrmaError(f"--arch {arch} does not match the run's architecture '{cfg.arch}'", path=run_dir)
+            cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads)
+        else:
+            names = [r.name for r in resolve_robot_set(robots, exclude)]
+            arch = arch or "urma"
+            cfg = preset_config(preset or default_preset(), names, arch)
+            cfg = with_overrides(cfg, layer_norm=False if no_layer_norm else None, **overrides)
+            run_dir = run_dir or default_run_dir(arch)
+            if run_dir.exists() and any(run_dir.iterdir()):
+                raise UrmaError("run folder exists; use --resume to continue it or choose another --run-dir",
+                                path=run_dir)
+        trainer = Trainer(cfg, run_dir, resume=resume)
+        try:
+            console.print(f"[bold]urma train[/] {cfg.arch} on {len(cfg.robots)} robot(s) "
+                          f"({', '.join(cfg.robots)}), preset {cfg.preset}: batch {cfg.batch_size} = "
+                          f"{cfg.num_envs} envs x {cfg.rollout_steps} steps, {cfg.ppo.epochs} epochs x "
+                          f"{cfg.ppo.minibatches} minibatches, policy {trainer.policy_params:,} params", highlight=False)
+            console.print(f"run folder: {run_dir}" + (f" (resumed at {trainer.steps_per_robot} steps/robot)"
+                                                        if resume else ""), highlight=False)
+            status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
+        finally:
+            trainer.close()
+        console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
+                      f"checkpoint in {run_dir / 'checkpoints'}", highlight=False)
+        if status == "interrupted":
+            console.print(f"resume with: urma train --resume --run-dir {run_dir}", highlight=False)
+            raise typer.Exit(130)

@@ -1,0 +1,85 @@
+"""Configuration of the batched multi-robot environment.
+
+Every randomisation group switches on and off here (``EnvConfig.evaluation()`` switches all of
+them off); the ranges themselves are per robot data in ``robots/<name>/randomization.yaml``
+(see :mod:`urma_cli.env.randomization`). A group runs only when it is on both here and in the
+robot's file (``enabled: true``).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, fields, replace
+
+# Observation value used for dropped (missing) observations: "set to 0" (paper, SPEC §7).
+# `urma eval --drop feet` writes this into the foot observations.
+MISSING = 0.0
+
+# The randomisation groups an EnvConfig can switch; the names of randomization.yaml's groups.
+GROUPS = (
+    "terrain",              # ground friction, contact stiffness/damping, gravity      (unseen)
+    "trunk",                # added trunk mass (seen), CoM shift (unseen)
+    "feet",                 # foot geom size (unseen)
+    "joints",               # torque/velocity limits, nominal, range, damping, armature, stiffness, friction (seen)
+    "control",              # kp, kd, sigma_a offsets (seen)
+    "control_unseen",       # trunk mass, kp, kd, motor strength scales, joint position offsets (unseen)
+    "delay",                # action delay of 0 or 1 policy step
+    "pushes",               # trunk velocity set or added
+    "initial_state",        # random orientation, joint positions and velocities
+    "observation_noise",
+    "observation_dropout",
+)
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Options of :class:`urma_cli.env.MultiRobotEnv` (defaults: SPEC §1, §6, §7)."""
+
+    envs_per_robot: int = 16
+    threads: int = 0                  # physics threads; 0 = all CPU cores
+    timestep: float = 0.005           # MuJoCo timestep (s)
+    substeps: int = 4                 # physics steps per policy step (policy at 50 Hz)
+    episode_steps: int = 1000         # 20 s; then `truncated`
+    command_resample_prob: float = 0.002
+    randomization_resample_prob: float = 0.002  # default when randomization.yaml gives none
+    curriculum: bool = True           # penalty ramp min(t/T, 1); False = final coefficients
+    # randomisation groups (see GROUPS)
+    terrain: bool = True
+    trunk: bool = True
+    feet: bool = True
+    joints: bool = True
+    control: bool = True
+    control_unseen: bool = True
+    delay: bool = True
+    pushes: bool = True
+    initial_state: bool = True
+    observation_noise: bool = True
+    observation_dropout: bool = True
+    # instability guard: |qvel| or |qpos| above this (or NaN) resets the environment
+    unstable_threshold: float = 1.0e3
+
+    @property
+    def dt(self) -> float:
+        """Control period (s): timestep * substeps = 0.02."""
+        return self.timestep * self.substeps
+
+    @property
+    def num_threads(self) -> int:
+        return self.threads if self.threads > 0 else (os.cpu_count() or 1)
+
+    def group_on(self, group: str) -> bool:
+        return bool(getattr(self, group))
+
+    @classmethod
+    def evaluation(cls, **overrides) -> "EnvConfig":
+        """All randomisation, noise and dropout off; final penalty coefficients."""
+        off = {g: False for g in GROUPS}
+        off["curriculum"] = False
+        off.update(overrides)
+        return cls(**off)
+
+    def with_groups(self, on: bool, groups=GROUPS) -> "EnvConfig":
+        return replace(self, **{g: on for g in groups})
+
+    def to_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}

@@ -1,0 +1,264 @@
+"""MuJoCo C-engine physics of one robot's environments, stepped in batches by ``mujoco.rollout``.
+
+Per robot: the model of ``model.xml`` (meshes dropped) plus sensors this module adds to the
+MjSpec, so that everything the task needs per substep is computed in C inside the rollout:
+
+* one ``contact`` sensor per foot geom against the floor (``found``),
+* one ``contact`` sensor for the trunk body against the floor (termination),
+* one ``contact`` sensor per other collision geom of the robot against the floor (T12),
+* one ``actuatorfrc`` sensor per actuator (T9).
+
+Sensor values of a substep are computed in ``mj_forward`` *before* that substep's integration,
+so over the 4 substeps of a policy step they cover the states 0..3 of that step; contacts are
+OR-ed over the substeps ("touched during the policy step"), torques averaged (tau^2).
+
+The PD law runs inside the physics step: actuators are MuJoCo position actuators with
+``gainprm[0] = kp``, ``biasprm[1:3] = (-kp, -kd)``, ``forcerange = +-torque limit``; the env
+writes ``ctrl = q_target``. One ``mujoco.rollout.Rollout`` thread pool (persistent) runs all
+robots, one call per robot per policy step (models in one call must have the same sizes), with
+``nstep = substeps``. Models are shared by all environments of a robot unless a randomisation
+group changes model parameters; then each environment has its own MjModel copy (the list form
+of ``rollout``). Warm starts are zero at each policy step, which keeps results independent of
+which thread ran an environment (deterministic).
+
+Instability: MuJoCo resets a diverging MjData inside ``mj_step`` (time goes back to 0), so an
+environment is flagged unstable when its final time is not the expected one, or when its state
+holds NaN/inf or values above ``EnvConfig.unstable_threshold``.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import mujoco
+import mujoco.rollout
+import numpy as np
+
+from urma_cli.errors import UrmaError
+from urma_cli.registry import Robot, load_spec
+
+_FOUND = 1 << int(mujoco.mjtConDataField.mjCONDATA_FOUND)
+
+
+def _floor_geoms(model: mujoco.MjModel) -> list[int]:
+    return [g for g in range(model.ngeom)
+            if model.geom_bodyid[g] == 0 and model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE]
+
+
+@dataclass
+class SensorLayout:
+    foot: np.ndarray        # [F] sensordata addresses
+    trunk: int
+    collision: np.ndarray   # [G]
+    actuator: np.ndarray    # [nu]
+
+
+class RobotPhysics:
+    """Compiled model(s), thread data and rollout buffers of one robot's N environments."""
+
+    def __init__(self, robot: Robot, n_envs: int, timestep: float, substeps: int, nthread: int):
+        self.robot = robot
+        self.n = n_envs
+        self.substeps = substeps
+        path = robot.model_path
+        spec = load_spec(path, visual=False)
+        spec.option.timestep = timestep
+        try:
+            base = spec.compile()
+        except Exception as exc:
+            raise UrmaError(f"MuJoCo cannot compile the model: {str(exc).splitlines()[0]}", path=path) from None
+        floors = _floor_geoms(base)
+        if not floors:
+            raise UrmaError("the model has no floor (a plane geom in the worldbody)", path=path)
+        floor_name = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, floors[0])
+        if not floor_name:
+            raise UrmaError("the floor geom must be named", path=path)
+        self.floor_geom = floors[0]
+        # joints / actuators in robot.yaml order
+        self.joint_ids = np.array([self._id(base, mujoco.mjtObj.mjOBJ_JOINT, j) for j in robot.joints])
+        self.qadr = base.jnt_qposadr[self.joint_ids].astype(np.int64)
+        self.dadr = base.jnt_dofadr[self.joint_ids].astype(np.int64)
+        act = []
+        for j, jid in zip(robot.joints, self.joint_ids):
+            a = mujoco.mj_name2id(base, mujoco.mjtObj.mjOBJ_ACTUATOR, j)
+            if a < 0:
+                hits = [i for i in range(base.nu) if base.actuator_trnid[i, 0] == jid]
+                if not hits:
+                    raise UrmaError(f"no actuator drives joint '{j}'", path=path)
+                a = hits[0]
+            act.append(a)
+        self.act_ids = np.array(act, dtype=np.int64)
+        if base.nu != len(act):
+            raise UrmaError(f"model has {base.nu} actuators but robot.yaml lists {len(act)} joints", path=path)
+        trunk_name = robot.info.get("trunk") or mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, 1)
+        self.trunk_body = self._id(base, mujoco.mjtObj.mjOBJ_BODY, trunk_name)
+        free = [j for j in range(base.njnt) if base.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
+        if not free or base.jnt_bodyid[free[0]] != self.trunk_body:
+            raise UrmaError(f"the trunk body '{trunk_name}' must carry the free joint", path=path)
+        self.free_qadr = int(base.jnt_qposadr[free[0]])
+        self.free_dadr = int(base.jnt_dofadr[free[0]])
+        self.foot_geoms = np.array([self._id(base, mujoco.mjtObj.mjOBJ_GEOM, f["geom"]) for f in robot.feet], dtype=np.int64)
+        robot_geoms = [g for g in range(base.ngeom)
+                       if base.geom_bodyid[g] != 0 and (base.geom_contype[g] or base.geom_conaffinity[g])]
+        self.collision_geoms = np.array([g for g in robot_geoms if g not in set(self.foot_geoms.tolist())], dtype=np.int64)
+        # sensors
+        for s in list(spec.sensors):
+            spec.delete(s)
+        names = [mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, int(g)) for g in self.foot_geoms]
+        for i, g in enumerate(names):
+            spec.add_sensor(name=f"_urma_foot{i}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                            objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=g,
+                            reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
+        spec.add_sensor(name="_urma_trunk", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=trunk_name,
+                        reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
+        unnamed = []
+        for i, g in enumerate(self.collision_geoms):
+            gname = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, int(g))
+            if not gname:
+                unnamed.append(int(g))
+                gname = f"_urma_geom{g}"
+                spec.geoms[int(g)].name = gname
+            spec.add_sensor(name=f"_urma_col{i}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                            objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=gname,
+                            reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
+        for i, a in enumerate(self.act_ids):
+            aname = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_ACTUATOR, int(a))
+            if not aname:
+                aname = f"_urma_act{a}"
+                spec.actuators[int(a)].name = aname
+            spec.add_sensor(name=f"_urma_frc{i}", type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
+                            objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=aname)
+        try:
+            model = spec.compile()
+        except Exception as exc:
+            raise UrmaError(f"MuJoCo cannot compile the model with the env's sensors: {str(exc).splitlines()[0]}",
+                            path=path) from None
+        self.model = model
+        adr = lambda name: int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])  # noqa: E731
+        self.sensors = SensorLayout(
+            foot=np.array([adr(f"_urma_foot{i}") for i in range(len(self.foot_geoms))], dtype=np.int64),
+            trunk=adr("_urma_trunk"),
+            collision=np.array([adr(f"_urma_col{i}") for i in range(len(self.collision_geoms))], dtype=np.int64),
+            actuator=np.array([adr(f"_urma_frc{i}") for i in range(len(self.act_ids))], dtype=np.int64),
+        )
+        # state layout (mjSTATE_FULLPHYSICS = time, qpos, qvel, act, ...)
+        spec_full = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
+        self.nstate = mujoco.mj_stateSize(model, spec_full)
+        self.time_i = 0
+        self.qpos_i = 1
+        self.qvel_i = 1 + model.nq
+        self.nq, self.nv, self.nu = model.nq, model.nv, model.nu
+        self.nsens = model.nsensordata
+        # nominal state (qpos0 with the nominal pose)
+        self.data0 = mujoco.MjData(model)
+        self.state0 = np.empty(self.nstate)
+        mujoco.mj_getState(model, self.data0, self.state0, spec_full)
+        # buffers
+        self.models: list[mujoco.MjModel] = [model] * n_envs  # rollout wants one per env
+        self.per_env_models = False
+        self.nthread = max(int(nthread), 1)
+        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
+        self.state = np.tile(self.state0, (n_envs, 1))
+        self.control = np.zeros((n_envs, substeps, self.nu))
+        self.out_state = np.zeros((n_envs, substeps, self.nstate))
+        self.out_sens = np.zeros((n_envs, substeps, self.nsens))
+        self.warmstart = np.zeros((n_envs, self.nv))
+        # nominal values read from the model (for randomisation)
+        self.trunk_mass0 = float(model.body_mass[self.trunk_body])
+        self.trunk_inertia0 = model.body_inertia[self.trunk_body].copy()
+        self.trunk_ipos0 = model.body_ipos[self.trunk_body].copy()
+        self.foot_size0 = model.geom_size[self.foot_geoms].copy()
+        self.geom_friction0 = model.geom_friction.copy()
+        self.geom_solref0 = model.geom_solref.copy()
+        self.total_mass0 = float(model.body_mass[1:].sum())
+
+    @staticmethod
+    def _id(model, objtype, name) -> int:
+        i = mujoco.mj_name2id(model, objtype, name)
+        if i < 0:
+            raise UrmaError(f"model has no {objtype.name[6:].lower()} named '{name}'")
+        return i
+
+    # ------------------------------------------------------------------ models
+    def make_per_env_models(self) -> None:
+        """One MjModel copy per environment (needed once any model parameter is randomised)."""
+        if not self.per_env_models:
+            self.models = [copy.copy(self.model) for _ in range(self.n)]
+            self.per_env_models = True
+
+    def apply_parameters(self, rows: np.ndarray, p: dict[str, np.ndarray]) -> None:
+        """Write sampled parameters (row k of each array belongs to env rows[k]) into the models."""
+        if not self.per_env_models:
+            return
+        a, jid, dadr = self.act_ids, self.joint_ids, self.dadr
+        for k, i in enumerate(rows):
+            m = self.models[int(i)]
+            kp = p["kp"][k] * p["kp_scale"][k] * p["strength"][k]
+            kd = p["kd"][k] * p["kd_scale"][k] * p["strength"][k]
+            m.actuator_gainprm[a, 0] = kp
+            m.actuator_biasprm[a, 1] = -kp
+            m.actuator_biasprm[a, 2] = -kd
+            tl = p["torque_limit"][k] * p["strength"][k]
+            m.actuator_forcerange[a, 0] = -tl
+            m.actuator_forcerange[a, 1] = tl
+            m.actuator_ctrlrange[a, 0] = p["range_lo"][k]
+            m.actuator_ctrlrange[a, 1] = p["range_hi"][k]
+            m.jnt_range[jid, 0] = p["range_lo"][k]
+            m.jnt_range[jid, 1] = p["range_hi"][k]
+            m.dof_damping[dadr] = p["damping"][k]
+            m.dof_armature[dadr] = p["armature"][k]
+            m.dof_frictionloss[dadr] = p["friction"][k]
+            m.jnt_stiffness[jid] = p["stiffness"][k]
+            tm = (self.trunk_mass0 + p["added_mass"][k]) * p["trunk_mass_scale"][k]
+            m.body_mass[self.trunk_body] = tm
+            m.body_inertia[self.trunk_body] = self.trunk_inertia0 * (tm / self.trunk_mass0)
+            m.body_ipos[self.trunk_body] = self.trunk_ipos0 + p["com_shift"][k]
+            m.geom_size[self.foot_geoms] = self.foot_size0 * p["foot_scale"][k][:, None]
+            m.geom_friction[:, 0] = p["ground_friction"][k]
+            if np.isfinite(p["contact_stiffness"][k]):
+                m.geom_solref[:, 0] = -p["contact_stiffness"][k]
+                m.geom_solref[:, 1] = -p["contact_damping"][k]
+            else:
+                m.geom_solref[:] = self.geom_solref0
+            m.opt.gravity[2] = -p["gravity"][k]
+            mujoco.mj_setConst(m, self.datas[0])
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, pool: mujoco.rollout.Rollout, ctrl: np.ndarray) -> None:
+        """Advance all N environments by ``substeps`` physics steps with ``ctrl`` [N, nu]."""
+        self.control[:] = ctrl[:, None, :]
+        self.state[:, self.time_i] = 0.0
+        self.warmstart[:] = 0.0
+        pool.rollout(self.models, self.datas, self.state, self.control,
+                     skip_checks=True, nstep=self.substeps, initial_warmstart=self.warmstart,
+                     state=self.out_state, sensordata=self.out_sens, chunk_size=None)
+        self.state[:] = self.out_state[:, -1]
+
+    def unstable(self, threshold: float) -> np.ndarray:
+        """[N] bool: NaN/inf/huge state or a reset inside mj_step (time not as expected)."""
+        s = self.state
+        expected = self.substeps * self.model.opt.timestep
+        bad = ~np.isfinite(s).all(axis=1)
+        with np.errstate(invalid="ignore"):
+            bad |= np.abs(s[:, 1:self.qvel_i + self.nv]).max(axis=1) > threshold
+            bad |= np.abs(s[:, self.time_i] - expected) > 0.5 * self.model.opt.timestep
+        return bad
+
+    # ------------------------------------------------------------------ resets
+    def lift_to_floor(self, qpos: np.ndarray) -> np.ndarray:
+        """Shift each row's trunk up so that no geom penetrates the floor ([n, nq] in place)."""
+        m, d = self.model, self.data0
+        zi = self.free_qadr + 2
+        for k in range(qpos.shape[0]):
+            d.qpos[:] = qpos[k]
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_collision(m, d)
+            pen = 0.0
+            for c in range(d.ncon):
+                con = d.contact[c]
+                if con.geom1 == self.floor_geom or con.geom2 == self.floor_geom:
+                    pen = max(pen, -float(con.dist))
+            qpos[k, zi] += pen + 0.002 if pen > 0 else 0.0
+        return qpos

@@ -1,0 +1,259 @@
+"""The task math of the locomotion environment as pure functions over arrays.
+
+Every function takes the array module ``xp`` (``numpy`` or ``jax.numpy``) first and uses only
+operations both provide (no in-place writes, no Python loops over environments), so the CPU
+backend and a later MJX backend share exactly this code. Random numbers are never drawn here:
+callers pass uniform samples in, which keeps the functions deterministic and jit-friendly.
+
+Shapes: ``B`` environments, ``J`` joints (padded to J_max), ``F`` feet (padded to F_max),
+``P`` left/right foot pairs. Quaternions are MuJoCo's (w, x, y, z). Velocities of the trunk are
+in the trunk frame (MuJoCo's free-joint angular velocity already is; the linear one is rotated).
+
+Choices where SPEC is silent (documented here, used by the env):
+
+Observation scaling (SPEC §2 "normalised to about [-1, 1]"), see :data:`OBS_SCALES`:
+  joint   q - q_nominal raw (rad), qdot x 0.1, a_{t-1} x 0.1 (actions are clipped to +-10)
+  foot    contact flag {0, 1}, time since last contact in s clipped to [0, 1]
+  general trunk angular velocity x 0.25, command raw (already in [-1, 1]), unit gravity vector
+          in the trunk frame raw, the 7 general description values (descriptors.general_vector)
+  critic  trunk linear velocity raw (m/s, the command range), the 16 actor values, trunk height
+          as h / h_nominal - 1
+Missing (dropped) observations are set to :data:`urma_cli.env.config.MISSING` (0).
+
+Rewards (paper table 2, SPEC §6): every term below returns its *signed* value (tracking terms
+positive, penalties negative); :func:`combine_rewards` multiplies by the robot's coefficient,
+the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
+  T7  counts joints outside the central 90 % of their (sampled) range (midpoint +- 0.45 range).
+  T8  joint acceleration is the finite difference (qdot_t - qdot_{t-1}) / dt over a policy step.
+  T9  torque is the actuator force, mean of tau^2 over the physics substeps.
+  T12 counts the robot's non-foot collision geoms touching the floor during the policy step.
+  T13 is taken literally from the paper: -sum_f contact_f (t_air_f - 0.5) where t_air_f is the
+      time the foot had been in the air before this step (0 for a foot that stayed on the
+      ground). NB: the authors' reference code adds this term with the opposite sign
+      (+coef * sum contact (t_air - 0.5)); SPEC says the paper wins.
+  T14 -sum over left/right pairs (robot.yaml symmetry_pairs) of both-feet-in-the-air.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from urma_cli.registry import REWARD_TERMS
+
+TRACKING_TERMS = REWARD_TERMS[:2]
+PENALTY_TERMS = REWARD_TERMS[2:]
+TRACKING_SIGMA = 0.25
+SOFT_LIMIT = 0.9
+AIR_TIME_TARGET = 0.5
+AIR_TIME_OBS_CLIP = 1.0
+
+OBS_SCALES = {
+    "joint_pos": 1.0,
+    "joint_vel": 0.1,
+    "last_action": 0.1,
+    "ang_vel": 0.25,
+    "lin_vel": 1.0,
+    "command": 1.0,
+    "gravity": 1.0,
+}
+
+
+# --------------------------------------------------------------------------- geometry
+
+def _cross(xp, a, b):
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    bx, by, bz = b[..., 0], b[..., 1], b[..., 2]
+    return xp.stack([ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx], axis=-1)
+
+
+def quat_rotate_inverse(xp, quat, v):
+    """Rotate world vectors ``v`` [..., 3] into the frame of ``quat`` [..., 4] (w, x, y, z)."""
+    w = quat[..., :1]
+    u = quat[..., 1:4]
+    t = 2.0 * _cross(xp, u, v)
+    return v - w * t + _cross(xp, u, t)
+
+
+def projected_gravity(xp, quat):
+    """Unit gravity direction (0, 0, -1) in the trunk frame [..., 3] (third row of R^T, negated)."""
+    w, x, y, z = quat[..., 0], quat[..., 1], quat[..., 2], quat[..., 3]
+    return xp.stack([-2.0 * (x * z - w * y), -2.0 * (y * z + w * x), -(1.0 - 2.0 * (x * x + y * y))], axis=-1)
+
+
+def roll_pitch(xp, quat):
+    """Roll and pitch [..., 2] of a (w, x, y, z) quaternion (R = Rz(yaw) Ry(pitch) Rx(roll))."""
+    w, x, y, z = quat[..., 0], quat[..., 1], quat[..., 2], quat[..., 3]
+    roll = xp.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = xp.arcsin(xp.clip(2.0 * (w * y - z * x), -1.0, 1.0))
+    return xp.stack([roll, pitch], axis=-1)
+
+
+def quat_from_euler(xp, roll, pitch, yaw):
+    """(w, x, y, z) quaternions [..., 4] from roll/pitch/yaw (rotation R = Rz(yaw) Ry(pitch) Rx(roll))."""
+    cr, sr = xp.cos(roll * 0.5), xp.sin(roll * 0.5)
+    cp, sp = xp.cos(pitch * 0.5), xp.sin(pitch * 0.5)
+    cy, sy = xp.cos(yaw * 0.5), xp.sin(yaw * 0.5)
+    return xp.stack([
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    ], axis=-1)
+
+
+# --------------------------------------------------------------------------- commands, feet
+
+def resample_commands(xp, command, u_resample, u_new, prob):
+    """New command U[-1, 1]^3 where ``u_resample`` [B] < prob; ``u_new`` [B, 3] uniform [0, 1)."""
+    new = 2.0 * u_new - 1.0
+    return xp.where((u_resample < prob)[:, None], new, command)
+
+
+def update_air_time(xp, contact, air_time, dt):
+    """Time since last contact per foot after this step, and the air time before it.
+
+    ``air_time`` [B, F] is the time since the last contact at the previous step; a foot in
+    contact now gets 0, a foot in the air gets air_time + dt. Returns (new_air_time, previous).
+    """
+    new = xp.where(contact, 0.0, air_time + dt)
+    return new, air_time
+
+
+# --------------------------------------------------------------------------- observations
+
+def joint_observation(xp, q, qd, q_nominal, last_action, joint_mask):
+    """[B, J, 3] = [q - q_nominal, qdot * 0.1, a_{t-1} * 0.1], 0 on padding joints."""
+    obs = xp.stack([
+        (q - q_nominal) * OBS_SCALES["joint_pos"],
+        qd * OBS_SCALES["joint_vel"],
+        last_action * OBS_SCALES["last_action"],
+    ], axis=-1)
+    return xp.where(joint_mask[..., None], obs, 0.0)
+
+
+def foot_observation(xp, contact, air_time, foot_mask):
+    """[B, F, 2] = [contact flag, time since last contact clipped to 1 s], 0 on padding/masked."""
+    obs = xp.stack([contact.astype(air_time.dtype), xp.clip(air_time, 0.0, AIR_TIME_OBS_CLIP)], axis=-1)
+    return xp.where(foot_mask[..., None], obs, 0.0)
+
+
+def general_observation(xp, ang_vel, command, gravity, general_vector):
+    """Actor general observation [B, 16]: ang_vel(3), command(3), gravity(3), general(7)."""
+    return xp.concatenate([
+        ang_vel * OBS_SCALES["ang_vel"],
+        command * OBS_SCALES["command"],
+        gravity * OBS_SCALES["gravity"],
+        general_vector,
+    ], axis=-1)
+
+
+def critic_observation(xp, lin_vel, general, height, nominal_height):
+    """Critic general observation [B, 20]: lin_vel(3), the 16 actor values, h / h_nominal - 1."""
+    h = height / xp.maximum(nominal_height, 1e-3) - 1.0
+    return xp.concatenate([lin_vel * OBS_SCALES["lin_vel"], general, h[:, None]], axis=-1)
+
+
+def add_uniform_noise(xp, value, u, scale):
+    """value + scale * U[-1, 1] from uniform samples ``u`` in [0, 1) of the same shape."""
+    return value + scale * (2.0 * u - 1.0)
+
+
+def dropout(xp, obs, u, prob, missing=0.0):
+    """Set whole entity observations [B, N, k] to ``missing`` where ``u`` [B, N] < prob."""
+    return xp.where((u < prob)[..., None], missing, obs)
+
+
+# --------------------------------------------------------------------------- rewards
+
+def reward_terms(
+    xp,
+    *,
+    lin_vel,          # [B, 3] trunk frame
+    ang_vel,          # [B, 3] trunk frame
+    command,          # [B, 3] (vx, vy, yaw rate)
+    rp,               # [B, 2] roll, pitch
+    q, q_nominal,     # [B, J]
+    range_lo, range_hi,  # [B, J]
+    qd, qd_prev,      # [B, J]
+    tau_sq,           # [B, J] mean squared actuator force over the substeps
+    action, last_action,  # [B, J]
+    joint_mask,       # [B, J] bool
+    height, nominal_height,  # [B]
+    n_collisions,     # [B]
+    contact,          # [B, F] bool, foot touching the floor this step
+    air_time_prev,    # [B, F] time in the air before this step
+    foot_mask,        # [B, F] bool (real feet, regardless of foot_observations)
+    pair_left, pair_right,  # [B, P] int foot indices
+    pair_mask,        # [B, P] bool
+    dt,
+) -> dict[str, Any]:
+    """Signed values of T1..T14 (paper table 2) per environment, keyed by REWARD_TERMS names."""
+    m = joint_mask.astype(q.dtype)
+    fm = foot_mask.astype(q.dtype)
+    cf = contact.astype(q.dtype) * fm
+    xy_err = xp.sum((lin_vel[:, :2] - command[:, :2]) ** 2, axis=-1)
+    yaw_err = (ang_vel[:, 2] - command[:, 2]) ** 2
+    mid = 0.5 * (range_lo + range_hi)
+    half = 0.5 * SOFT_LIMIT * (range_hi - range_lo)
+    outside = ((q < mid - half) | (q > mid + half)).astype(q.dtype) * m
+    qdd = (qd - qd_prev) / dt
+    no_left = 1.0 - xp.take_along_axis(cf, pair_left, axis=1)
+    no_right = 1.0 - xp.take_along_axis(cf, pair_right, axis=1)
+    return {
+        "xy_velocity": xp.exp(-xy_err / TRACKING_SIGMA),
+        "yaw_rate": xp.exp(-yaw_err / TRACKING_SIGMA),
+        "z_velocity": -lin_vel[:, 2] ** 2,
+        "ang_vel_rp": -xp.sum(ang_vel[:, :2] ** 2, axis=-1),
+        "orientation": -xp.sum(rp ** 2, axis=-1),
+        "nominal_pose": -xp.sum(((q - q_nominal) ** 2) * m, axis=-1),
+        "joint_limits": -xp.sum(outside, axis=-1),
+        "joint_acc": -xp.sum((qdd ** 2) * m, axis=-1),
+        "torque": -xp.sum(tau_sq * m, axis=-1),
+        "action_rate": -xp.sum(((action - last_action) ** 2) * m, axis=-1),
+        "height": -(height - nominal_height) ** 2,
+        "collisions": -n_collisions.astype(q.dtype),
+        "air_time": -xp.sum(cf * (air_time_prev - AIR_TIME_TARGET), axis=-1),
+        "symmetry": -xp.sum(no_left * no_right * pair_mask.astype(q.dtype), axis=-1),
+    }
+
+
+def curriculum_factor(xp, global_step, curriculum_steps):
+    """min(t / T, 1) per environment (T <= 0 means no ramp)."""
+    T = xp.asarray(curriculum_steps, dtype=float)
+    t = xp.asarray(global_step, dtype=float)
+    return xp.where(T > 0, xp.minimum(t / xp.maximum(T, 1.0), 1.0), 1.0)
+
+
+def combine_rewards(xp, terms, coefficients, curriculum, dt):
+    """Weighted terms and the clipped total.
+
+    ``coefficients`` [B, 14] in REWARD_TERMS order, ``curriculum`` [B] (applied to T3..T14).
+    Returns (reward [B] = max(sum_i coef_i * c_i * dt * term_i, 0), weighted {name: [B]}).
+    """
+    weighted = {}
+    total = 0.0
+    for i, name in enumerate(REWARD_TERMS):
+        ramp = 1.0 if name in TRACKING_TERMS else curriculum
+        w = coefficients[:, i] * ramp * dt * terms[name]
+        weighted[name] = w
+        total = total + w
+    return xp.maximum(total, 0.0), weighted
+
+
+def tracking_errors(xp, lin_vel, ang_vel, command):
+    """|v_xy - c_xy| and |w_z - c_yaw| per environment (for logging)."""
+    xy = xp.sqrt(xp.sum((lin_vel[:, :2] - command[:, :2]) ** 2, axis=-1))
+    yaw = xp.abs(ang_vel[:, 2] - command[:, 2])
+    return xy, yaw
+
+
+# --------------------------------------------------------------------------- terminations
+
+def terminations(xp, *, height_kind, trunk_contact, height, min_height):
+    """Trunk-contact robots end when the trunk touches the floor; height robots when the trunk
+    is below ``min_height``. ``height_kind`` [B] bool selects the rule per environment."""
+    return xp.where(height_kind, height < min_height, trunk_contact)
+
+
+def truncations(xp, episode_step, episode_steps):
+    return episode_step >= episode_steps

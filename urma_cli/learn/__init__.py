@@ -1,0 +1,1 @@
+"""The learner: networks (URMA and baselines), PPO, trainer, checkpoints, run logs."""

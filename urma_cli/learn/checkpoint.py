@@ -1,0 +1,97 @@
+"""Checkpoints without pickle: ``ckpt_<iteration>.msgpack`` + ``ckpt_<iteration>.json``.
+
+The msgpack file (``flax.serialization.to_bytes``) holds the parameters and the Optax state;
+the JSON side file holds everything else: step counters, RNG states (JAX key data and the
+numpy bit-generator state), the configuration, the robot list, the architecture and the
+SHA-256 of the msgpack file. Both are written to a temporary file in the same folder, flushed
+to disk and renamed (``os.replace``), the JSON last: a checkpoint exists only once its JSON
+exists, so a ``kill -9`` at any moment leaves the previous checkpoint intact.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+from pathlib import Path
+from typing import Any
+
+import flax.serialization
+import jax
+import numpy as np
+
+from ..errors import UrmaError
+from .ppo import TrainState
+
+_NAME = re.compile(r"^ckpt_(\d+)\.json$")
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def key_to_json(key) -> list[int]:
+    return [int(x) for x in np.asarray(jax.random.key_data(key)).ravel()]
+
+
+def key_from_json(data: list[int]):
+    return jax.random.wrap_key_data(np.asarray(data, dtype=np.uint32))
+
+
+def save_checkpoint(folder: Path, iteration: int, state: TrainState, meta: dict[str, Any], keep: int = 3) -> Path:
+    """Write checkpoint ``iteration``; keep the newest ``keep`` (0 = all). Returns the JSON path."""
+    folder.mkdir(parents=True, exist_ok=True)
+    blob = flax.serialization.to_bytes({"params": state.params, "opt_state": state.opt_state})
+    pack = folder / f"ckpt_{iteration:08d}.msgpack"
+    _atomic_write(pack, blob)
+    side = dict(meta, iteration=iteration, weights=pack.name, sha256=hashlib.sha256(blob).hexdigest())
+    js = folder / f"ckpt_{iteration:08d}.json"
+    _atomic_write(js, (json.dumps(side, indent=1, sort_keys=True) + "\n").encode())
+    if keep > 0:
+        for old in list_checkpoints(folder)[:-keep]:
+            old.unlink(missing_ok=True)
+            old.with_suffix(".msgpack").unlink(missing_ok=True)
+    return js
+
+
+def list_checkpoints(folder: Path) -> list[Path]:
+    """Complete checkpoints (JSON side file present), oldest first."""
+    if not folder.is_dir():
+        return []
+    found = [(int(m.group(1)), p) for p in folder.iterdir() if (m := _NAME.match(p.name))]
+    return [p for _, p in sorted(found)]
+
+
+def read_meta(path: Path) -> dict[str, Any]:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise UrmaError(f"unreadable checkpoint side file ({exc})", path=path) from None
+
+
+def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[str, Any]]:
+    """Restore a checkpoint into the structure of ``template`` (a freshly initialised state)."""
+    meta = read_meta(path)
+    pack = path.with_name(meta.get("weights", path.with_suffix(".msgpack").name))
+    try:
+        blob = pack.read_bytes()
+    except OSError:
+        raise UrmaError("checkpoint weights file is missing", path=pack) from None
+    if meta.get("sha256") and hashlib.sha256(blob).hexdigest() != meta["sha256"]:
+        raise UrmaError("checkpoint weights do not match their checksum (corrupt file)", path=pack)
+    target = {"params": template.params, "opt_state": template.opt_state}
+    try:
+        restored = flax.serialization.from_bytes(target, blob)
+    except Exception as exc:  # structure mismatch: other architecture or robot set
+        raise UrmaError(f"checkpoint does not fit this network ({str(exc).splitlines()[0][:160]})", path=pack) from None
+    shapes_ok = jax.tree_util.tree_all(jax.tree_util.tree_map(
+        lambda a, b: np.shape(a) == np.shape(b), restored["params"], template.params))
+    if not shapes_ok:
+        raise UrmaError("checkpoint parameter shapes do not fit this network", path=pack)
+    return TrainState(restored["params"], restored["opt_state"]), meta

@@ -1,0 +1,121 @@
+"""Typed training configuration and the two presets.
+
+Steps are counted **per robot** (as the paper does: "100M steps per robot"): the budget
+``steps`` and ``checkpoint_every`` are environment steps of one robot, the total number of
+samples is ``steps * len(robots)``.
+
+``paper`` is SPEC §5 / paper table 4 exactly: 3 envs per robot x 10,880 rollout steps
+(522,240 samples with 16 robots), minibatch 2,040 samples per robot (32,640 with 16 robots,
+i.e. 16 minibatches), 10 epochs, 100M steps per robot.
+
+``cpu`` was sized by measurement on this project's 2-core CPU machine (see
+benchmarks/bench_learner.py and docs in ``urma train --help``): the URMA update runs at about
+6.9k samples/s per epoch (J=12, 2 cores) while the MuJoCo env plus policy inference runs at
+a few thousand policy steps/s, so the learner is the bottleneck; 32 envs per robot x 64 steps,
+4 epochs of 4 minibatches keeps one iteration to ~2 s for one robot, and 20M steps per robot
+is about what one robot gets in a few hours there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any
+
+from ..errors import UrmaError
+from .networks import ARCHS
+from .ppo import PPOConfig
+
+PRESETS = ("paper", "cpu")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    robots: tuple[str, ...]
+    arch: str = "urma"
+    preset: str = "cpu"
+    steps: int = 20_000_000  # env steps per robot (budget; lr anneals to 0 over it)
+    envs_per_robot: int = 32
+    rollout_steps: int = 64
+    seed: int = 0
+    checkpoint_every: int = 250_000  # env steps per robot between checkpoints
+    keep_checkpoints: int = 3
+    layer_norm: bool = True
+    env_threads: int = 0  # 0 = all cores
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+
+    @property
+    def num_envs(self) -> int:
+        return self.envs_per_robot * len(self.robots)
+
+    @property
+    def batch_size(self) -> int:
+        return self.num_envs * self.rollout_steps
+
+    @property
+    def minibatch_size(self) -> int:
+        return self.batch_size // self.ppo.minibatches
+
+    @property
+    def total_steps(self) -> int:
+        """Budget in samples (all robots)."""
+        return self.steps * len(self.robots)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["robots"] = list(self.robots)
+        d["batch_size"] = self.batch_size
+        d["minibatch_size"] = self.minibatch_size
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "TrainConfig":
+        names = {f.name for f in fields(cls)}
+        kw = {k: v for k, v in d.items() if k in names}
+        kw["robots"] = tuple(kw["robots"])
+        ppo_names = {f.name for f in fields(PPOConfig)}
+        kw["ppo"] = PPOConfig(**{k: v for k, v in (d.get("ppo") or {}).items() if k in ppo_names})
+        return cls(**kw)
+
+
+def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = "urma") -> TrainConfig:
+    if preset not in PRESETS:
+        raise UrmaError(f"unknown preset '{preset}' (choose from {', '.join(PRESETS)})")
+    if arch not in ARCHS:
+        raise UrmaError(f"unknown architecture '{arch}' (choose from {', '.join(ARCHS)})")
+    robots = tuple(robots)
+    if preset == "paper":
+        return TrainConfig(robots=robots, arch=arch, preset=preset, steps=100_000_000, envs_per_robot=3,
+                           rollout_steps=10_880, checkpoint_every=5_000_000,
+                           ppo=PPOConfig(epochs=10, minibatches=16))
+    return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=32,
+                       rollout_steps=64, checkpoint_every=250_000, ppo=PPOConfig(epochs=4, minibatches=4))
+
+
+def default_preset() -> str:
+    """``paper`` on an accelerator, ``cpu`` when JAX runs on the CPU."""
+    import jax
+
+    return "cpu" if jax.default_backend() == "cpu" else "paper"
+
+
+def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
+    """Explicit options (not None) override the preset; ``epochs``/``minibatches`` go to PPO."""
+    ppo_kw = {k: kw.pop(k) for k in ("epochs", "minibatches", "learning_rate") if kw.get(k) is not None}
+    kw = {k: v for k, v in kw.items() if v is not None}
+    cfg = replace(cfg, **kw)
+    if ppo_kw:
+        cfg = replace(cfg, ppo=replace(cfg.ppo, **ppo_kw))
+    validate(cfg)
+    return cfg
+
+
+def validate(cfg: TrainConfig) -> None:
+    for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
+        if getattr(cfg, name) <= 0:
+            raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
+    if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:
+        raise UrmaError("epochs and minibatches must be positive")
+    if cfg.batch_size < cfg.ppo.minibatches:
+        raise UrmaError(f"batch of {cfg.batch_size} samples is smaller than {cfg.ppo.minibatches} minibatches")
+    if cfg.arch == "single" and len(cfg.robots) != 1:
+        raise UrmaError(f"--arch single trains one robot; the robot set has {len(cfg.robots)}")

@@ -1,0 +1,286 @@
+"""Policy and value networks: URMA (SPEC §4, paper eq. 2-3) and the paper's baselines.
+
+Every network is a ``flax.linen`` module whose ``__call__(obs)`` takes an ``Observation``
+pytree (jnp arrays, batch ``B``) and returns ``(mean [B, J_max], log_std [B, J_max],
+value [B])``. The mean is clipped to ±10 (before the env multiplies it by sigma_a), the
+standard deviation to [1e-8, 2.0] (paper table 4). Outputs for padding joints are
+meaningless and are masked out by the learner (log-probabilities and entropies sum over
+``joint_mask`` only); URMA additionally never lets padding joints or feet influence any
+real joint.
+
+Choices made where SPEC and paper are silent (documented here, tested in
+tests/test_networks.py):
+
+- The learnable temperature is stored as ``log tau`` (so that it stays positive) and
+  initialised to ``log 1.0``; the softmax divides by ``exp(log tau) + 0.015``.
+- ``f_psi`` (Dense 4 -> ELU) is also used for feet (Dense 4 on the 2 foot values).
+- The actor core ends with the linear Dense 128 of SPEC §4 (no activation); the critic core
+  is 512 -> LN -> ELU -> 256 -> ELU -> 128 -> ELU -> 1.
+- The log-std head (Dense 1 on g_omega(d_j)) starts with a zero kernel and zero bias, so
+  every joint starts at std exactly 1.0.
+- Actor and critic are separate networks (no shared parameters).
+- Baselines (no description vectors, they see the padded joint order):
+  ``multi_head`` = one input encoder and one output decoder per morphology group
+  (0 quadruped, 1 biped/humanoid, 2 hexapod/other) around a shared core; all three heads are
+  evaluated and each row picks its group's output (jit-friendly, 3x the head FLOPs).
+  ``padding`` = one MLP on the zero-padded flat observation plus a one-hot robot id over the
+  training robot list. Both use a state-independent log-std vector per joint (per group for
+  multi-head), initialised to 0 (std 1.0). Their widths are chosen so that at the paper's
+  dimensions (J_max 24, F_max 6, 16 robots) the policy has 430k ± 10k parameters like URMA.
+- ``single`` = plain MLP 512 -> LN -> ELU -> 256 -> ELU -> 128 -> ELU -> J for one robot.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import flax.linen as nn
+import jax
+import jax.numpy as jnp
+
+ARCHS = ("urma", "multi_head", "padding", "single")
+
+MEAN_CLIP = 10.0
+LOG_STD_MIN = float(jnp.log(1e-8))
+LOG_STD_MAX = float(jnp.log(2.0))
+NUM_MORPH_GROUPS = 3
+
+
+@dataclass(frozen=True)
+class NetworkConfig:
+    """Sizes of SPEC §4 (reference implementation). ``layer_norm=False`` is the paper's ablation."""
+
+    arch: str = "urma"
+    layer_norm: bool = True
+    joint_latent: int = 64
+    foot_latent: int = 32
+    obs_embed: int = 4
+    core: tuple[int, ...] = (512, 256, 128)
+    decoder: int = 128
+    init_temperature: float = 1.0
+    min_temperature: float = 0.015
+    # baselines
+    head_width: int = 256  # multi-head: per-group encoder width
+    head_decoder: int = 104  # multi-head: per-group decoder width
+    padding_core: tuple[int, ...] = (576, 424, 256)
+    single_core: tuple[int, ...] = (512, 256, 128)
+
+
+def _norm(x, on: bool, name: str | None = None):
+    return nn.LayerNorm(epsilon=1e-6, name=name)(x) if on else x
+
+
+def flat_obs(obs, critic: bool = False) -> jnp.ndarray:
+    """Zero-padded flat observation of the baselines: joints, feet, general (critic: 20)."""
+    B = obs.joint_obs.shape[0]
+    jo = jnp.where(obs.joint_mask[..., None], obs.joint_obs, 0.0).reshape(B, -1)
+    fo = jnp.where(obs.foot_mask[..., None], obs.foot_obs, 0.0).reshape(B, -1)
+    g = obs.critic_general if critic else obs.general
+    return jnp.concatenate([jo, fo, g], axis=-1)
+
+
+class AttentionEncoder(nn.Module):
+    """z = Σ_j mask_j · softmax(f_phi(d_j) / (tau + tau_min)) ⊗ f_psi(o_j)  (paper eq. 2)."""
+
+    latent: int
+    obs_embed: int
+    layer_norm: bool
+    init_temperature: float
+    min_temperature: float
+
+    @nn.compact
+    def __call__(self, obs, desc, mask):
+        h = nn.Dense(self.latent, name="desc_in")(desc)
+        h = nn.elu(_norm(h, self.layer_norm, "desc_ln"))
+        h = jnp.tanh(nn.Dense(self.latent, name="desc_out")(h))
+        log_tau = self.param("log_temperature", nn.initializers.constant(jnp.log(self.init_temperature)), ())
+        tau = jnp.exp(log_tau) + self.min_temperature
+        attn = jax.nn.softmax(h / tau, axis=-1)  # [B, N, latent]
+        emb = nn.elu(nn.Dense(self.obs_embed, name="obs_embed")(obs))  # [B, N, obs_embed]
+        m = mask.astype(attn.dtype)[..., None]
+        z = jnp.einsum("bnl,bne->ble", attn * m, emb)  # masked sum over joints
+        return z.reshape(z.shape[0], -1), emb, tau
+
+
+class URMAActor(nn.Module):
+    cfg: NetworkConfig
+
+    @nn.compact
+    def __call__(self, obs):
+        c = self.cfg
+        zj, emb_j, tau_j = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                                            c.min_temperature, name="joint_encoder")(
+            obs.joint_obs, obs.joint_desc, obs.joint_mask)
+        zf, _, tau_f = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                                        c.min_temperature, name="foot_encoder")(
+            obs.foot_obs, obs.foot_desc, obs.foot_mask)
+        x = jnp.concatenate([obs.general, zj, zf], axis=-1)
+        for i, w in enumerate(c.core):
+            x = nn.Dense(w, name=f"core_{i}")(x)
+            if i == 0:
+                x = _norm(x, c.layer_norm, "core_ln")
+            if i < len(c.core) - 1:
+                x = nn.elu(x)
+        # universal morphology decoder, per joint
+        g = nn.Dense(c.decoder, name="dec_desc_in")(obs.joint_desc)
+        g = nn.elu(_norm(g, c.layer_norm, "dec_desc_ln"))
+        g = nn.Dense(c.decoder, name="dec_desc_out")(g)  # [B, J, 128]
+        J = obs.joint_desc.shape[1]
+        core = jnp.broadcast_to(x[:, None, :], (x.shape[0], J, x.shape[-1]))
+        h = jnp.concatenate([core, jax.lax.stop_gradient(emb_j), g], axis=-1)
+        h = nn.Dense(c.decoder, name="mean_in")(h)
+        h = nn.elu(_norm(h, c.layer_norm, "mean_ln"))
+        mean = jnp.clip(nn.Dense(1, name="mean_out")(h)[..., 0], -MEAN_CLIP, MEAN_CLIP)
+        log_std = nn.Dense(1, kernel_init=nn.initializers.zeros, bias_init=nn.initializers.zeros,
+                           name="log_std")(g)[..., 0]
+        log_std = jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX)
+        return mean, log_std, jnp.stack([tau_j, tau_f])
+
+
+class URMACritic(nn.Module):
+    cfg: NetworkConfig
+
+    @nn.compact
+    def __call__(self, obs):
+        c = self.cfg
+        zj, _, _ = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                                    c.min_temperature, name="joint_encoder")(
+            obs.joint_obs, obs.joint_desc, obs.joint_mask)
+        zf, _, _ = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                                    c.min_temperature, name="foot_encoder")(
+            obs.foot_obs, obs.foot_desc, obs.foot_mask)
+        x = jnp.concatenate([obs.critic_general, zj, zf], axis=-1)
+        return _mlp(x, c.core, c.layer_norm, 1, "core")[..., 0]
+
+
+def _mlp(x, widths, layer_norm: bool, out: int, prefix: str, out_init: Callable | None = None):
+    for i, w in enumerate(widths):
+        x = nn.Dense(w, name=f"{prefix}_{i}")(x)
+        if i == 0:
+            x = _norm(x, layer_norm, f"{prefix}_ln")
+        x = nn.elu(x)
+    kw = {"kernel_init": out_init} if out_init is not None else {}
+    return nn.Dense(out, name=f"{prefix}_out", **kw)(x)
+
+
+class MultiHeadNet(nn.Module):
+    """Per-morphology encoder and decoder heads around a shared core (actor or critic)."""
+
+    cfg: NetworkConfig
+    j_max: int
+    critic: bool = False
+
+    @nn.compact
+    def __call__(self, obs):
+        c = self.cfg
+        x = flat_obs(obs, self.critic)
+        out_dim = 1 if self.critic else self.j_max
+        group = jnp.clip(obs.morph_group, 0, NUM_MORPH_GROUPS - 1)
+        enc = jnp.stack([nn.elu(_norm(nn.Dense(c.head_width, name=f"enc_{k}")(x), c.layer_norm, f"enc_ln_{k}"))
+                         for k in range(NUM_MORPH_GROUPS)], axis=1)  # [B, G, W]
+        h = jnp.take_along_axis(enc, group[:, None, None], axis=1)[:, 0]
+        for i, w in enumerate(c.core[:-1]):
+            h = nn.elu(nn.Dense(w, name=f"core_{i}")(h))
+        outs = []
+        for k in range(NUM_MORPH_GROUPS):
+            d = nn.elu(_norm(nn.Dense(c.head_decoder, name=f"dec_{k}")(h), c.layer_norm, f"dec_ln_{k}"))
+            outs.append(nn.Dense(out_dim, name=f"dec_out_{k}")(d))
+        out = jnp.take_along_axis(jnp.stack(outs, 1), group[:, None, None], axis=1)[:, 0]
+        if self.critic:
+            return out[..., 0]
+        log_std = self.param("log_std", nn.initializers.zeros, (NUM_MORPH_GROUPS, self.j_max))[group]
+        return jnp.clip(out, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+
+
+class PaddingNet(nn.Module):
+    """MLP on the zero-padded flat observation plus a one-hot id over the training robots."""
+
+    cfg: NetworkConfig
+    j_max: int
+    num_robots: int
+    critic: bool = False
+
+    @nn.compact
+    def __call__(self, obs):
+        c = self.cfg
+        onehot = jax.nn.one_hot(obs.robot_id, self.num_robots)
+        x = jnp.concatenate([flat_obs(obs, self.critic), onehot], axis=-1)
+        if self.critic:
+            return _mlp(x, c.padding_core, c.layer_norm, 1, "mlp")[..., 0]
+        mean = _mlp(x, c.padding_core, c.layer_norm, self.j_max, "mlp")
+        log_std = jnp.broadcast_to(self.param("log_std", nn.initializers.zeros, (self.j_max,)), mean.shape)
+        return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+
+
+class SingleNet(nn.Module):
+    """Plain MLP for single-robot runs (flat observation of the one robot)."""
+
+    cfg: NetworkConfig
+    j_max: int
+    critic: bool = False
+
+    @nn.compact
+    def __call__(self, obs):
+        c = self.cfg
+        x = flat_obs(obs, self.critic)
+        if self.critic:
+            return _mlp(x, c.single_core, c.layer_norm, 1, "mlp")[..., 0]
+        mean = _mlp(x, c.single_core, c.layer_norm, self.j_max, "mlp")
+        log_std = jnp.broadcast_to(self.param("log_std", nn.initializers.zeros, (self.j_max,)), mean.shape)
+        return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+
+
+class ActorCritic(nn.Module):
+    """Actor and critic side by side: ``apply(params, obs) -> (mean, log_std, value, temperatures)``.
+
+    ``temperatures`` is ``[joint tau, foot tau]`` (effective, including the minimum) for URMA
+    and empty for the baselines.
+    """
+
+    cfg: NetworkConfig
+    j_max: int
+    num_robots: int
+
+    def setup(self):
+        a = self.cfg.arch
+        if a == "urma":
+            self.actor, self.critic = URMAActor(self.cfg), URMACritic(self.cfg)
+        elif a == "multi_head":
+            self.actor = MultiHeadNet(self.cfg, self.j_max)
+            self.critic = MultiHeadNet(self.cfg, self.j_max, critic=True)
+        elif a == "padding":
+            self.actor = PaddingNet(self.cfg, self.j_max, self.num_robots)
+            self.critic = PaddingNet(self.cfg, self.j_max, self.num_robots, critic=True)
+        elif a == "single":
+            self.actor = SingleNet(self.cfg, self.j_max)
+            self.critic = SingleNet(self.cfg, self.j_max, critic=True)
+        else:  # guarded by the config layer; a programming error here
+            raise ValueError(f"unknown architecture {a!r}")
+
+    def __call__(self, obs):
+        mean, log_std, temps = self.actor(obs)
+        return mean, log_std, self.critic(obs), temps
+
+    def policy(self, obs):
+        return self.actor(obs)
+
+    def value(self, obs):
+        return self.critic(obs)
+
+
+def make_network(arch: str, j_max: int, num_robots: int, layer_norm: bool = True) -> ActorCritic:
+    return ActorCritic(NetworkConfig(arch=arch, layer_norm=layer_norm), j_max=j_max, num_robots=num_robots)
+
+
+def init_params(net: ActorCritic, obs, key) -> Any:
+    return net.init(key, obs)
+
+
+def count_params(tree) -> int:
+    return int(sum(x.size for x in jax.tree_util.tree_leaves(tree)))
+
+
+def policy_param_count(params) -> int:
+    """Parameters of the actor only (the paper's "policy network parameters")."""
+    return count_params(params["params"]["actor"])

@@ -1,0 +1,182 @@
+"""PPO (SPEC §5, paper table 4) with Optax, written to be read top to bottom (CleanRL style).
+
+One iteration = collect ``T`` steps of ``B`` envs (trainer.py), then :func:`compute_gae`,
+then :func:`make_update_fn` runs ``epochs x minibatches`` gradient steps as one jitted
+function (two nested ``jax.lax.scan``), identical on CPU and GPU.
+
+Choices where SPEC and paper are silent:
+
+- Value loss ``0.5 * (V - R)^2`` without value clipping, times the critic coefficient 1.0.
+- Advantages normalised per minibatch (mean 0, std 1), as the brief asks.
+- Adam with ``eps = 1e-5``; gradients clipped to a global norm of 5.0 before Adam.
+- The learning rate is an explicit input of every update (``optax.inject_hyperparams``), so
+  the linear annealing follows environment steps (4e-4 -> 0 over the step budget), survives
+  resuming unchanged and is logged exactly.
+- Log-probabilities and entropies of the diagonal Gaussian sum over the robot's real joints
+  only (``joint_mask``); padding joints carry no probability mass.
+- Truncated episodes are bootstrapped by the trainer: ``r_t += gamma * V(s_final)`` where
+  ``s_final`` is the last observation before the automatic reset (see trainer.py), then the
+  trace is cut (``done = terminated | truncated``) like for terminations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import optax
+
+LOG_2PI = math.log(2.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    gamma: float = 0.99
+    gae_lambda: float = 0.9
+    clip: float = 0.1
+    value_coef: float = 1.0
+    entropy_coef: float = 0.0
+    max_grad_norm: float = 5.0
+    learning_rate: float = 4e-4
+    anneal_lr: bool = True
+    epochs: int = 10
+    minibatches: int = 16
+    adam_eps: float = 1e-5
+
+
+class TrainState(NamedTuple):
+    params: Any
+    opt_state: Any
+
+
+class Batch(NamedTuple):
+    """Flat samples ``[N, ...]`` for the update."""
+
+    obs: Any
+    actions: jnp.ndarray
+    logp: jnp.ndarray
+    advantages: jnp.ndarray
+    returns: jnp.ndarray
+    values: jnp.ndarray
+
+
+def make_optimizer(cfg: PPOConfig) -> optax.GradientTransformation:
+    def build(learning_rate):
+        return optax.chain(optax.clip_by_global_norm(cfg.max_grad_norm), optax.adam(learning_rate, eps=cfg.adam_eps))
+
+    return optax.inject_hyperparams(build)(learning_rate=cfg.learning_rate)
+
+
+def learning_rate_at(cfg: PPOConfig, step: int, total_steps: int) -> float:
+    """Linear annealing from ``learning_rate`` to 0 over ``total_steps`` environment steps."""
+    if not cfg.anneal_lr or total_steps <= 0:
+        return cfg.learning_rate
+    return cfg.learning_rate * max(0.0, 1.0 - step / total_steps)
+
+
+def gaussian_logp(mean, log_std, actions, mask):
+    """log N(a; mean, exp(log_std)) summed over the real joints. Shapes [..., J] -> [...]."""
+    z = (actions - mean) * jnp.exp(-log_std)
+    per_joint = -0.5 * z * z - log_std - 0.5 * LOG_2PI
+    return jnp.sum(jnp.where(mask, per_joint, 0.0), axis=-1)
+
+
+def gaussian_entropy(log_std, mask):
+    return jnp.sum(jnp.where(mask, log_std + 0.5 * (1.0 + LOG_2PI), 0.0), axis=-1)
+
+
+def compute_gae(rewards, values, dones, last_value, gamma: float, lam: float):
+    """Generalised advantage estimation over ``[T, B]`` arrays.
+
+    ``dones[t]`` says the episode ended after step ``t`` (terminated or truncated; truncation
+    has been bootstrapped into ``rewards`` already). Returns ``(advantages, returns)``.
+    """
+    not_done = 1.0 - dones.astype(jnp.float32)
+    next_values = jnp.concatenate([values[1:], last_value[None]], axis=0)
+    deltas = rewards + gamma * next_values * not_done - values
+
+    def back(adv_next, xs):
+        delta, nd = xs
+        adv = delta + gamma * lam * nd * adv_next
+        return adv, adv
+
+    _, adv = jax.lax.scan(back, jnp.zeros_like(last_value), (deltas, not_done), reverse=True)
+    return adv, adv + values
+
+
+def make_act_fn(net) -> Callable:
+    """Jitted ``act(params, obs, key) -> (actions, logp, value)`` sampling the Gaussian policy."""
+
+    @jax.jit
+    def act(params, obs, key):
+        mean, log_std, value, _ = net.apply(params, obs)
+        noise = jax.random.normal(key, mean.shape, mean.dtype)
+        actions = jnp.where(obs.joint_mask, mean + jnp.exp(log_std) * noise, 0.0)
+        return actions, gaussian_logp(mean, log_std, actions, obs.joint_mask), value
+
+    return act
+
+
+def make_value_fn(net) -> Callable:
+    return jax.jit(lambda params, obs: net.apply(params, obs, method="value"))
+
+
+def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig) -> Callable:
+    """Jitted ``update(state, batch, lr, key) -> (state, metrics)``: all epochs and minibatches."""
+
+    def loss_fn(params, mb: Batch):
+        mean, log_std, value, temps = net.apply(params, mb.obs)
+        mask = mb.obs.joint_mask
+        logp = gaussian_logp(mean, log_std, mb.actions, mask)
+        logratio = logp - mb.logp
+        ratio = jnp.exp(logratio)
+        adv = (mb.advantages - mb.advantages.mean()) / (mb.advantages.std() + 1e-8)
+        pg_loss = jnp.maximum(-adv * ratio, -adv * jnp.clip(ratio, 1.0 - cfg.clip, 1.0 + cfg.clip)).mean()
+        v_loss = 0.5 * jnp.mean((value - mb.returns) ** 2)
+        entropy = gaussian_entropy(log_std, mask).mean()
+        loss = pg_loss + cfg.value_coef * v_loss - cfg.entropy_coef * entropy
+        n_real = jnp.maximum(mask.sum(), 1)
+        stats = {
+            "loss": loss,
+            "policy_loss": pg_loss,
+            "value_loss": v_loss,
+            "entropy": entropy,
+            "approx_kl": jnp.mean(ratio - 1.0 - logratio),
+            "clip_fraction": jnp.mean((jnp.abs(ratio - 1.0) > cfg.clip).astype(jnp.float32)),
+            "action_std": jnp.sum(jnp.where(mask, jnp.exp(log_std), 0.0)) / n_real,
+        }
+        return loss, stats
+
+    grad_fn = jax.value_and_grad(loss_fn, has_aux=True)
+
+    @jax.jit
+    def update(state: TrainState, batch: Batch, lr, key):
+        n = batch.advantages.shape[0]
+        mb_size = n // cfg.minibatches
+        opt_state = state.opt_state
+        opt_state.hyperparams["learning_rate"] = jnp.asarray(lr, jnp.float32)
+        state = TrainState(state.params, opt_state)
+
+        def minibatch_step(st: TrainState, idx):
+            mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), batch)
+            (_, stats), grads = grad_fn(st.params, mb)
+            updates, opt_state = optimizer.update(grads, st.opt_state, st.params)
+            stats["grad_norm"] = optax.global_norm(grads)
+            return TrainState(optax.apply_updates(st.params, updates), opt_state), stats
+
+        def epoch_step(st: TrainState, k):
+            perm = jax.random.permutation(k, n)[: mb_size * cfg.minibatches]
+            return jax.lax.scan(minibatch_step, st, perm.reshape(cfg.minibatches, mb_size))
+
+        state, stats = jax.lax.scan(epoch_step, state, jax.random.split(key, cfg.epochs))
+        metrics = jax.tree_util.tree_map(jnp.mean, stats)
+        var_r = jnp.var(batch.returns)
+        metrics["explained_variance"] = jnp.where(var_r > 0, 1.0 - jnp.var(batch.returns - batch.values) / var_r,
+                                                  jnp.nan)
+        metrics["learning_rate"] = jnp.asarray(lr, jnp.float32)
+        return state, metrics
+
+    return update

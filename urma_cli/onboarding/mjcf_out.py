@@ -1,0 +1,129 @@
+"""The simulation-ready MJCF of a robot folder (compiles in MuJoCo and MJX).
+
+Contacts (chosen here): robot geoms ``contype=0 conaffinity=1``, the floor ``contype=1
+conaffinity=0`` — so the robot never collides with itself, every robot geom collides with the
+floor (feet for contact observations, other geoms for the T12 collision penalty and the
+trunk-contact termination). Collision geoms are in group 3, visual meshes in group 2 with
+``contype=conaffinity=0`` and no mass. Numbers are written with 6 significant digits so the
+file is byte-for-byte reproducible.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from xml.etree.ElementTree import Element, SubElement, indent, tostring
+
+import numpy as np
+
+from .geometry import mat_to_quat
+from .structure import Structure, principal_inertia
+
+TIMESTEP = 0.005
+
+
+def _f(x: float) -> str:
+    x = float(x)
+    if abs(x) < 1e-12:
+        x = 0.0
+    s = f"{x:.6g}"
+    return "0" if s == "-0" else s
+
+
+def _v(xs) -> str:
+    return " ".join(_f(x) for x in xs)
+
+
+def _pose(el: Element, T: np.ndarray) -> None:
+    p = T[:3, 3]
+    if np.any(np.abs(p) > 1e-12):
+        el.set("pos", _v(p))
+    q = mat_to_quat(T[:3, :3])
+    if np.abs(q - [1, 0, 0, 0]).max() > 1e-9:
+        el.set("quat", _v(q))
+
+
+def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, repairs: list[str]) -> str:
+    """MJCF text. ``dest_dir`` (the final robot folder) is where relative mesh paths start."""
+    root = Element("mujoco", model=name)
+    SubElement(root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false")
+    SubElement(root, "option", timestep=_f(TIMESTEP), integrator="implicitfast")
+    asset = SubElement(root, "asset")
+    meshes: dict[tuple[str, tuple], str] = {}
+    world = SubElement(root, "worldbody")
+    SubElement(world, "geom", name="floor", type="plane", size="0 0 0.05", contype="1", conaffinity="0",
+               rgba="0.8 0.8 0.8 1")
+
+    def mesh_name(uri: str, file: Path, scale) -> str:
+        key = (uri, tuple(scale))
+        if key not in meshes:
+            stem = "".join(c if c.isalnum() or c in "_-" else "_" for c in Path(uri).stem)
+            mname = stem
+            k = 1
+            while mname in meshes.values():
+                k += 1
+                mname = f"{stem}_{k}"
+            meshes[key] = mname
+            ref = uri
+            if not uri.startswith("package://"):
+                ref = os.path.relpath(file.resolve(), dest_dir.resolve())
+            attrs = {"name": mname, "file": ref, "inertia": "shell"}
+            if any(abs(s - 1) > 1e-12 for s in scale):
+                attrs["scale"] = _v(scale)
+            SubElement(asset, "mesh", **attrs)
+        return meshes[key]
+
+    def emit(i: int, parent_el: Element) -> None:
+        b = st.bodies[i]
+        el = SubElement(parent_el, "body", name=b.name)
+        if b.parent is None:
+            el.set("pos", _v([0, 0, st.nominal_height]))
+            SubElement(el, "freejoint", name="root")
+        else:
+            _pose(el, b.T_parent)
+        diag, V = principal_inertia(b.inertia, b.name, repairs)
+        ine = SubElement(el, "inertial", pos=_v(b.com), mass=_f(b.mass), diaginertia=_v(diag))
+        q = mat_to_quat(V)
+        if np.abs(q - [1, 0, 0, 0]).max() > 1e-9:
+            ine.set("quat", _v(q))
+        if b.joint is not None:
+            cj = next(j for j in st.joints if j.body == i)
+            attrs = {"name": cj.name, "type": cj.kind, "axis": _v(cj.axis),
+                     "range": _v([cj.lower, cj.upper]), "armature": _f(cj.armature)}
+            if cj.damping > 0:
+                attrs["damping"] = _f(cj.damping)
+            if cj.friction > 0:
+                attrs["frictionloss"] = _f(cj.friction)
+            if cj.stiffness > 0:
+                attrs["stiffness"] = _f(cj.stiffness)
+            SubElement(el, "joint", **attrs)
+        for g in b.geoms:
+            attrs = {}
+            if g.name:
+                attrs["name"] = g.name
+            attrs["type"] = g.kind
+            attrs["size"] = _v(g.size)
+            gel = SubElement(el, "geom", **attrs)
+            _pose(gel, g.pose)
+            gel.set("contype", "0")
+            gel.set("conaffinity", "1")
+            gel.set("group", "3")
+        for v, T in b.visuals:
+            gel = SubElement(el, "geom", type="mesh", mesh=mesh_name(v.uri, v.file, v.scale))
+            _pose(gel, T)
+            gel.set("contype", "0")
+            gel.set("conaffinity", "0")
+            gel.set("group", "2")
+            gel.set("mass", "0")
+        for c in b.children:
+            emit(c, el)
+
+    emit(0, world)
+    if not len(asset):
+        root.remove(asset)
+    act = SubElement(root, "actuator")
+    for j in st.joints:
+        SubElement(act, "position", name=j.name, joint=j.name, kp=_f(kp), kv=_f(kd),
+                   forcerange=_v([-j.torque_limit, j.torque_limit]), ctrlrange=_v([j.lower, j.upper]))
+    indent(root, "  ")
+    return tostring(root, encoding="unicode") + "\n"

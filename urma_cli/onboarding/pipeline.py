@@ -1,0 +1,315 @@
+"""``urma add-robot``: source file → robot folder, written atomically.
+
+Everything is computed first; files are written into a temporary folder next to the
+destination which is renamed into place at the end, so a failure leaves nothing behind.
+The same input gives the same files byte for byte (no times, no absolute paths: the stored
+command leaves out ``--out`` and ``--force``, which do not change the content).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UrmaError
+from ..paths import registry_dir, resolve_uri
+from ..yamlio import dump_yaml
+from .geometry import package_uri, shape_points
+from .pose import clip_into, find_srdf, read_group_state
+from .structure import Structure, build
+from .xmlsafe import detect_format, read_xml
+
+STAND_SECONDS = 1.0
+
+
+@dataclass
+class AddRobotOptions:
+    path: str
+    name: str | None = None
+    like: str | None = None
+    morphology: str | None = None
+    feet: list[str] | None = None
+    trunk: str | None = None
+    pose: str | None = None
+    srdf: str | None = None
+    fix: list[str] = field(default_factory=list)
+    out: str | None = None
+    force: bool = False
+    kp: float | None = None
+    kd: float | None = None
+    sigma_a: float | None = None
+    held_out: bool = False
+    command: str = ""
+    check_mjx: bool = True
+
+
+@dataclass
+class AddRobotResult:
+    name: str
+    path: Path
+    structure: Structure
+    description: dict
+    control: dict | None
+    scaffold_chosen: str | None
+    scaffold_distance: float | None
+    pose_source: str
+    stand: dict
+    info: dict
+    notes: list[str]
+
+
+def default_name(path: Path) -> str:
+    return re.sub(r"[^a-z0-9_]+", "_", path.stem.lower()).strip("_") or "robot"
+
+
+def resolve_source(spec: str) -> tuple[Path, str]:
+    """(file, how the source is recorded): ``package://`` stays as given."""
+    if spec.startswith("package://"):
+        p = resolve_uri(spec)
+        if not p.is_file():
+            raise UrmaError("no such file in the installed packages", path=spec)
+        return p, spec
+    p = Path(spec).expanduser()
+    if not p.exists():
+        raise UrmaError("file not found", path=spec)
+    return p, (package_uri(p) or spec)
+
+
+def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str, float], str]:
+    srdf = Path(opts.srdf) if opts.srdf else (find_srdf(src.path) if src.format == "urdf" else None)
+    if opts.pose and srdf is None:
+        raise UrmaError(f"--pose {opts.pose}: no SRDF found beside the model (give --srdf)", path=src.path)
+    values: dict[str, float] = {}
+    source = "heuristic: zero clipped into range"
+    if srdf is not None:
+        pose, values = read_group_state(srdf, opts.pose)
+        source = f"{package_uri(srdf) or srdf.name}#{pose}"
+    nominal: dict[str, float] = {}
+    clipped = []
+    for j in src.movable():
+        lo, hi = j.lower, j.upper
+        v = values.get(j.name, 0.0)
+        c = clip_into(v, lo, hi)
+        if c != v and j.name in values:
+            clipped.append(j.name)
+        nominal[j.name] = c
+    if clipped:
+        notes.append(f"nominal values of {', '.join(clipped[:4])} clipped into the joint range")
+    return nominal, source
+
+
+def _bbox(st: Structure) -> tuple[np.ndarray, np.ndarray]:
+    pts = [shape_points(g.kind, st.world[i] @ g.pose, g.size) for i, b in enumerate(st.bodies) for g in b.geoms]
+    pts = np.concatenate(pts)
+    return pts.min(0), pts.max(0)
+
+
+def _symmetry_pairs(feet: list[dict]) -> list[list[str]]:
+    """Feet mirrored about the trunk's x-z plane (same x, opposite y, within 3 cm / 15 %)."""
+    pairs, used = [], set()
+    for i, a in enumerate(feet):
+        for b in feet[i + 1:]:
+            if a["name"] in used or b["name"] in used:
+                continue
+            pa, pb = np.asarray(a["position"]), np.asarray(b["position"])
+            tol = max(0.03, 0.15 * abs(pa[1] - pb[1]))
+            if abs(pa[0] - pb[0]) < tol and abs(pa[1] + pb[1]) < tol and pa[1] * pb[1] < 0:
+                left, right = (a, b) if pa[1] > 0 else (b, a)
+                pairs.append([left["name"], right["name"]])
+                used |= {a["name"], b["name"]}
+    return pairs
+
+
+def stand_test(model_path: Path, joints: list[str], nominal: list[float], seconds: float = STAND_SECONDS) -> dict:
+    """Hold the nominal pose under the position actuators (zero action); stood = trunk above
+    50 % of its start height and tilted less than 25° after ``seconds`` (a quick sanity loop;
+    ``urma check`` runs the full hold test)."""
+    import mujoco
+
+    from ..registry import load_model
+
+    m = load_model(model_path, visual=False)
+    d = mujoco.MjData(m)
+    q0 = np.asarray(nominal)
+    d.qpos[7:7 + len(q0)] = q0
+    d.ctrl[:] = q0
+    mujoco.mj_forward(m, d)
+    h0 = float(d.qpos[2])
+    steps = int(round(seconds / m.opt.timestep))
+    mujoco.mj_step(m, d, nstep=steps)
+    z_axis = d.xmat[1].reshape(3, 3)[:, 2]
+    tilt = float(np.degrees(np.arccos(np.clip(z_axis[2], -1, 1))))
+    h = float(d.qpos[2])
+    finite = bool(np.all(np.isfinite(d.qpos)))
+    stood = finite and h > 0.5 * h0 and tilt < 25.0
+    return {"stood": stood, "start_height": round(h0, 4), "height": round(h, 4) if finite else None,
+            "tilt_deg": round(tilt, 2) if finite else None, "seconds": seconds}
+
+
+def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
+    say = progress or (lambda msg: None)
+    file, recorded = resolve_source(opts.path)
+    root_el = read_xml(file, "URDF/MJCF")
+    fmt = detect_format(file, root_el)
+    name = opts.name or default_name(file)
+    if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.-]*", name):
+        raise UrmaError(f"--name '{name}' is not a valid robot name (letters, digits, _ . -)")
+    out_dir = Path(opts.out).expanduser() if opts.out else registry_dir()
+    dest = out_dir / name
+    # refuse early, before any work
+    from ..registry import robot_names
+
+    if dest.exists() and not opts.force:
+        raise UrmaError(f"robot '{name}' already exists (use --force to overwrite)", path=dest)
+    if not opts.force and name in robot_names() and dest.resolve() != (registry_dir() / name).resolve():
+        raise UrmaError(f"a robot named '{name}' is already in the registry (choose --name or use --force)")
+    if opts.morphology is not None:
+        from ..registry import MORPHOLOGIES
+
+        if opts.morphology not in MORPHOLOGIES:
+            raise UrmaError(f"--morphology must be one of {', '.join(MORPHOLOGIES)}")
+
+    say(f"reading {fmt.upper()} {recorded}")
+    if fmt == "urdf":
+        from .urdf import read_urdf
+
+        src = read_urdf(file, root_el)
+    else:
+        from .mjcf_in import read_mjcf
+
+        src = read_mjcf(file)
+    notes: list[str] = []
+    nominal, pose_source = nominal_pose(src, opts, notes)
+    st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+    notes = st.notes + notes
+    if not st.total_mass > 0:
+        raise UrmaError("the robot has no mass", path=file)
+
+    say("computing the description with Pinocchio")
+    from .kinematics import describe
+
+    kin = describe(file if fmt == "urdf" else src.path, fmt, st)
+    lo, hi = _bbox(st)
+    size = hi - lo
+    mass = float(st.total_mass)
+
+    # ---- scaffold (a colleague's module; absent → control/rewards/randomization not written)
+    features = {"name": name, "morphology": st.morphology, "joints": len(st.joints), "mass": mass,
+                "size": [float(x) for x in size], "nominal_height": float(st.nominal_height)}
+    scaf = None
+    try:
+        from .scaffold import scaffold
+    except ImportError:
+        notes.append("scaffold module not available: control/rewards/randomization not written")
+    else:
+        scaf = scaffold(features, like=opts.like)
+    control = dict(scaf.control) if scaf is not None else {}
+    for key, val in (("kp", opts.kp), ("kd", opts.kd), ("sigma_a", opts.sigma_a)):
+        if val is not None:
+            if not (np.isfinite(val) and val >= 0):
+                raise UrmaError(f"--{key.replace('_', '-')} must be a finite number >= 0")
+            control[key] = float(val)
+    kp = float(control.get("kp", 20.0))
+    kd = float(control.get("kd", 0.5))
+
+    joints_desc = []
+    for cj, kj in zip(st.joints, kin["joints"]):
+        joints_desc.append({
+            "name": cj.name, "position": kj["position"], "axis": kj["axis"], "child_joints": kj["child_joints"],
+            "nominal": cj.nominal, "torque_limit": cj.torque_limit, "velocity_limit": cj.velocity_limit,
+            "damping": cj.damping, "armature": cj.armature, "stiffness": cj.stiffness,
+            "friction": cj.friction, "range": [cj.lower, cj.upper],
+        })
+    description = {
+        "bbox": {"min": lo, "max": hi},
+        "mass": mass,
+        "size": size,
+        "joints": joints_desc,
+        "feet": [{"name": f["name"], "position": f["position"]} for f in kin["feet"]],
+    }
+
+    repairs = list(st.repairs)
+    from .mjcf_out import write_mjcf
+
+    xml = write_mjcf(name, st, kp, kd, dest, repairs)
+
+    feet_info = [{"name": f.name, "body": st.bodies[f.body].name, "geom": f.geom.name} for f in st.feet]
+    termination = dict(scaf.termination) if scaf is not None else None
+    info = {
+        "name": name,
+        "display_name": name,
+        "morphology": st.morphology,
+        "held_out": bool(opts.held_out),
+        "source": {"file": recorded, "format": fmt, "pose": pose_source, "command": opts.command},
+        "trunk": st.trunk,
+        "joints": [j.name for j in st.joints],
+        "feet": feet_info,
+        "foot_observations": True,
+        "symmetry_pairs": _symmetry_pairs(description["feet"]),
+        "nominal_pose": {j.name: j.nominal for j in st.joints},
+        "nominal_height": float(st.nominal_height),
+        "locked": dict(st.locked),
+    }
+    if termination is not None:
+        info["termination"] = termination
+
+    # ---- write into a temporary folder, check, rename into place -----------------------------
+    out_dir.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
+    try:
+        (tmp / "model.xml").write_text(xml)
+        say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
+        _compile_checks(tmp / "model.xml", opts.check_mjx)
+        stand = stand_test(tmp / "model.xml", info["joints"], [j.nominal for j in st.joints])
+        info["can_stand"] = bool(stand["stood"])
+        info["stand_note"] = (
+            f"holds the nominal pose for {stand['seconds']:g} s under PD (height {stand['height']} of "
+            f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)" if stand["stood"] else
+            f"falls under PD at the nominal pose within {stand['seconds']:g} s (height {stand['height']} of "
+            f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)"
+            + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3 else ""))
+        info["repairs"] = repairs
+        info["notes"] = notes
+        (tmp / "robot.yaml").write_text(dump_yaml(info))
+        (tmp / "description.yaml").write_text(dump_yaml(description))
+        if scaf is not None:
+            (tmp / "control.yaml").write_text(dump_yaml(control))
+            (tmp / "rewards.yaml").write_text(dump_yaml(scaf.rewards))
+            (tmp / "randomization.yaml").write_text(dump_yaml(scaf.randomization))
+        os.chmod(tmp, 0o755)
+        if dest.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{name}.old.", dir=out_dir))
+            os.replace(dest, old / name)
+            os.replace(tmp, dest)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, dest)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return AddRobotResult(
+        name=name, path=dest, structure=st, description=description, control=control or None,
+        scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
+        pose_source=pose_source, stand=stand, info=info, notes=notes)
+
+
+def _compile_checks(model_path: Path, mjx: bool) -> None:
+    from ..registry import load_model
+
+    m = load_model(model_path, visual=False)
+    if mjx:
+        import contextlib
+        import io
+
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):  # mjx prints "Failed to import warp"
+                from mujoco import mjx as _mjx
+            _mjx.put_model(m)
+        except Exception as exc:
+            raise UrmaError(f"MJX rejects the model: {str(exc).splitlines()[0]}", path=model_path) from None

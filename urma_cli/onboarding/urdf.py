@@ -1,0 +1,165 @@
+"""URDF → :class:`SourceRobot` (yourdfpy on a file that passed the defusedxml check).
+
+Validation (each a one-line UrmaError naming the file): a link with two parents, joints
+naming unknown links, more than one root, unsupported joint types (floating / planar /
+ball inside the tree), NaN/inf or negative masses and inertias, missing mesh files.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UrmaError
+from ..paths import resolve_uri
+from .geometry import package_uri
+from .source import Inertial, Joint, Link, Shape, SourceRobot, Visual
+
+_KINDS = {"revolute": "hinge", "continuous": "hinge", "prismatic": "slide", "fixed": "fixed"}
+_VISUAL_EXT = (".stl", ".obj")
+
+
+def _finite(values, what: str, path: Path) -> None:
+    arr = np.asarray(values, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise UrmaError(f"{what} is NaN or infinite", path=path)
+
+
+def _mesh_file(uri: str, path: Path, what: str) -> Path:
+    f = resolve_uri(uri, path.parent)
+    if not f.is_file():
+        raise UrmaError(f"{what} mesh file does not exist: {uri}", path=path)
+    return f
+
+
+def _visual_uri(uri: str, file: Path) -> str:
+    if uri.startswith("package://"):
+        return uri
+    return package_uri(file) or uri  # relative paths stay relative (fixed up by the writer)
+
+
+def read_urdf(path: Path, xml_root) -> SourceRobot:
+    import yourdfpy
+
+    # sanity on the raw tree before yourdfpy (clear messages for the common breakages)
+    link_names = [l.get("name") for l in xml_root.findall("link")]
+    if not link_names:
+        raise UrmaError("URDF has no <link>", path=path)
+    if len(set(link_names)) != len(link_names):
+        dup = sorted({n for n in link_names if link_names.count(n) > 1})[0]
+        raise UrmaError(f"link '{dup}' is defined twice", path=path)
+    parents: dict[str, str] = {}
+    for j in xml_root.findall("joint"):
+        jname, jtype = j.get("name"), j.get("type")
+        c, p = j.find("child"), j.find("parent")
+        if c is None or p is None:
+            raise UrmaError(f"joint '{jname}' has no parent or child", path=path)
+        child, parent = c.get("link"), p.get("link")
+        if child not in link_names or parent not in link_names:
+            raise UrmaError(f"joint '{jname}' names an unknown link", path=path)
+        if child in parents:
+            raise UrmaError(f"link '{child}' has two parents ({parents[child]} and {parent})", path=path)
+        parents[child] = parent
+        if jtype not in _KINDS:
+            if jtype in ("floating", "planar", "ball", "spherical"):
+                raise UrmaError(
+                    f"joint '{jname}' has type '{jtype}'; only revolute, continuous, prismatic "
+                    "and fixed joints are supported inside the robot", path=path)
+            raise UrmaError(f"joint '{jname}' has an unknown type '{jtype}'", path=path)
+    roots = [n for n in link_names if n not in parents]
+    if len(roots) != 1:
+        raise UrmaError(
+            f"the links form {len(roots)} separate trees (roots: {', '.join(roots[:4])}) or a cycle",
+            path=path)
+
+    try:
+        u = yourdfpy.URDF.load(
+            str(path), build_scene_graph=False, load_meshes=False,
+            build_collision_scene_graph=False, load_collision_meshes=False)
+    except Exception as exc:
+        raise UrmaError(f"cannot read the URDF ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})", path=path) from None
+    r = u.robot
+
+    links: dict[str, Link] = {}
+    for l in r.links:
+        inertial = None
+        if l.inertial is not None:
+            m = float(l.inertial.mass if l.inertial.mass is not None else 0.0)
+            I = np.asarray(l.inertial.inertia if l.inertial.inertia is not None else np.zeros((3, 3)), dtype=float)
+            T = np.asarray(l.inertial.origin if l.inertial.origin is not None else np.eye(4), dtype=float)
+            _finite([m], f"link '{l.name}': mass", path)
+            _finite(I, f"link '{l.name}': inertia", path)
+            _finite(T, f"link '{l.name}': inertial origin", path)
+            if m < 0:
+                raise UrmaError(f"link '{l.name}': negative mass {m:g}", path=path)
+            R = T[:3, :3]
+            inertial = Inertial(mass=m, com=T[:3, 3].copy(), inertia=R @ I @ R.T)
+        link = Link(name=l.name, inertial=inertial)
+        for c in l.collisions:
+            T = np.asarray(c.origin if c.origin is not None else np.eye(4), dtype=float)
+            _finite(T, f"link '{l.name}': collision origin", path)
+            g = c.geometry
+            if g.box is not None:
+                size = tuple(float(s) / 2 for s in g.box.size)
+                link.shapes.append(Shape("box", T, size))
+            elif g.sphere is not None:
+                link.shapes.append(Shape("sphere", T, (float(g.sphere.radius),)))
+            elif g.cylinder is not None:
+                link.shapes.append(Shape("cylinder", T, (float(g.cylinder.radius), float(g.cylinder.length) / 2)))
+            elif g.mesh is not None:
+                f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': collision")
+                scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
+                if len(scale) == 1:
+                    scale = scale * 3
+                link.shapes.append(Shape("mesh", T, (), file=f, uri=g.mesh.filename, scale=scale))
+            for s in link.shapes[-1:]:
+                _finite(s.size, f"link '{l.name}': collision size", path)
+        for v in l.visuals:
+            g = v.geometry
+            if g is None or g.mesh is None:
+                continue
+            f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual")
+            if f.suffix.lower() not in _VISUAL_EXT:
+                continue  # MuJoCo reads STL/OBJ only; .dae visuals are left out
+            T = np.asarray(v.origin if v.origin is not None else np.eye(4), dtype=float)
+            scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
+            if len(scale) == 1:
+                scale = scale * 3
+            link.visuals.append(Visual(pose=T, uri=_visual_uri(g.mesh.filename, f), file=f, scale=scale))
+        links[l.name] = link
+
+    joints: list[Joint] = []
+    for j in r.joints:
+        kind = _KINDS[j.type]
+        T = np.asarray(j.origin if j.origin is not None else np.eye(4), dtype=float)
+        _finite(T, f"joint '{j.name}': origin", path)
+        axis = np.asarray(j.axis if j.axis is not None else (1.0, 0.0, 0.0), dtype=float)
+        _finite(axis, f"joint '{j.name}': axis", path)
+        if kind != "fixed":
+            n = float(np.linalg.norm(axis))
+            if n < 1e-9:
+                raise UrmaError(f"joint '{j.name}': zero axis", path=path)
+            axis = axis / n
+        lim, dyn = j.limit, j.dynamics
+        lower = upper = None
+        effort = velocity = 0.0
+        if lim is not None:
+            effort = float(lim.effort or 0.0)
+            velocity = float(lim.velocity or 0.0)
+            if j.type != "continuous" and lim.lower is not None and lim.upper is not None:
+                lower, upper = float(lim.lower), float(lim.upper)
+                if not (math.isfinite(lower) and math.isfinite(upper)) or lower > upper:
+                    raise UrmaError(f"joint '{j.name}': bad limits [{lower}, {upper}]", path=path)
+                if lower == upper and kind != "fixed":
+                    lower = upper = None  # 0/0 limits mean "not given" in many exporters
+        joints.append(Joint(
+            name=j.name, kind=kind, parent=j.parent, child=j.child, origin=T, axis=axis,
+            lower=lower, upper=upper, effort=abs(effort), velocity=abs(velocity),
+            damping=float(getattr(dyn, "damping", 0.0) or 0.0) if dyn is not None else 0.0,
+            friction=float(getattr(dyn, "friction", 0.0) or 0.0) if dyn is not None else 0.0,
+        ))
+    for jt in joints:
+        _finite([jt.effort, jt.velocity, jt.damping, jt.friction], f"joint '{jt.name}': limits/dynamics", path)
+    return SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=roots[0], links=links, joints=joints)
