@@ -88,6 +88,7 @@ def test_feedforward_carries_the_weight():
     robot = _need("unitree_a1")
     ff = compute_feedforward(robot, robot.load_model())
     assert ff.source == "pinocchio", ff.notes
+    assert not ff.notes, ff.notes  # Pinocchio and MuJoCo agree on mass, gravity and Jacobians
     assert not ff.reasons
     assert sum(ff.foot_forces.values()) == pytest.approx(ff.weight, rel=1e-6)
     assert min(ff.foot_forces.values()) > 0.1 * ff.weight / len(ff.foot_forces)
@@ -102,6 +103,41 @@ def test_weak_gains_fail_the_hold_test(tmp_path):
     assert not res.hold.passed
     assert res.hold.metrics["min_height_ratio"] < 0.9
     assert not res.passed
+
+
+def test_soft_gains_are_diagnosed(tmp_path):
+    """Half the gains: the stance becomes unstable and the check names the kp that fixes it."""
+    folder = _copy_robot("unitree_a1", tmp_path)
+    kp = float(load_robot(folder).control["kp"])
+    _edit_model(folder, lambda root: _set_kp(root, kp / 2))
+    res = check_robot(load_robot(folder), CheckConfig(seconds=4.0, mjx_step=False))
+    assert not res.hold.passed
+    assert res.hold.metrics["stance_growth_per_s"] > 0.05
+    factor = res.hold.metrics["stable_kp_factor"]
+    assert factor is not None and factor > 1.0
+    assert any("linearly unstable" in n for n in res.hold.notes)
+
+
+def test_robot_that_cannot_stand_gets_a_short_hold():
+    names = robot_names()
+    if not names:
+        pytest.skip("the robot registry (robots/) is empty: no robot onboarded yet")
+    robots = [load_robot(n) for n in names]
+    unstand = [r for r in robots if r.info.get("can_stand") is False]
+    if not unstand:
+        pytest.skip("no registry robot has can_stand: false")
+    robot = unstand[0]
+    res = check_robot(robot, FAST)
+    assert res.can_stand is False
+    assert res.hold.metrics["simulated_seconds"] == pytest.approx(0.5, abs=0.01)
+    assert res.zero_action.metrics["simulated_seconds"] == pytest.approx(SECONDS, abs=0.01)
+    assert any("can_stand: false" in n for n in res.hold.notes)
+
+
+def test_mjx_step_runs():
+    res = check_robot(_need("unitree_a1"), CheckConfig(seconds=0.2, mjx_step=True))
+    assert res.compile.passed, res.compile.reasons
+    assert res.compile.metrics["mjx_step_seconds"] > 0
 
 
 def test_model_without_feet_fails(tmp_path):
@@ -172,3 +208,19 @@ def test_unknown_robot_is_a_user_error():
         pytest.skip("the robot registry (robots/) is empty: no robot onboarded yet")
     res = CliRunner().invoke(_app(), ["check", "no_such_robot_xyz"])
     assert isinstance(res.exception, UrmaError)
+
+
+def test_cli_in_a_fresh_process(tmp_path):
+    """The installed entry point: valid JSON on stdout (nothing else printed there), exit codes."""
+    import subprocess
+    import sys
+
+    _need("unitree_a1")
+    run = subprocess.run([sys.executable, "-m", "urma_cli", "check", "unitree_a1", "--json", "--seconds", "0.5",
+                          "--no-mjx-step"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)[0]["passed"] is True
+    bad = subprocess.run([sys.executable, "-m", "urma_cli", "check", "no_such_robot_xyz"],
+                         capture_output=True, text=True, timeout=300)
+    assert bad.returncode == 2
+    assert "unknown robot" in bad.stderr and "Traceback" not in bad.stderr

@@ -170,5 +170,19 @@ def test_sources_are_the_generator_output():
         spec.loader.exec_module(mod)
     finally:
         del sys.modules["build_models"]
-    for name, build in mod.MODELS.items():
-        assert build() == source(name).read_text(), f"{name}.xml differs from sources/build_models.py"
+    for name in ROBOTS:
+        for fname, text in mod.build(name).items():
+            assert text == (sources_dir() / fname).read_text(), f"{fname} differs from sources/build_models.py"
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_srdf_standing_is_the_home_keyframe(name):
+    from urma_cli.onboarding.xmlsafe import read_xml
+
+    model = mujoco.MjModel.from_xml_path(str(source(name)))
+    root = read_xml(sources_dir() / f"{name}.srdf", "SRDF")
+    states = root.findall("group_state")
+    assert [s.get("name") for s in states] == ["standing"]
+    pose = {j.get("name"): float(j.get("value")) for j in states[0].findall("joint")}
+    assert list(pose) == [model.joint(i).name for i in range(1, model.njnt)]
+    np.testing.assert_allclose(list(pose.values()), home_qpos(model)[7:], atol=1e-9)

@@ -118,7 +118,22 @@ def test_trunk_contact_terminates(a1):
         res = env.step(np.zeros((2, env.J_max), np.float32))
         np.testing.assert_array_equal(res.terminated, [True, False])
         assert res.info["done"][0] and res.info["episode_length"][0] == 1
+        # T12 counts the trunk (a non-foot body on the floor); the standing row has none
+        coef = float(a1.rewards["coefficients"]["collisions"])
+        n_col = -res.info["reward_terms"]["collisions"] / (coef * env.dt)
+        assert n_col[0] >= 1 and n_col[1] == 0
         assert env.episode_step[0] == 0 and env.episode_step[1] == 1   # row 0 was reset
+
+
+def test_standing_robot_feet_touch_and_nothing_else(a1):
+    with MultiRobotEnv([a1], _only(envs_per_robot=2), seed=0) as env:
+        env.reset()
+        for _ in range(3):
+            res = env.step(np.zeros((2, env.J_max), np.float32))
+        assert (res.obs.foot_obs[:, :4, 0] == 1).all()          # contact flags of the 4 feet
+        assert (res.obs.foot_obs[:, :4, 1] == 0).all()          # no time in the air
+        assert (res.info["reward_terms"]["collisions"] == 0).all()
+        assert not res.terminated.any()
 
 
 def test_height_termination():
@@ -136,7 +151,8 @@ def test_height_termination():
         assert res.terminated[1] and not res.terminated[0]
 
 
-def test_unstable_environment_is_reset_and_counted(a1):
+def test_unstable_environment_is_reset_and_counted(a1, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)              # MuJoCo writes its warnings to ./MUJOCO_LOG.TXT
     with MultiRobotEnv([a1], EnvConfig(envs_per_robot=4), seed=0) as env:
         env.reset()
         rng = np.random.default_rng(0)
@@ -258,3 +274,64 @@ def test_groups_switch_off():
     cfg = EnvConfig.evaluation()
     assert not any(cfg.group_on(g) for g in GROUPS) and not cfg.curriculum
     assert all(EnvConfig().group_on(g) for g in GROUPS)
+
+
+def test_every_registry_robot_steps_in_one_batch():
+    robots = [load_robot(n) for n in robot_names()]
+    with MultiRobotEnv(robots, EnvConfig(envs_per_robot=2), seed=0) as env:
+        env.set_global_step(10**9)
+        obs = env.reset()
+        rng = np.random.default_rng(0)
+        for _ in range(5):
+            res = env.step(_random_actions(env, rng))
+        for x in (*res.obs, res.reward):
+            assert np.isfinite(x).all()
+        for k, r in enumerate(robots):
+            rows = env.robot_index == k
+            assert obs.joint_mask[rows].sum(1).tolist() == [len(r.joints)] * 2, r.name
+            assert obs.foot_mask[rows].sum(1).tolist() == [len(r.feet) if r.info.get("foot_observations", True) else 0] * 2
+            # morphology groups: 0 quadruped, 1 biped/humanoid, 2 hexapod/other
+            expect = {"quadruped": 0, "biped": 1, "humanoid": 1}.get(r.morphology, 2)
+            assert (obs.morph_group[rows] == expect).all()
+
+
+def test_truncation_after_episode_steps_gives_final_obs(a1):
+    with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=2, episode_steps=5), seed=0) as env:
+        env.reset()
+        zero = np.zeros((2, env.J_max), np.float32)
+        for i in range(4):
+            res = env.step(zero)
+            assert not res.truncated.any() and "final_obs" not in res.info
+        res = env.step(zero)
+        assert res.truncated.all() and not res.terminated.any()
+        np.testing.assert_array_equal(res.info["episode_length"], [5, 5])
+        final = res.info["final_obs"]
+        assert final.joint_obs.shape == res.obs.joint_obs.shape
+        # the new episode starts at the nominal pose (evaluation: no random initial state)
+        assert np.abs(res.obs.joint_obs[:, :, 0][res.obs.joint_mask]).max() < 1e-6
+        assert np.abs(final.joint_obs[:, :, 0][final.joint_mask]).max() > 1e-4
+        assert (env.episode_step == 0).all()
+
+
+def test_bad_robot_files_raise_one_line_errors(a1, tmp_path):
+    import shutil
+
+    from urma_cli.errors import UrmaError
+    from urma_cli.yamlio import load_yaml, write_yaml
+
+    folder = tmp_path / "broken_a1"
+    shutil.copytree(a1.path, folder)
+    info = load_yaml(folder / "robot.yaml")
+    info["feet"][0]["geom"] = "no_such_geom"
+    write_yaml(folder / "robot.yaml", info)
+    with pytest.raises(UrmaError, match="no_such_geom") as e:
+        MultiRobotEnv([load_robot(folder)], EnvConfig(envs_per_robot=1))
+    assert "model.xml" in str(e.value) and "\n" not in str(e.value)
+    info["feet"][0]["geom"] = a1.feet[0]["geom"]
+    write_yaml(folder / "robot.yaml", info)
+    rnd = load_yaml(folder / "randomization.yaml")
+    rnd["terrain"]["friction"] = [2.0, 0.1]
+    write_yaml(folder / "randomization.yaml", rnd)
+    with pytest.raises(UrmaError, match="terrain.friction") as e:
+        MultiRobotEnv([load_robot(folder)], EnvConfig(envs_per_robot=1))
+    assert "randomization.yaml" in str(e.value)

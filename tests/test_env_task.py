@@ -113,7 +113,8 @@ def test_combine_rewards_weights_curriculum_dt_and_clip():
     raw["z_velocity"] = np.array([-2.0, -500.0])
     coef = np.tile(np.arange(1, 15, dtype=float), (B, 1))
     cur = np.array([0.5, 1.0])
-    total, w = task.combine_rewards(np, raw, coef, cur, DT)
+    total, wa = task.combine_rewards(np, raw, coef, cur, DT)
+    w = {name: wa[:, i] for i, name in enumerate(REWARD_TERMS)}
     assert w["xy_velocity"][0] == pytest.approx(1 * DT)            # tracking: no curriculum
     assert w["yaw_rate"][0] == pytest.approx(2 * DT)
     assert w["z_velocity"][0] == pytest.approx(3 * 0.5 * DT * -2.0)
@@ -188,3 +189,49 @@ def test_task_functions_run_under_jax():
     b = task.reward_terms(jnp, **js)
     for k in a:
         np.testing.assert_allclose(np.asarray(b[k]), a[k], rtol=1e-5, atol=1e-6)
+
+
+def test_all_task_functions_agree_between_numpy_and_jax():
+    jnp = pytest.importorskip("jax.numpy")
+    rng = np.random.default_rng(3)
+    B, J, F = 5, 4, 3
+    q = rng.normal(size=(B, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    v = rng.normal(size=(B, 3))
+    mask = rng.random((B, J)) > 0.3
+    fmask = rng.random((B, F)) > 0.3
+    contact = rng.random((B, F)) > 0.5
+    air = rng.random((B, F))
+    cases = [
+        (task.quat_rotate_inverse, (q, v)),
+        (task.projected_gravity, (q,)),
+        (task.roll_pitch, (q,)),
+        (task.quat_from_euler, (v[:, 0], v[:, 1], v[:, 2])),
+        (task.resample_commands, (v, rng.random(B), rng.random((B, 3)), 0.5)),
+        (task.update_air_time, (contact, air, DT)),
+        (task.joint_observation, (rng.normal(size=(B, J)), rng.normal(size=(B, J)), rng.normal(size=(B, J)),
+                                  rng.normal(size=(B, J)), mask)),
+        (task.foot_observation, (contact, air, fmask)),
+        (task.general_observation, (v, v, v, rng.normal(size=(B, 7)))),
+        (task.critic_observation, (v, rng.normal(size=(B, 16)), rng.random(B), rng.random(B) + 0.1)),
+        (task.dropout, (rng.normal(size=(B, J, 3)), rng.random((B, J)), 0.3)),
+        (task.curriculum_factor, (rng.random(B) * 10, np.full(B, 5.0))),
+        (task.tracking_errors, (v, v[::-1], v * 0.5)),
+    ]
+    conv = lambda x: jnp.asarray(x) if isinstance(x, np.ndarray) else x  # noqa: E731
+    for fn, args in cases:
+        a = fn(np, *args)
+        b = fn(jnp, *[conv(x) for x in args])
+        for x, y in zip(a if isinstance(a, tuple) else (a,), b if isinstance(b, tuple) else (b,)):
+            np.testing.assert_allclose(np.asarray(y), x, rtol=1e-5, atol=1e-6, err_msg=fn.__name__)
+    terms = {name: rng.normal(size=B) for name in REWARD_TERMS}
+    coef = rng.random((B, len(REWARD_TERMS)))
+    cur = rng.random(B)
+    ra, wa = task.combine_rewards(np, terms, coef, cur, DT)
+    rb, wb = task.combine_rewards(jnp, {k: jnp.asarray(x) for k, x in terms.items()}, jnp.asarray(coef),
+                                  jnp.asarray(cur), DT)
+    np.testing.assert_allclose(np.asarray(rb), ra, rtol=1e-5, atol=1e-7)
+    np.testing.assert_allclose(np.asarray(wb), wa, rtol=1e-5, atol=1e-7)
+    out = task.terminations(jnp, height_kind=jnp.asarray([True, False]), trunk_contact=jnp.asarray([True, True]),
+                            height=jnp.asarray([1.0, 0.0]), min_height=jnp.asarray([0.5, 0.5]))
+    np.testing.assert_array_equal(np.asarray(out), [False, True])

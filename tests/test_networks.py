@@ -158,6 +158,6 @@ def test_all_archs_shapes_and_finite(arch):
     net = make_network(arch, 24, 16)
     params = _init(net, obs)
     mean, log_std, value, temps = _apply(net, params, obs)
-    assert mean.shape == (5, 13) and log_std.shape == (5, 13) and value.shape == (5,)
+    assert mean.shape == (5, 24) and log_std.shape == (5, 24) and value.shape == (5,)
     assert np.isfinite(np.asarray(mean)).all() and np.isfinite(np.asarray(value)).all()
     assert temps.shape == ((2,) if arch == "urma" else (0,))

@@ -84,16 +84,17 @@ def test_like_forces_the_source():
 def test_a_different_morphology_never_wins(morph):
     """Whatever the joint count, mass and size, a robot of the same morphology is chosen
     when one exists; otherwise biped and humanoid prefer each other."""
-    known = {r["morphology"] for r in PAPER.values()}
+    candidates = sc.known_robots(exclude="probe")  # the paper's robots and the registry's
+    known = {k.morphology for k in candidates.values()}
     for row in PAPER:
         res = sc.scaffold(features("probe", row, morphology=morph))
-        got = PAPER[res.chosen]["morphology"]
+        got = candidates[res.chosen].morphology
         if morph in known:
             assert got == morph, (row, res.chosen)
         elif morph == "other":
             assert res.distance >= sc.MORPHOLOGY_PENALTY
     # two-legged preference: with Cassie's features a humanoid still picks a humanoid
-    assert PAPER[sc.scaffold(features("probe", "cassie", morphology="humanoid")).chosen]["morphology"] == "humanoid"
+    assert candidates[sc.scaffold(features("probe", "cassie", morphology="humanoid")).chosen].morphology == "humanoid"
 
 
 def test_ranking_is_deterministic_and_sorted():

@@ -6,7 +6,9 @@ Three tests per robot, each starting from the nominal pose with the trunk at
 ``compile``
     ``model.xml`` compiles in MuJoCo with and without visual meshes, the two compiled models
     agree on the robot's mass, ``mjx.put_model`` accepts it and (optionally, ``mjx_step``) one
-    ``jax.jit(mjx.step)`` runs on the CPU with a finite result.
+    ``jax.jit(mjx.step)`` runs on the CPU with a finite result. The jitted step is opt-in: its
+    XLA compile takes 15-40 s per robot on a 2-core CPU (A1: 17 s, Go2 with condim-6 elliptic
+    contacts: 41 s), too slow for ``check all`` by default.
 ``hold``
     PD at the nominal pose plus the feed-forward that holds it: the joint torques
     ``tau = g(q) - sum_f J_f^T lambda_f`` (Pinocchio, from the meshless model.xml) with
@@ -25,9 +27,14 @@ Choices where the task is silent:
 * Contact model of the feed-forward: one vertical point force per foot geom (spheres,
   capsules, ...); a box foot (flat sole) gets four vertical point forces at the corners of
   its lowest face, so a flat foot can carry a moment. The forces are the minimum-norm
-  solution (pseudo-inverse) of the six floating-base equations; a negative force means the
-  centre of mass is outside the support polygon and is reported. Horizontal forces are not
-  used (they would need a friction model to be meaningful).
+  solution (pseudo-inverse) of the six floating-base equations, or the bounded least-squares
+  solution with all forces >= 0 when the minimum-norm one would pull on the floor; what no
+  pushing forces can balance (centre of mass outside the support, e.g. point feet) is reported.
+  Horizontal forces are not used (they would need a friction model to be meaningful).
+* Diagnosis: the hold test also linearises the closed loop (``mjd_transitionFD``) at the held
+  stance after ``settle`` (0.5 s) and reports the growth rate of its least stable mode; when
+  the hold fails, it searches the smallest kp factor (1.25 ... 4) that makes the stance
+  linearly stable, which tells a gain problem from a model problem.
 * Joint springs (``stiffness`` with ``springref``) are part of the feed-forward, so that the
   PD target offset cancels them at the nominal pose.
 * Trunk height is the z position of the ``robot.yaml: trunk`` body frame (the free-joint
@@ -68,7 +75,7 @@ class CheckConfig:
     upright_seconds: float = 1.0   # zero-action: upright for this long
     settle_window: float = 0.5     # s averaged for final_height_ratio
     max_speed: float = 100.0       # |qvel| above this counts as unstable
-    mjx_step: bool = True          # also jit and run one mjx.step on the CPU
+    mjx_step: bool = False         # also jit and run one mjx.step on the CPU (15-40 s)
     min_torque_margin: float = 0.0
 
 
@@ -146,6 +153,17 @@ def _mj():
     import mujoco
 
     return mujoco
+
+
+def _mjx():
+    """mujoco.mjx, imported with its stdout chatter (it prints 'Failed to import warp' when the
+    optional Warp backend is absent) swallowed, so that ``--json`` output stays valid JSON."""
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        from mujoco import mjx
+    return mjx
 
 
 def trunk_body_id(model, robot: Robot) -> int:
@@ -386,16 +404,18 @@ def compute_feedforward(robot: Robot, model) -> Feedforward:
     free = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
     base = np.arange(int(model.jnt_dofadr[free[0]]), int(model.jnt_dofadr[free[0]]) + 6)
     A = rows[:, base].T                      # [6, P]
-    lam, *_ = np.linalg.lstsq(A, g[base], rcond=None)
+    lam = solve_contact_forces(A, g[base])
     resid = A @ lam - g[base]
     weight = float(np.sum(model.body_mass) * np.linalg.norm(model.opt.gravity))
     if np.linalg.norm(resid) > 1e-3 * max(weight, 1e-9):
-        reasons.append(f"the feet cannot balance the weight with vertical forces "
-                       f"(residual {np.linalg.norm(resid):.3g} N of {weight:.3g} N)")
-    if (lam < -1e-6 * max(weight, 1.0)).any():
-        reasons.append(f"centre of mass outside the support polygon (a foot force is "
-                       f"{lam.min():.3g} N)")
-
+        # the unbalanced moment over the weight is how far the CoM is off the support
+        offset = float(np.linalg.norm(resid[3:])) / max(weight, 1e-9)
+        root = int(model.jnt_bodyid[free[0]])
+        com = data.subtree_com[root, :2] - np.mean(np.array(points)[:, :2], axis=0)
+        reasons.append(f"the feet cannot carry the weight with vertical forces: unbalanced "
+                       f"{np.linalg.norm(resid[3:]):.3g} N m, i.e. the centre of mass is about "
+                       f"{offset * 1000:.0f} mm outside the support (CoM at x {com[0] * 1000:+.0f} mm, "
+                       f"y {com[1] * 1000:+.0f} mm from the mean foot position)")
     tau_full = g - rows.T @ lam
     # joint springs: passive force -k (q - springref) is cancelled by the feed-forward too
     for j in range(model.njnt):
@@ -419,6 +439,25 @@ def compute_feedforward(robot: Robot, model) -> Feedforward:
         forces[str(f.get("name", k))] = float(lam[owner == k].sum())
     return Feedforward(tau=tau, delta_q=tau / kp, torque_limit=limit, margin=margin,
                        foot_forces=forces, weight=weight, source=source, notes=notes, reasons=reasons)
+
+
+def solve_contact_forces(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Vertical contact forces ``lambda`` with ``A lambda = b`` (the floating-base rows).
+
+    The minimum-norm solution (pseudo-inverse) when it pushes everywhere; otherwise (it pulls
+    somewhere, e.g. at a corner of a flat foot) the bounded least-squares solution with
+    ``lambda >= 0`` and a small minimum-norm regularisation.
+    """
+    lam, *_ = np.linalg.lstsq(A, b, rcond=None)
+    scale = max(float(np.abs(b).max()), 1e-9)
+    if lam.min() >= -1e-9 * scale:
+        return lam
+    from scipy.optimize import lsq_linear
+
+    eps = 1e-4
+    Aw = np.vstack([A, eps * np.eye(A.shape[1])])
+    bw = np.concatenate([b, np.zeros(A.shape[1])])
+    return lsq_linear(Aw, bw, bounds=(0.0, np.inf), lsmr_tol="auto", tol=1e-12).x
 
 
 def _torque_limits(robot: Robot, model, act: np.ndarray) -> np.ndarray:
@@ -462,6 +501,8 @@ def simulate(model, robot: Robot, ctrl: np.ndarray, seconds: float, cfg: CheckCo
     t[0], h[0], tilt[0] = 0.0, data.xpos[trunk, 2], math.acos(np.clip(data.xmat[trunk, 8], -1, 1))
     contact_t = nonfinite_t = unstable_t = None
     bad = mujoco.mjtWarning.mjWARN_BADQACC
+    # MuJoCo resets a non-finite state to qpos0 and only counts a warning, so check both
+    bad_state = (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL)
     last = n
     for i in range(1, n + 1):
         mujoco.mj_step(model, data)
@@ -474,7 +515,8 @@ def simulate(model, robot: Robot, ctrl: np.ndarray, seconds: float, cfg: CheckCo
             g = data.contact.geom
             if ((floor[g[:, 0]] & is_trunk[g[:, 1]]) | (floor[g[:, 1]] & is_trunk[g[:, 0]])).any():
                 contact_t = float(data.time)
-        if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+        if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()) or \
+                any(data.warning[w].number > 0 for w in bad_state):
             nonfinite_t = float(data.time)
             last = i
             break
@@ -549,8 +591,7 @@ def check_compile(robot: Robot, cfg: CheckConfig):
             trunk_body_id(model, robot)
         except UrmaError as exc:
             reasons.append(str(exc))
-        from mujoco import mjx
-
+        mjx = _mjx()
         try:
             mx = mjx.put_model(model)
         except Exception as exc:
@@ -585,8 +626,8 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     act, _, _ = actuator_joints(model, robot)
     ctrl = np.zeros(model.nu)
     ctrl[act] = robot.nominal_qpos + ff.delta_q
-    reasons = list(ff.reasons)
-    notes = list(ff.notes)
+    reasons = list(ff.reasons) if can_stand else []
+    notes = list(ff.notes) + ([] if can_stand else list(ff.reasons))
     lo, hi = model.actuator_ctrlrange[act].T
     limited = model.actuator_ctrllimited[act].astype(bool)
     outside = limited & ((ctrl[act] < lo - 1e-9) | (ctrl[act] > hi + 1e-9))
@@ -618,14 +659,83 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     if trace.trunk_contact_time is not None:
         reasons.append(f"trunk touched the floor at t={trace.trunk_contact_time:.2f} s")
     rate = m.get("sink_rate_per_s")
-    if rate is not None and rate < -0.005:
+    if reasons:
+        pass  # a fall explains the slip; no creep note
+    elif rate is not None and rate < -0.005:
         notes.append(f"trunk still sinking at the end ({rate:+.1%} of nominal height per s, feet slid "
                      f"{m['foot_slip_mm']:.1f} mm): contact creep or a slow tipping mode")
     elif m["foot_slip_mm"] > 5:
         notes.append(f"feet slid {m['foot_slip_mm']:.1f} mm while holding (soft friction: contact creep)")
+    if can_stand and trace.nonfinite_time is None and trace.unstable_time is None:
+        growth, mode = stance_growth(model, robot, ctrl)
+        m["stance_growth_per_s"] = None if growth is None else round(growth, 4)
+        if growth is not None and growth > 0.05:
+            msg = (f"the held stance is linearly unstable under PD (mode doubling every "
+                   f"{math.log(2) / growth:.2f} s, mostly {', '.join(mode)})")
+            if reasons:
+                factor = stabilising_kp_factor(robot, model)
+                m["stable_kp_factor"] = factor
+                msg += (f"; kp x{factor:g} would make it stable" if factor
+                        else "; kp x4 does not stabilise it either")
+            notes.append(msg)
     if not can_stand:
         notes.append(f"can_stand: false, held {seconds:g} s only: {robot.info.get('stand_note', '')}".rstrip(": "))
     return TestResult("hold", not reasons, reasons, m, notes)
+
+
+def stance_growth(model, robot: Robot, ctrl: np.ndarray, settle: float = 0.3) -> tuple[float | None, list[str]]:
+    """Growth rate (1/s) of the least stable mode of the closed loop linearised at the state
+    reached after ``settle`` seconds with constant ``ctrl``, and the dofs that mode moves most.
+    None when the robot has already left the stance by then (height off by > 5 %, tilt > 0.1)."""
+    mujoco = _mj()
+    data = mujoco.MjData(model)
+    data.qpos[:] = nominal_qpos(model, robot)
+    data.ctrl[:] = ctrl
+    mujoco.mj_step(model, data, nstep=max(1, int(round(settle / model.opt.timestep))))
+    trunk = trunk_body_id(model, robot)
+    h = data.xpos[trunk, 2] / float(robot.info["nominal_height"])
+    if not np.isfinite(data.qpos).all() or abs(h - 1.0) > 0.05 or data.xmat[trunk, 8] < math.cos(0.1):
+        return None, []
+    nx = 2 * model.nv + model.na
+    A = np.zeros((nx, nx))
+    mujoco.mjd_transitionFD(model, data, 1e-6, 1, A, None, None, None)
+    ev, vec = np.linalg.eig(A)
+    k = int(np.argmax(np.abs(ev)))
+    growth = float(np.log(max(np.abs(ev[k]), 1e-300)) / model.opt.timestep)
+    v = np.abs(vec[:model.nv, k])
+    base = ["x", "y", "z", "roll", "pitch", "yaw"]
+    names = []
+    for i in np.argsort(-v)[:3]:
+        j = int(model.dof_jntid[i])
+        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+            names.append(f"trunk {base[i - int(model.jnt_dofadr[j])]}")
+        else:
+            names.append(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j))
+    return growth, names
+
+
+def stabilising_kp_factor(robot: Robot, model, factors=(1.25, 1.5, 2.0, 3.0, 4.0)) -> float | None:
+    """Smallest factor on every actuator's kp (and its matching feed-forward) that makes the
+    held stance linearly stable (growth < 0.05/s), or None."""
+    act, _, _ = actuator_joints(model, robot)
+    for f in factors:
+        m = _copy_model(model)
+        m.actuator_gainprm[:, 0] *= f
+        m.actuator_biasprm[:, 1] *= f
+        ff = compute_feedforward(robot, m)
+        ctrl = np.zeros(m.nu)
+        ctrl[act] = robot.nominal_qpos + ff.delta_q
+        growth = stance_growth(m, robot, ctrl)[0]
+        if growth is not None and growth < 0.05:
+            return f
+    return None
+
+
+def _copy_model(model):
+    """An independent MjModel (MjModel.__copy__ copies every buffer: mj_copyModel)."""
+    import copy
+
+    return copy.copy(model)
 
 
 def check_zero_action(robot: Robot, model, cfg: CheckConfig) -> TestResult:
@@ -648,6 +758,14 @@ def check_zero_action(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     notes = []
     if trace.trunk_contact_time is not None:
         notes.append(f"trunk touched the floor at t={trace.trunk_contact_time:.2f} s")
+    if reasons:
+        try:
+            ff = compute_feedforward(robot, model)
+            k = int(np.argmax(np.abs(ff.delta_q)))
+            notes.append(f"PD alone must deflect {robot.joints[k]} by {ff.delta_q[k]:+.2f} rad "
+                         f"(tau {ff.tau[k]:+.3g} N m / kp {ff.tau[k] / ff.delta_q[k]:.3g}) to carry the weight")
+        except Exception:  # the diagnosis is optional
+            pass
     m["settled_height_ratio"] = m["final_height_ratio"]
     return TestResult("zero_action", not reasons, reasons, m, notes)
 

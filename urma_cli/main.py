@@ -31,6 +31,11 @@ COMMAND_MODULES: list[str] = [
     "train",
     "check",
     "bench",
+    "finetune",
+    "evaluate",
+    "plot",
+    "render",
+    "export",
 ]
 
 for _mod in COMMAND_MODULES:

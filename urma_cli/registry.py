@@ -203,7 +203,10 @@ def load_spec(model_path: str | Path, visual: bool = False):
     if visual:
         for mesh in spec.meshes:
             if mesh.file:
-                mesh.file = str(resolve_uri(mesh.file, model_path.parent))
+                uri = mesh.file
+                if uri.startswith("package:/") and not uri.startswith("package://"):
+                    uri = "package://" + uri[len("package:/"):]  # MjSpec collapses the '//'
+                mesh.file = str(resolve_uri(uri, model_path.parent))
     else:
         for geom in list(spec.geoms):
             if geom.type == mujoco.mjtGeom.mjGEOM_MESH:

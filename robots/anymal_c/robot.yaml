@@ -17,10 +17,10 @@ symmetry_pairs:
 - [LH_FOOT, RH_FOOT]
 nominal_pose: {LF_HAA: -0.1, LF_HFE: 0.7, LF_KFE: -1.0, RF_HAA: 0.1, RF_HFE: 0.7, RF_KFE: -1.0, LH_HAA: -0.1,
   LH_HFE: -0.7, LH_KFE: 1.0, RH_HAA: 0.1, RH_HFE: -0.7, RH_KFE: 1.0}
-nominal_height: 0.550921
+nominal_height: 0.539104
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: "holds the nominal pose for 1 s under PD (height 0.5102 of 0.5509 m, tilt 0.25\xB0)"
+stand_note: "holds the nominal pose for 1 s under PD (height 0.4936 of 0.5391 m, tilt 0.24\xB0)"
 repairs: []
 notes: []

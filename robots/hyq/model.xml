@@ -74,17 +74,17 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="lf_haa_joint" joint="lf_haa_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="lf_hfe_joint" joint="lf_hfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
-    <position name="lf_kfe_joint" joint="lf_kfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
-    <position name="rf_haa_joint" joint="rf_haa_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="rf_hfe_joint" joint="rf_hfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
-    <position name="rf_kfe_joint" joint="rf_kfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
-    <position name="lh_haa_joint" joint="lh_haa_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="lh_hfe_joint" joint="lh_hfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
-    <position name="lh_kfe_joint" joint="lh_kfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
-    <position name="rh_haa_joint" joint="rh_haa_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="rh_hfe_joint" joint="rh_hfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
-    <position name="rh_kfe_joint" joint="rh_kfe_joint" kp="93.5375" kv="2.3384" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
+    <position name="lf_haa_joint" joint="lf_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="lf_hfe_joint" joint="lf_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
+    <position name="lf_kfe_joint" joint="lf_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
+    <position name="rf_haa_joint" joint="rf_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="rf_hfe_joint" joint="rf_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
+    <position name="rf_kfe_joint" joint="rf_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
+    <position name="lh_haa_joint" joint="lh_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="lh_hfe_joint" joint="lh_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
+    <position name="lh_kfe_joint" joint="lh_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
+    <position name="rh_haa_joint" joint="rh_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="rh_hfe_joint" joint="rh_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
+    <position name="rh_kfe_joint" joint="rh_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
   </actuator>
 </mujoco>

@@ -2,16 +2,16 @@
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
   <option timestep="0.005" integrator="implicitfast" />
   <asset>
-    <mesh name="solo_12_base" file="package://example-robot-data/robots/solo_description/meshes/stl/solo12/solo_12_base.stl" inertia="shell" />
-    <mesh name="solo12_hip_fe_fl" file="package://example-robot-data/robots/solo_description/meshes/stl/solo12/solo12_hip_fe_fl.stl" inertia="shell" />
-    <mesh name="solo_upper_leg_left_side" file="package://example-robot-data/robots/solo_description/meshes/stl/with_foot/solo_upper_leg_left_side.stl" inertia="shell" />
-    <mesh name="solo_lower_leg_left_side" file="package://example-robot-data/robots/solo_description/meshes/stl/with_foot/solo_lower_leg_left_side.stl" inertia="shell" />
-    <mesh name="solo_foot" file="package://example-robot-data/robots/solo_description/meshes/stl/with_foot/solo_foot.stl" inertia="shell" />
-    <mesh name="solo12_hip_fe_fr" file="package://example-robot-data/robots/solo_description/meshes/stl/solo12/solo12_hip_fe_fr.stl" inertia="shell" />
-    <mesh name="solo_upper_leg_right_side" file="package://example-robot-data/robots/solo_description/meshes/stl/with_foot/solo_upper_leg_right_side.stl" inertia="shell" />
-    <mesh name="solo_lower_leg_right_side" file="package://example-robot-data/robots/solo_description/meshes/stl/with_foot/solo_lower_leg_right_side.stl" inertia="shell" />
-    <mesh name="solo12_hip_fe_hl" file="package://example-robot-data/robots/solo_description/meshes/stl/solo12/solo12_hip_fe_hl.stl" inertia="shell" />
-    <mesh name="solo12_hip_fe_hr" file="package://example-robot-data/robots/solo_description/meshes/stl/solo12/solo12_hip_fe_hr.stl" inertia="shell" />
+    <mesh name="solo_12_base" file="package://solo_description/meshes/stl/solo12/solo_12_base.stl" inertia="shell" />
+    <mesh name="solo12_hip_fe_fl" file="package://solo_description/meshes/stl/solo12/solo12_hip_fe_fl.stl" inertia="shell" />
+    <mesh name="solo_upper_leg_left_side" file="package://solo_description/meshes/stl/with_foot/solo_upper_leg_left_side.stl" inertia="shell" />
+    <mesh name="solo_lower_leg_left_side" file="package://solo_description/meshes/stl/with_foot/solo_lower_leg_left_side.stl" inertia="shell" />
+    <mesh name="solo_foot" file="package://solo_description/meshes/stl/with_foot/solo_foot.stl" inertia="shell" />
+    <mesh name="solo12_hip_fe_fr" file="package://solo_description/meshes/stl/solo12/solo12_hip_fe_fr.stl" inertia="shell" />
+    <mesh name="solo_upper_leg_right_side" file="package://solo_description/meshes/stl/with_foot/solo_upper_leg_right_side.stl" inertia="shell" />
+    <mesh name="solo_lower_leg_right_side" file="package://solo_description/meshes/stl/with_foot/solo_lower_leg_right_side.stl" inertia="shell" />
+    <mesh name="solo12_hip_fe_hl" file="package://solo_description/meshes/stl/solo12/solo12_hip_fe_hl.stl" inertia="shell" />
+    <mesh name="solo12_hip_fe_hr" file="package://solo_description/meshes/stl/solo12/solo12_hip_fe_hr.stl" inertia="shell" />
   </asset>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
@@ -103,17 +103,17 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="FL_HAA" joint="FL_HAA" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="FL_HFE" joint="FL_HFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="FL_KFE" joint="FL_KFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="FR_HAA" joint="FR_HAA" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="FR_HFE" joint="FR_HFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="FR_KFE" joint="FR_KFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HL_HAA" joint="HL_HAA" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HL_HFE" joint="HL_HFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HL_KFE" joint="HL_KFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HR_HAA" joint="HR_HAA" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HR_HFE" joint="HR_HFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
-    <position name="HR_KFE" joint="HR_KFE" kp="12.076" kv="0.3019" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FL_HAA" joint="FL_HAA" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FL_HFE" joint="FL_HFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FL_KFE" joint="FL_KFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FR_HAA" joint="FR_HAA" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FR_HFE" joint="FR_HFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="FR_KFE" joint="FR_KFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HL_HAA" joint="HL_HAA" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HL_HFE" joint="HL_HFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HL_KFE" joint="HL_KFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HR_HAA" joint="HR_HAA" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HR_HFE" joint="HR_HFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
+    <position name="HR_KFE" joint="HR_KFE" kp="12.0299" kv="0.3007" forcerange="-1000 1000" ctrlrange="-10 10" />
   </actuator>
 </mujoco>

@@ -87,17 +87,17 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="FR_hip_joint" joint="FR_hip_joint" kp="77.0966" kv="1.9274" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="FR_thigh_joint" joint="FR_thigh_joint" kp="77.0966" kv="1.9274" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="FR_calf_joint" joint="FR_calf_joint" kp="77.0966" kv="1.9274" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="FL_hip_joint" joint="FL_hip_joint" kp="77.0966" kv="1.9274" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="FL_thigh_joint" joint="FL_thigh_joint" kp="77.0966" kv="1.9274" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="FL_calf_joint" joint="FL_calf_joint" kp="77.0966" kv="1.9274" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="RR_hip_joint" joint="RR_hip_joint" kp="77.0966" kv="1.9274" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="RR_thigh_joint" joint="RR_thigh_joint" kp="77.0966" kv="1.9274" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="RR_calf_joint" joint="RR_calf_joint" kp="77.0966" kv="1.9274" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="RL_hip_joint" joint="RL_hip_joint" kp="77.0966" kv="1.9274" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="RL_thigh_joint" joint="RL_thigh_joint" kp="77.0966" kv="1.9274" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="RL_calf_joint" joint="RL_calf_joint" kp="77.0966" kv="1.9274" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="FR_hip_joint" joint="FR_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="FR_thigh_joint" joint="FR_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="FR_calf_joint" joint="FR_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="FL_hip_joint" joint="FL_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="FL_thigh_joint" joint="FL_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="FL_calf_joint" joint="FL_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="RR_hip_joint" joint="RR_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="RR_thigh_joint" joint="RR_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="RR_calf_joint" joint="RR_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="RL_hip_joint" joint="RL_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="RL_thigh_joint" joint="RL_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="RL_calf_joint" joint="RL_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
   </actuator>
 </mujoco>

@@ -18,7 +18,13 @@ bench_app = typer.Typer(
 )
 
 
-@bench_app.command("env")
+ENV_HELP = (
+    "Env steps per second of (a) raw batched physics (mujoco.rollout on the same models, substeps and "
+    "threads) and (b) the full environment with every randomisation on, and their ratio env/raw."
+)
+
+
+@bench_app.command("env", help=ENV_HELP)
 def bench_env_cmd(
     robots: str = typer.Option("unitree_a1", "--robots", "-r",
                                help="Robot set: 'all', a group (quadrupeds, humanoids, ...) or a comma-separated list."),
@@ -28,8 +34,6 @@ def bench_env_cmd(
     seed: int = typer.Option(0, "--seed", help="Seed of the environment and the random actions."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object instead of a table."),
 ) -> None:
-    """Env steps per second of (a) raw batched physics (mujoco.rollout, same models, substeps and
-    threads) and (b) the full environment with every randomisation on, and their ratio."""
     from ..env.bench import bench_env
     from ..registry import resolve_robot_set
 
@@ -48,6 +52,8 @@ def bench_env_cmd(
     t.add_row("raw physics (mujoco.rollout)", f"{res.raw_steps_per_s:,.0f}")
     t.add_row("environment (all randomisation on)", f"{res.env_steps_per_s:,.0f}")
     t.add_row("ratio env / raw", f"{res.ratio:.3f}")
+    t.add_row("raw physics, plain model.xml (no env sensors, shared model)", f"{res.raw_plain_steps_per_s:,.0f}")
+    t.add_row("ratio env / plain", f"{res.ratio_plain:.3f}")
     Console().print(t)
     if res.unstable:
         err.print(f"[yellow]{res.unstable} unstable environment(s) were reset during the run[/]")

@@ -84,9 +84,9 @@ def register(app: typer.Typer) -> None:
         json_out: bool = typer.Option(False, "--json", help="Print one JSON object per robot (a JSON list)."),
         seconds: float = typer.Option(10.0, "--seconds", min=0.05,
                                       help="Simulated seconds of the hold and zero-action tests."),
-        mjx_step: bool = typer.Option(True, "--mjx-step/--no-mjx-step",
-                                      help="Also jit and run one mjx.step on the CPU (about 10-20 s per "
-                                           "robot); without it only mjx.put_model is checked."),
+        mjx_step: bool = typer.Option(False, "--mjx-step/--no-mjx-step",
+                                      help="Also jit and run one mjx.step on the CPU (15-40 s of XLA "
+                                           "compile per robot); by default only mjx.put_model is checked."),
         exclude: Optional[str] = typer.Option(None, "--exclude", help="Comma-separated robots to skip."),
     ) -> None:
         """Physical sanity check of onboarded robots, without randomisation.

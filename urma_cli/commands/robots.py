@@ -9,6 +9,14 @@ from rich.console import Console
 from rich.table import Table
 
 
+def _short(source: str) -> str:
+    """``package://a1_description/urdf/a1.urdf`` → ``a1_description:a1.urdf`` (the table is narrow)."""
+    if source.startswith("package://"):
+        pkg, _, rel = source[len("package://"):].partition("/")
+        return f"{pkg}:{rel.rsplit('/', 1)[-1]}"
+    return source.rsplit("/", 1)[-1]
+
+
 def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON list instead of a table.")) -> None:
     """List the registry: name, morphology, joints, feet, mass, L×W×H, source, held-out."""
     from ..registry import load_robot, robot_names
@@ -20,12 +28,12 @@ def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON lis
     t = Table(title=f"urma registry ({len(rows)} robots)")
     for col, kw in (("name", {"no_wrap": True}), ("morphology", {}), ("joints", {"justify": "right"}),
                     ("feet", {"justify": "right"}), ("mass kg", {"justify": "right"}), ("L×W×H m", {"no_wrap": True}),
-                    ("source", {"overflow": "fold"}), ("held out", {})):
+                    ("source", {"overflow": "fold", "ratio": None}), ("held out", {})):
         t.add_column(col, **kw)
     for r in rows:
         t.add_row(r["name"], r["morphology"], str(r["joints"]),
                   str(r["feet"]) + ("" if r["foot_observations"] else " (no obs)"),
-                  f"{r['mass']:.2f}", " × ".join(f"{x:.2f}" for x in r["size"]), r["source"],
+                  f"{r['mass']:.2f}", " × ".join(f"{x:.2f}" for x in r["size"]), _short(r["source"]),
                   "yes" if r["held_out"] else "")
     Console().print(t)
 

@@ -5,6 +5,9 @@ of environments per robot, substeps and thread pool:
 
 raw   ``mujoco.rollout`` only: one call per robot per policy step, controls = nominal pose plus
       random offsets (pre-drawn), each call starting from the previous final state;
+plain the same on the robot's plain ``model.xml`` (no env sensors, one shared model), reported as
+      ``raw_plain_steps_per_s`` / ``ratio_plain`` (what the env's sensors and per-environment
+      model copies cost on top);
 env   ``MultiRobotEnv.step`` with every randomisation group on (EnvConfig defaults), random
       actions N(0, 0.5) (pre-drawn), curriculum at its end (all penalties computed).
 
@@ -18,10 +21,35 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
+
+from urma_cli.registry import load_model
 
 from .config import EnvConfig
 from .env import MultiRobotEnv
+
+FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
+
+
+class _RawBatch:
+    """One robot's batch for raw stepping: models, thread data, state and pre-drawn controls."""
+
+    def __init__(self, models, datas, state, control):
+        self.models, self.datas = models, datas
+        self.state = np.ascontiguousarray(state, dtype=np.float64).copy()
+        self.control = control
+        n, nstate = self.state.shape
+        m = models[0]
+        self.out = np.zeros((n, control.shape[2], nstate))
+        self.sens = np.zeros((n, control.shape[2], m.nsensordata)) if m.nsensordata else None
+        self.ws = np.zeros((n, m.nv))
+
+    def step(self, pool, i, nstep):
+        self.state[:, 0] = 0.0
+        pool.rollout(self.models, self.datas, self.state, self.control[i], skip_checks=True, nstep=nstep,
+                     initial_warmstart=self.ws, state=self.out, sensordata=self.sens, chunk_size=None)
+        self.state[:] = self.out[:, -1]
 
 
 @dataclass
@@ -34,6 +62,8 @@ class BenchResult:
     raw_steps_per_s: float
     env_steps_per_s: float
     ratio: float
+    raw_plain_steps_per_s: float
+    ratio_plain: float
     raw_batches: int
     env_batches: int
     unstable: int
@@ -42,26 +72,22 @@ class BenchResult:
         return dict(self.__dict__)
 
 
-def _interleaved(fn_a, fn_b, seconds: float, block: int = 5) -> tuple[int, float, int, float]:
-    """Run ``block`` calls of a, then of b, alternating until each has run ``seconds``; returns
-    (calls_a, time_a, calls_b, time_b). Alternating keeps a load change on the machine from
-    favouring one of the two."""
-    fn_a()
-    fn_b()
-    na = nb = 0
-    ta = tb = 0.0
-    while ta < seconds or tb < seconds:
-        t0 = time.perf_counter()
-        for _ in range(block):
-            fn_a()
-        ta += time.perf_counter() - t0
-        t0 = time.perf_counter()
-        for _ in range(block):
-            fn_b()
-        tb += time.perf_counter() - t0
-        na += block
-        nb += block
-    return na, ta, nb, tb
+def _interleaved(fns, seconds: float, block: int = 5) -> list[tuple[int, float]]:
+    """Run ``block`` calls of each function in turn until each has run ``seconds``; returns
+    [(calls, time)] per function. Alternating keeps a load change on the machine from favouring
+    one of them."""
+    for f in fns:
+        f()
+    calls = [0] * len(fns)
+    times = [0.0] * len(fns)
+    while min(times) < seconds:
+        for i, f in enumerate(fns):
+            t0 = time.perf_counter()
+            for _ in range(block):
+                f()
+            times[i] += time.perf_counter() - t0
+            calls[i] += block
+    return list(zip(calls, times))
 
 
 def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: int = 0, seed: int = 0,
@@ -75,26 +101,30 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
         rng = np.random.default_rng(seed)
         bank = (rng.normal(size=(16, B, J)) * 0.5).astype(np.float32)
         # raw physics on the same models (the env's per-environment randomised copies)
-        raw = []
+        raw, plain = [], []
         for s in env.slots:
             ph = s.phys
-            models = list(ph.models)
-            state = ph.state.copy()
             ctrl = s.table.nominal.nominal + s.table.nominal.sigma_a * rng.normal(size=(16, ph.n, ph.nu)) * 0.5
-            control = np.repeat(ctrl[:, :, None, :], ph.substeps, axis=2)
-            raw.append((ph, models, state, np.ascontiguousarray(control),
-                        np.zeros((ph.n, ph.substeps, ph.nstate)), np.zeros((ph.n, ph.substeps, ph.nsens)),
-                        np.zeros((ph.n, ph.nv))))
+            control = np.ascontiguousarray(np.repeat(ctrl[:, :, None, :], ph.substeps, axis=2))
+            raw.append(_RawBatch(list(ph.models), ph.datas, ph.state, control))
+            m = load_model(s.robot.model_path)
+            m.opt.timestep = cfg.timestep
+            d = mujoco.MjData(m)
+            s0 = np.empty(mujoco.mj_stateSize(m, FULL))
+            mujoco.mj_getState(m, d, s0, FULL)
+            state = np.tile(s0, (ph.n, 1))
+            state[:, 1:1 + m.nq] = ph.state[:, ph.qpos_i:ph.qpos_i + ph.nq]
+            plain.append(_RawBatch([m] * ph.n, [mujoco.MjData(m) for _ in ph.datas], state, control))
         k = [0]
 
-        def raw_step():
+        def raw_step(batches=raw):
             i = k[0] % 16
             k[0] += 1
-            for ph, models, state, control, out, sens, ws in raw:
-                state[:, 0] = 0.0
-                env._pool.rollout(models, ph.datas, state, control[i], skip_checks=True, nstep=ph.substeps,
-                                  initial_warmstart=ws, state=out, sensordata=sens, chunk_size=None)
-                state[:] = out[:, -1]
+            for b in batches:
+                b.step(env._pool, i, cfg.substeps)
+
+        def plain_step():
+            raw_step(plain)
 
         def env_step():
             i = k[0] % 16
@@ -102,14 +132,16 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
             env.step(bank[i])
 
         if progress:
-            progress("raw physics and environment (interleaved)")
+            progress("raw physics, environment and plain-model physics (interleaved)")
         unstable0 = env.total_unstable
-        nr, tr, ne, te = _interleaved(raw_step, env_step, seconds)
+        (nr, tr), (ne, te), (np_, tp) = _interleaved([raw_step, env_step, plain_step], seconds)
         raw_sps = nr * B / tr
         env_sps = ne * B / te
+        plain_sps = np_ * B / tp
         return BenchResult(
             robots=env.robot_names, envs_per_robot=envs_per_robot, num_envs=B, threads=cfg.num_threads,
             substeps=cfg.substeps, raw_steps_per_s=raw_sps, env_steps_per_s=env_sps,
-            ratio=env_sps / raw_sps, raw_batches=nr, env_batches=ne, unstable=env.total_unstable - unstable0)
+            ratio=env_sps / raw_sps, raw_plain_steps_per_s=plain_sps, ratio_plain=env_sps / plain_sps,
+            raw_batches=nr, env_batches=ne, unstable=env.total_unstable - unstable0)
     finally:
         env.close()

@@ -3,14 +3,20 @@
 Per robot: the model of ``model.xml`` (meshes dropped) plus sensors this module adds to the
 MjSpec, so that everything the task needs per substep is computed in C inside the rollout:
 
-* one ``contact`` sensor per foot geom against the floor (``found``),
-* one ``contact`` sensor for the trunk body against the floor (termination),
-* one ``contact`` sensor per other collision geom of the robot against the floor (T12),
+* one ``contact`` sensor per foot geom against the floor (``found`` = number of contacts),
+* one ``contact`` sensor per robot body that has a non-foot collision geom, the trunk first,
+  against the floor; a body's own foot contacts are subtracted, so "body touches the floor"
+  means a non-foot geom of it does (trunk: termination; all: T12 counts such bodies, as the
+  reference implementation counts collision groups such as trunk, thigh, calf),
 * one ``actuatorfrc`` sensor per actuator (T9).
+(Per-body rather than per-geom sensors: measured 10-15 % less physics time on humanoids with
+50 collision geoms; sensors on just the feet and the trunk cost next to nothing.)
 
 Sensor values of a substep are computed in ``mj_forward`` *before* that substep's integration,
 so over the 4 substeps of a policy step they cover the states 0..3 of that step; contacts are
-OR-ed over the substeps ("touched during the policy step"), torques averaged (tau^2).
+OR-ed over the substeps ("touched during the policy step"), torques averaged (tau^2). A contact
+is any contact MuJoCo finds (penetration within the margin); the templates'
+``feet.contact_force_threshold`` is not used.
 
 The PD law runs inside the physics step: actuators are MuJoCo position actuators with
 ``gainprm[0] = kp``, ``biasprm[1:3] = (-kp, -kd)``, ``forcerange = +-torque limit``; the env
@@ -49,8 +55,7 @@ def _floor_geoms(model: mujoco.MjModel) -> list[int]:
 @dataclass
 class SensorLayout:
     foot: np.ndarray        # [F] sensordata addresses
-    trunk: int
-    collision: np.ndarray   # [G]
+    body: np.ndarray        # [K] collision bodies, the trunk first
     actuator: np.ndarray    # [nu]
 
 
@@ -101,27 +106,29 @@ class RobotPhysics:
         self.foot_geoms = np.array([self._id(base, mujoco.mjtObj.mjOBJ_GEOM, f["geom"]) for f in robot.feet], dtype=np.int64)
         robot_geoms = [g for g in range(base.ngeom)
                        if base.geom_bodyid[g] != 0 and (base.geom_contype[g] or base.geom_conaffinity[g])]
-        self.collision_geoms = np.array([g for g in robot_geoms if g not in set(self.foot_geoms.tolist())], dtype=np.int64)
+        foot_set = set(self.foot_geoms.tolist())
+        self.collision_geoms = np.array([g for g in robot_geoms if g not in foot_set], dtype=np.int64)
+        # collision bodies: bodies with a non-foot collision geom, the trunk first
+        bodies = [self.trunk_body] + sorted({int(base.geom_bodyid[g]) for g in self.collision_geoms} - {self.trunk_body})
+        self.collision_bodies = np.array(bodies, dtype=np.int64)
+        # feet_on_body[k, f] = 1 if foot geom f belongs to collision body k (its contacts are subtracted)
+        self.feet_on_body = np.array([[1.0 if int(base.geom_bodyid[g]) == b else 0.0 for g in self.foot_geoms]
+                                      for b in bodies]).reshape(len(bodies), len(self.foot_geoms))
         # sensors
-        for s in list(spec.sensors):
-            spec.delete(s)
+        for sen in list(spec.sensors):
+            spec.delete(sen)
         names = [mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, int(g)) for g in self.foot_geoms]
         for i, g in enumerate(names):
             spec.add_sensor(name=f"_urma_foot{i}", type=mujoco.mjtSensor.mjSENS_CONTACT,
                             objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=g,
                             reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
-        spec.add_sensor(name="_urma_trunk", type=mujoco.mjtSensor.mjSENS_CONTACT,
-                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=trunk_name,
-                        reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
-        unnamed = []
-        for i, g in enumerate(self.collision_geoms):
-            gname = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, int(g))
-            if not gname:
-                unnamed.append(int(g))
-                gname = f"_urma_geom{g}"
-                spec.geoms[int(g)].name = gname
-            spec.add_sensor(name=f"_urma_col{i}", type=mujoco.mjtSensor.mjSENS_CONTACT,
-                            objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=gname,
+        for i, b in enumerate(bodies):
+            bname = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, int(b))
+            if not bname:
+                bname = f"_urma_body{b}"
+                spec.bodies[int(b)].name = bname
+            spec.add_sensor(name=f"_urma_body{i}", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                            objtype=mujoco.mjtObj.mjOBJ_BODY, objname=bname,
                             reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=floor_name, intprm=[_FOUND, 0, 1])
         for i, a in enumerate(self.act_ids):
             aname = mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_ACTUATOR, int(a))
@@ -136,11 +143,14 @@ class RobotPhysics:
             raise UrmaError(f"MuJoCo cannot compile the model with the env's sensors: {str(exc).splitlines()[0]}",
                             path=path) from None
         self.model = model
-        adr = lambda name: int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])  # noqa: E731
+        sid = lambda name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)  # noqa: E731
+        adr = lambda name: int(model.sensor_adr[sid(name)])  # noqa: E731
+        for i, b in enumerate(bodies):  # the sensors watch the bodies meant
+            if int(model.sensor_objid[sid(f"_urma_body{i}")]) != int(b):
+                raise UrmaError("internal: collision sensor bound to the wrong body", path=path)
         self.sensors = SensorLayout(
             foot=np.array([adr(f"_urma_foot{i}") for i in range(len(self.foot_geoms))], dtype=np.int64),
-            trunk=adr("_urma_trunk"),
-            collision=np.array([adr(f"_urma_col{i}") for i in range(len(self.collision_geoms))], dtype=np.int64),
+            body=np.array([adr(f"_urma_body{i}") for i in range(len(bodies))], dtype=np.int64),
             actuator=np.array([adr(f"_urma_frc{i}") for i in range(len(self.act_ids))], dtype=np.int64),
         )
         # state layout (mjSTATE_FULLPHYSICS = time, qpos, qvel, act, ...)
@@ -174,11 +184,11 @@ class RobotPhysics:
         self.geom_solref0 = model.geom_solref.copy()
         self.total_mass0 = float(model.body_mass[1:].sum())
 
-    @staticmethod
-    def _id(model, objtype, name) -> int:
+    def _id(self, model, objtype, name) -> int:
         i = mujoco.mj_name2id(model, objtype, name)
         if i < 0:
-            raise UrmaError(f"model has no {objtype.name[6:].lower()} named '{name}'")
+            raise UrmaError(f"model has no {objtype.name[6:].lower()} named '{name}' (named in robot.yaml)",
+                            path=self.robot.model_path)
         return i
 
     # ------------------------------------------------------------------ models
@@ -235,6 +245,20 @@ class RobotPhysics:
                      skip_checks=True, nstep=self.substeps, initial_warmstart=self.warmstart,
                      state=self.out_state, sensordata=self.out_sens, chunk_size=None)
         self.state[:] = self.out_state[:, -1]
+
+    def contacts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """From the last step's sensors: foot contact [N, F] and trunk contact [N] during the
+        policy step (any substep), the number of non-foot bodies that touched the floor [N] and
+        the mean squared actuator force [N, nu]."""
+        sens = self.out_sens
+        feet = sens[:, :, self.sensors.foot]                       # [N, S, F] contact counts
+        body = sens[:, :, self.sensors.body]                       # [N, S, K]
+        if feet.shape[-1]:
+            body = body - feet @ self.feet_on_body.T
+        touched = (body > 0.5).any(axis=1)                         # [N, K]
+        tau = sens[:, :, self.sensors.actuator]
+        tau_sq = np.einsum("nsj,nsj->nj", tau, tau) * (1.0 / self.substeps)
+        return (feet > 0.5).any(axis=1), touched[:, 0], touched.sum(axis=1), tau_sq
 
     def unstable(self, threshold: float) -> np.ndarray:
         """[N] bool: NaN/inf/huge state or a reset inside mj_step (time not as expected)."""

@@ -231,13 +231,12 @@ class MultiRobotEnv:
             if bad.any():
                 ph.state[bad] = ph.state0
             self._read_state(s)
-            sens = ph.out_sens
+            foot_c, trunk_c, ncol, tsq = ph.contacts()
             if s.F:
-                contact[rows, :s.F] = (sens[:, :, ph.sensors.foot] > 0).any(axis=1)
-            trunk_contact[rows] = (sens[:, :, ph.sensors.trunk] > 0).any(axis=1)
-            if len(ph.sensors.collision):
-                n_col[rows] = (sens[:, :, ph.sensors.collision] > 0).any(axis=1).sum(axis=1)
-            tau_sq[rows, :s.J] = (sens[:, :, ph.sensors.actuator] ** 2).mean(axis=1)
+                contact[rows, :s.F] = foot_c
+            trunk_contact[rows] = trunk_c
+            n_col[rows] = ncol
+            tau_sq[rows, :s.J] = tsq
             unstable[rows] = bad
         if unstable.any():
             tau_sq[unstable] = 0.0
@@ -264,23 +263,24 @@ class MultiRobotEnv:
             joint_mask=self.joint_mask, height=height, nominal_height=self.nominal_height,
             n_collisions=n_col, contact=contact, air_time_prev=air_prev, foot_mask=self.foot_real,
             pair_left=self.pair_left, pair_right=self.pair_right, pair_mask=self.pair_mask, dt=self.dt)
-        reward, weighted = task.combine_rewards(np, terms, self.coefficients, self.curriculum(), self.dt)
+        curriculum = self.curriculum()
+        reward, weighted = task.combine_rewards(np, terms, self.coefficients, curriculum, self.dt)
         xy_err, yaw_err = task.tracking_errors(np, lin_vel, self.ang_vel, self.command)
         terminated = task.terminations(np, height_kind=self.height_kind, trunk_contact=trunk_contact,
                                        height=height, min_height=self.min_height)
         terminated |= unstable
         if unstable.any():
             reward = np.where(unstable, 0.0, reward)
-            for k in weighted:
-                weighted[k] = np.where(unstable, 0.0, weighted[k])
+            weighted = np.where(unstable[:, None], 0.0, weighted)
             xy_err = np.where(unstable, 0.0, xy_err)
             yaw_err = np.where(unstable, 0.0, yaw_err)
         self.episode_step += 1
         truncated = task.truncations(np, self.episode_step, cfg.episode_steps) & ~terminated
         self.episode_return += reward
         done = terminated | truncated
+        w32 = weighted.astype(np.float32)
         info: dict[str, Any] = {
-            "reward_terms": {k: v.astype(np.float32) for k, v in weighted.items()},
+            "reward_terms": {k: w32[:, i] for i, k in enumerate(REWARD_TERMS)},
             "xy_error": xy_err.astype(np.float32),
             "yaw_error": yaw_err.astype(np.float32),
             "unstable": int(unstable.sum()),
@@ -288,19 +288,22 @@ class MultiRobotEnv:
             "done": done.copy(),
             "episode_return": np.where(done, self.episode_return, 0.0).astype(np.float32),
             "episode_length": np.where(done, self.episode_step, 0).astype(np.int64),
-            "curriculum": self.curriculum().astype(np.float32),
+            "curriculum": curriculum.astype(np.float32),
         }
         self.total_unstable += info["unstable"]
         # bookkeeping for the next step
         self.last_action = a
         self.contact = contact
         self.air_time = new_air
+        if truncated.any():
+            # observation of the final states before the automatic reset (value bootstrapping)
+            info["final_obs"] = self._observe()
         self._push()
         if done.any():
             self._reset_rows(done)
         u = self.rng.random(B)
         new = self.rng.random((B, 3))
-        self.command = task.resample_commands(np, self.command, u, new, cfg.command_resample_prob)
+        self.command[:] = task.resample_commands(np, self.command, u, new, cfg.command_resample_prob)
         for s in self.slots:
             if s.model_randomized or s.spec.on("delay"):
                 u = self.rng.random(cfg.envs_per_robot)

@@ -17,7 +17,18 @@ Choices where SPEC is silent:
     are kp_seen * kp_scale * strength, kd_seen * kd_scale * strength, and the force range
     +- torque_limit * strength;
   * the ground friction is written to every geom (MuJoCo mixes friction by max), the contact
-    stiffness/damping as direct solref (-stiffness, -damping) to every geom.
+    stiffness/damping as direct solref (-stiffness, -damping) to every geom;
+  * the joint velocity limit is enforced by clipping the joint velocities after each policy
+    step (MuJoCo has no velocity limit);
+  * the action delay holds the previous policy action for one step; delays above 1 act as 1;
+  * pushes act on the horizontal (x, y) trunk velocity in the world frame, each push picks
+    ``set`` or ``add`` uniformly from ``modes``; ``pushes.probability`` is per step;
+  * initial state: joint positions nominal x U(joint_position_scale) per joint, clipped to the
+    range; roll/pitch/yaw, joint and trunk velocities uniform; the trunk starts at the nominal
+    height, lifted so that no geom penetrates the floor;
+  * parameters (all groups above except noise/dropout/pushes/initial state) are resampled per
+    environment with ``resample_probability`` per step, and once when the env is created;
+    commands are resampled with EnvConfig.command_resample_prob and at every reset.
 """
 
 from __future__ import annotations

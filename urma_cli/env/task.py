@@ -26,7 +26,8 @@ the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
   T7  counts joints outside the central 90 % of their (sampled) range (midpoint +- 0.45 range).
   T8  joint acceleration is the finite difference (qdot_t - qdot_{t-1}) / dt over a policy step.
   T9  torque is the actuator force, mean of tau^2 over the physics substeps.
-  T12 counts the robot's non-foot collision geoms touching the floor during the policy step.
+  T12 counts the robot's bodies whose non-foot collision geoms touch the floor during the policy
+      step (the trunk included; as the reference implementation counts collision groups).
   T13 is taken literally from the paper: -sum_f contact_f (t_air_f - 0.5) where t_air_f is the
       time the foot had been in the air before this step (0 for a foot that stayed on the
       ground). NB: the authors' reference code adds this term with the opposite sign
@@ -197,8 +198,9 @@ def reward_terms(
     half = 0.5 * SOFT_LIMIT * (range_hi - range_lo)
     outside = ((q < mid - half) | (q > mid + half)).astype(q.dtype) * m
     qdd = (qd - qd_prev) / dt
-    no_left = 1.0 - xp.take_along_axis(cf, pair_left, axis=1)
-    no_right = 1.0 - xp.take_along_axis(cf, pair_right, axis=1)
+    P = pair_left.shape[1]
+    no_lr = 1.0 - xp.take_along_axis(cf, xp.concatenate([pair_left, pair_right], axis=1), axis=1)
+    no_left, no_right = no_lr[:, :P], no_lr[:, P:]
     return {
         "xy_velocity": xp.exp(-xy_err / TRACKING_SIGMA),
         "yaw_rate": xp.exp(-yaw_err / TRACKING_SIGMA),
@@ -228,16 +230,14 @@ def combine_rewards(xp, terms, coefficients, curriculum, dt):
     """Weighted terms and the clipped total.
 
     ``coefficients`` [B, 14] in REWARD_TERMS order, ``curriculum`` [B] (applied to T3..T14).
-    Returns (reward [B] = max(sum_i coef_i * c_i * dt * term_i, 0), weighted {name: [B]}).
+    Returns (reward [B] = max(sum_i coef_i * c_i * dt * term_i, 0), weighted [B, 14] in
+    REWARD_TERMS order).
     """
-    weighted = {}
-    total = 0.0
-    for i, name in enumerate(REWARD_TERMS):
-        ramp = 1.0 if name in TRACKING_TERMS else curriculum
-        w = coefficients[:, i] * ramp * dt * terms[name]
-        weighted[name] = w
-        total = total + w
-    return xp.maximum(total, 0.0), weighted
+    stacked = xp.stack([terms[name] for name in REWARD_TERMS], axis=-1)
+    penalty = xp.asarray([name not in TRACKING_TERMS for name in REWARD_TERMS])
+    ramp = xp.where(penalty, xp.asarray(curriculum)[..., None] * xp.ones_like(stacked), 1.0)
+    weighted = coefficients * ramp * dt * stacked
+    return xp.maximum(xp.sum(weighted, axis=-1), 0.0), weighted
 
 
 def tracking_errors(xp, lin_vel, ang_vel, command):

@@ -164,7 +164,7 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig)
             mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), batch)
             (_, stats), grads = grad_fn(st.params, mb)
             updates, opt_state = optimizer.update(grads, st.opt_state, st.params)
-            stats["grad_norm"] = optax.global_norm(grads)
+            stats["grad_norm"] = optax.tree.norm(grads)
             return TrainState(optax.apply_updates(st.params, updates), opt_state), stats
 
         def epoch_step(st: TrainState, k):

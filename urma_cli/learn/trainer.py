@@ -23,6 +23,7 @@ Choices where SPEC is silent:
 
 from __future__ import annotations
 
+import functools
 import math
 import signal
 import time
@@ -117,8 +118,8 @@ class Trainer:
         self.obs = self.env.reset()
         init_key, self.key = jax.random.split(self.key)
         sample = jax.tree_util.tree_map(lambda x: np.asarray(x)[:2], self.obs)
-        params = self.net.init(init_key, sample)
-        self.optimizer = ppo.make_optimizer(cfg.ppo)
+        params = _jitted_init(self.net)(init_key, sample)
+        self.optimizer, self.act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo)
         self.state = ppo.TrainState(params, self.optimizer.init(params))
         if latest is not None:
             self.state, meta = load_checkpoint(latest, self.state)
@@ -127,10 +128,6 @@ class Trainer:
             self.wall_time = float(meta.get("wall_time", 0.0))
             self.key = key_from_json(meta["jax_key"])
         self.policy_params = networks.policy_param_count(self.state.params)
-        self.act = ppo.make_act_fn(self.net)
-        self.value = ppo.make_value_fn(self.net)
-        self.update = ppo.make_update_fn(self.net, self.optimizer, cfg.ppo)
-        self.gae = jax.jit(ppo.compute_gae, static_argnums=(4, 5))
         self.stats = {n: RobotStats() for n in self.robot_names}
         self.last_checkpoint_step = self.steps_per_robot
         self.resumed_from = latest
@@ -341,6 +338,26 @@ class Trainer:
         close = getattr(self.env, "close", None)
         if close is not None:
             close()
+
+
+@functools.lru_cache(maxsize=8)
+def learner_functions(net, ppo_cfg):
+    """(optimizer, act, value, update, gae) for a network and PPO config, built once per process
+    so that a resumed or repeated run in the same process reuses the compiled functions."""
+    import jax
+
+    from . import ppo
+
+    optimizer = ppo.make_optimizer(ppo_cfg)
+    return (optimizer, ppo.make_act_fn(net), ppo.make_value_fn(net), ppo.make_update_fn(net, optimizer, ppo_cfg),
+            jax.jit(ppo.compute_gae, static_argnums=(4, 5)))
+
+
+@functools.lru_cache(maxsize=8)
+def _jitted_init(net):
+    import jax
+
+    return jax.jit(net.init)
 
 
 def _default_env_factory(robots, cfg: TrainConfig, seed: int):

@@ -134,19 +134,21 @@ def oriented_box(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def shape_points(kind: str, pose: np.ndarray, size) -> np.ndarray:
-    """Extreme points of a primitive in the frame of ``pose`` (for bounding boxes)."""
+    """Points whose bounding box is the exact axis-aligned bounding box of a primitive posed
+    with ``pose`` (in the frame ``pose`` maps into)."""
+    R, p = pose[:3, :3], pose[:3, 3]
     if kind == "box":
         hx, hy, hz = size
         c = np.array([[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    elif kind == "sphere":
-        r = size[0]
-        c = np.array([[sx * r, sy * r, sz * r] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    elif kind == "capsule":
+        return c @ R.T + p
+    offsets = np.concatenate([np.eye(3), -np.eye(3)])
+    if kind == "sphere":
+        return p + size[0] * offsets
+    if kind == "capsule":
         r, h = size
-        c = np.array([[sx * r, sy * r, sz * (h + r)] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    else:
-        raise ValueError(kind)
-    return c @ pose[:3, :3].T + pose[:3, 3]
+        ends = np.stack([p + R[:, 2] * h, p - R[:, 2] * h])
+        return (ends[:, None, :] + r * offsets[None]).reshape(-1, 3)
+    raise ValueError(kind)
 
 
 def lowest_point(kind: str, pose: np.ndarray, size) -> float:

@@ -23,7 +23,12 @@ def _load(path: Path, fmt: str):
     try:
         if fmt == "urdf":
             return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
-        return pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer())
+        model = pin.buildModelFromMJCF(str(path))
+        if model.njoints < 2 or model.joints[1].shortname() != "JointModelFreeFlyer":
+            model = pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer(), "root")
+            if isinstance(model, tuple):
+                model = model[0]
+        return model
     except Exception as exc:
         raise UrmaError(f"Pinocchio cannot read the model ({str(exc).splitlines()[0]})", path=path) from None
 
@@ -36,7 +41,7 @@ def _set(model, q: np.ndarray, jid: int, value: float) -> None:
         q[j.idx_q] = value
 
 
-def describe(path: Path, fmt: str, st: Structure) -> dict:
+def describe(path: Path, fmt: str, st: Structure, offsets: dict | None = None) -> dict:
     """``joints`` (position, axis, child_joints) and ``feet`` (position) in the trunk frame."""
     import pinocchio as pin
 
@@ -79,6 +84,7 @@ def describe(path: Path, fmt: str, st: Structure) -> dict:
             "child_joints": sum(1 for c, p in parent_of.items() if p == j.name),
         })
     out_feet = []
+    offsets = offsets or {}
     for f in st.feet:
         body = st.bodies[f.body]
         if not model.existFrame(f.link):
@@ -86,6 +92,7 @@ def describe(path: Path, fmt: str, st: Structure) -> dict:
         fid = model.getFrameId(f.link)
         M = data.oMf[fid]
         local = np.linalg.inv(body.link_T[f.link]) @ f.geom.pose  # foot link <- geom
-        p = M.rotation @ local[:3, 3] + M.translation
+        offset = offsets.get(f.link, np.zeros(3))  # MJCF: Pinocchio's frame is the body frame
+        p = M.rotation @ (local[:3, 3] + offset) + M.translation
         out_feet.append({"name": f.name, "position": R0.T @ (p - p0)})
     return {"joints": out_joints, "feet": out_feet, "pin_mass": float(pin.computeTotalMass(full))}

@@ -21,7 +21,7 @@ from ..errors import UrmaError
 from ..paths import registry_dir, resolve_uri
 from ..yamlio import dump_yaml
 from .geometry import package_uri, shape_points
-from .pose import clip_into, find_srdf, read_group_state
+from .pose import clip_into, find_srdf, has_group_states, read_group_state
 from .structure import Structure, build
 from .xmlsafe import detect_format, read_xml
 
@@ -87,6 +87,9 @@ def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str
         raise UrmaError(f"--pose {opts.pose}: no SRDF found beside the model (give --srdf)", path=src.path)
     values: dict[str, float] = {}
     source = "heuristic: zero clipped into range"
+    if srdf is not None and not opts.srdf and not opts.pose and not has_group_states(srdf):
+        notes.append(f"{srdf.name} beside the model has no group_state: heuristic nominal pose")
+        srdf = None
     if srdf is not None:
         pose, values = read_group_state(srdf, opts.pose)
         source = f"{package_uri(srdf) or srdf.name}#{pose}"
@@ -135,21 +138,31 @@ def stand_test(model_path: Path, joints: list[str], nominal: list[float], second
     from ..registry import load_model
 
     m = load_model(model_path, visual=False)
-    d = mujoco.MjData(m)
-    q0 = np.asarray(nominal)
-    d.qpos[7:7 + len(q0)] = q0
-    d.ctrl[:] = q0
-    mujoco.mj_forward(m, d)
-    h0 = float(d.qpos[2])
-    steps = int(round(seconds / m.opt.timestep))
-    mujoco.mj_step(m, d, nstep=steps)
-    z_axis = d.xmat[1].reshape(3, 3)[:, 2]
-    tilt = float(np.degrees(np.arccos(np.clip(z_axis[2], -1, 1))))
-    h = float(d.qpos[2])
-    finite = bool(np.all(np.isfinite(d.qpos)))
-    stood = finite and h > 0.5 * h0 and tilt < 25.0
-    return {"stood": stood, "start_height": round(h0, 4), "height": round(h, 4) if finite else None,
-            "tilt_deg": round(tilt, 2) if finite else None, "seconds": seconds}
+
+    def hold(model) -> tuple[bool, float, float, float]:
+        d = mujoco.MjData(model)
+        q0 = np.asarray(nominal)
+        d.qpos[7:7 + len(q0)] = q0
+        d.ctrl[:] = q0
+        mujoco.mj_forward(model, d)
+        h0 = float(d.qpos[2])
+        mujoco.mj_step(model, d, nstep=int(round(seconds / model.opt.timestep)))
+        z_axis = d.xmat[1].reshape(3, 3)[:, 2]
+        tilt = float(np.degrees(np.arccos(np.clip(z_axis[2], -1, 1))))
+        h = float(d.qpos[2])
+        finite = bool(np.all(np.isfinite(d.qpos)))
+        return finite and h > 0.5 * h0 and tilt < 25.0, h0, (h if finite else float("nan")), tilt
+
+    stood, h0, h, tilt = hold(m)
+    out = {"stood": bool(stood), "start_height": round(h0, 4), "height": round(h, 4),
+           "tilt_deg": round(tilt, 2), "seconds": seconds}
+    if not stood:  # same model with 10x stiffer PD and unlimited torque: model or gains?
+        m.actuator_gainprm[:, 0] *= 10
+        m.actuator_biasprm[:, 1] *= 10
+        m.actuator_biasprm[:, 2] *= 10
+        m.actuator_forcelimited[:] = 0
+        out["stood_stiff"] = bool(hold(m)[0])
+    return out
 
 
 def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
@@ -194,7 +207,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     say("computing the description with Pinocchio")
     from .kinematics import describe
 
-    kin = describe(file if fmt == "urdf" else src.path, fmt, st)
+    kin = describe(file, fmt, st, src.link_offsets)
     lo, hi = _bbox(st)
     size = hi - lo
     mass = float(st.total_mass)
@@ -273,7 +286,9 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
             f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)" if stand["stood"] else
             f"falls under PD at the nominal pose within {stand['seconds']:g} s (height {stand['height']} of "
             f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)"
-            + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3 else ""))
+            + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
+               else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
+               if stand.get("stood_stiff") else "; falls even with 10x stiffer PD"))
         info["repairs"] = repairs
         info["notes"] = notes
         (tmp / "robot.yaml").write_text(dump_yaml(info))

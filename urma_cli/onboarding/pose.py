@@ -34,6 +34,10 @@ def find_srdf(model: Path) -> Path | None:
     return best
 
 
+def has_group_states(srdf: Path) -> bool:
+    return bool(read_xml(srdf, "SRDF").findall("group_state"))
+
+
 def read_group_state(srdf: Path, pose: str | None) -> tuple[str, dict[str, float]]:
     root = read_xml(srdf, "SRDF")
     states = {gs.get("name"): gs for gs in root.findall("group_state")}

@@ -45,15 +45,18 @@ Scaling (when the robot is not the chosen one itself)
 
 Randomisation, termination and foot settings come from ``templates/<morphology>.yaml``; a
 height termination ``{kind: height, min_height_ratio: k}`` becomes ``{kind: height,
-min_height: k * nominal_height}``.
+min_height: k * nominal_height}`` (``nominal_height`` falls back to H when not given). No known
+robot has the morphology ``other``: such a robot gets the nearest robot of any morphology (its
+distance then includes the penalty) and the ``other`` template's trunk-contact termination.
 """
 
 from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
+from pathlib import Path
 from typing import Any
 
 from ..errors import UrmaError
@@ -147,27 +150,53 @@ def paper_robots() -> dict[str, KnownRobot]:
     return {r.name: r for r in _paper_cached(str(templates_dir() / PAPER_FILE))}
 
 
+_REGISTRY_FILES = ("robot.yaml", "description.yaml", "control.yaml", "rewards.yaml")
+
+
+@lru_cache(maxsize=256)
+def _registry_entry(path: str, signature: tuple) -> KnownRobot | None:
+    """One registry folder as a KnownRobot (None when unreadable); cached on the files' stats."""
+    from ..registry import load_robot
+
+    try:
+        r = load_robot(Path(path))
+        ctl, rew = r.control, r.rewards
+        return KnownRobot(
+            name=r.name, origin="registry", morphology=r.morphology, joints=len(r.joints),
+            mass=r.mass, size=tuple(r.size),  # type: ignore[arg-type]
+            kp=float(ctl["kp"]), kd=float(ctl["kd"]), sigma_a=float(ctl["sigma_a"]),
+            coefficients=_coefficients(rew.get("coefficients"), str(r.path / "rewards.yaml")),
+            curriculum_steps=int(rew["curriculum_steps"]),
+        )
+    except (UrmaError, KeyError, TypeError, ValueError, AttributeError):
+        return None  # an unreadable folder is `urma check`'s business, not the scaffolder's
+
+
+def _signature(folder: Path) -> tuple:
+    sig = []
+    for f in _REGISTRY_FILES:
+        try:
+            st = (folder / f).stat()
+            sig.append((f, st.st_mtime_ns, st.st_size))
+        except OSError:
+            sig.append((f, None, None))
+    return tuple(sig)
+
+
 def registry_robots(exclude: str | None = None) -> dict[str, KnownRobot]:
-    """Registry robots (not named like a paper robot nor like ``exclude``), alphabetical."""
-    from ..registry import load_robot, robot_names
+    """Registry robots (not named like a paper robot nor like ``exclude``), alphabetical;
+    folders that cannot be read are skipped."""
+    from ..registry import robot_names, robot_path
 
     paper = paper_robots()
     out: dict[str, KnownRobot] = {}
     for name in robot_names():
-        if name in paper or name == exclude:
+        folder = robot_path(name)
+        if name in paper or name == exclude or folder is None:
             continue
-        try:
-            r = load_robot(name)
-            ctl, rew = r.control, r.rewards
-            out[name] = KnownRobot(
-                name=name, origin="registry", morphology=r.morphology, joints=len(r.joints),
-                mass=r.mass, size=tuple(r.size),  # type: ignore[arg-type]
-                kp=float(ctl["kp"]), kd=float(ctl["kd"]), sigma_a=float(ctl["sigma_a"]),
-                coefficients=_coefficients(rew.get("coefficients"), str(r.path / "rewards.yaml")),
-                curriculum_steps=int(rew["curriculum_steps"]),
-            )
-        except (UrmaError, KeyError, TypeError, ValueError, AttributeError):
-            continue  # an unreadable folder is `urma check`'s business, not the scaffolder's
+        k = _registry_entry(str(folder), _signature(folder))
+        if k is not None:
+            out[name] = replace(k, name=name)
     return out
 
 

@@ -30,6 +30,7 @@ class Shape:
     file: Path | None = None
     uri: str = ""
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    points: np.ndarray | None = None  # mesh vertices in the shape frame, when already loaded
 
 
 @dataclass
@@ -77,6 +78,8 @@ class SourceRobot:
     links: dict[str, Link]
     joints: list[Joint]  # in file order
     notes: list[str] = field(default_factory=list)
+    # MJCF: link frame = body frame moved to the joint anchor by this offset (body frame)
+    link_offsets: dict[str, np.ndarray] = field(default_factory=dict)
 
     def children(self, link: str) -> list[Joint]:
         return [j for j in self.joints if j.parent == link]

@@ -206,7 +206,7 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
                     out.append(Geom("box", s.pose, (r, r, h), link))
             elif s.kind == "mesh":
                 try:
-                    pts = mesh_vertices(s.file, s.scale)
+                    pts = s.points if s.points is not None else mesh_vertices(s.file, s.scale)
                 except MeshError as exc:
                     ends = child_origins.get(link, [])
                     tip = np.mean(ends, 0) if ends else np.zeros(3)

@@ -35,9 +35,10 @@ def _mesh_file(uri: str, path: Path, what: str) -> Path:
 
 
 def _visual_uri(uri: str, file: Path) -> str:
-    if uri.startswith("package://"):
-        return uri
-    return package_uri(file) or uri  # relative paths stay relative (fixed up by the writer)
+    # package://<pkg>/<rel> for files of the installed example-robot-data (also when the URDF
+    # spells them package://example-robot-data/robots/<pkg>/...); other package:// URIs stay;
+    # plain relative paths are made relative to the robot folder by the writer
+    return package_uri(file) or uri
 
 
 def read_urdf(path: Path, xml_root) -> SourceRobot:

@@ -1,0 +1,70 @@
+"""Time `urma add-robot` for every registry robot built from example-robot-data (goal: < 10 s each).
+
+Each robot is onboarded in a fresh `urma` process (what a user waits for, imports included)
+into a temporary --out folder, with the exact options of scripts/build_registry.sh.
+
+    python benchmarks/bench_add_robot.py [--robots unitree_a1,talos] [--repeat 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+ROOT = Path(__file__).resolve().parent.parent
+GOAL_S = 10.0
+
+
+def registry_commands() -> dict[str, list[str]]:
+    """name -> add-robot arguments, parsed from scripts/build_registry.sh."""
+    out = {}
+    for line in (ROOT / "scripts" / "build_registry.sh").read_text().splitlines():
+        if not line.startswith("urma add-robot "):
+            continue
+        args = shlex.split(line.replace('"${OPTS[@]}"', ""))[2:]
+        out[args[args.index("--name") + 1]] = args
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robots", default="", help="comma-separated subset (default: all)")
+    ap.add_argument("--repeat", type=int, default=1)
+    a = ap.parse_args()
+    cmds = registry_commands()
+    wanted = [r for r in a.robots.split(",") if r] or list(cmds)
+    t = Table(title=f"urma add-robot wall time (fresh process each, goal < {GOAL_S:g} s)")
+    for col in ("robot", "joints", "best s", "mean s", "goal"):
+        t.add_column(col, justify="right" if col != "robot" else "left")
+    worst = 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in wanted:
+            times = []
+            for k in range(a.repeat):
+                cmd = [sys.executable, "-m", "urma_cli", "add-robot", *cmds[name], "--out", tmp, "--force", "--json"]
+                t0 = time.perf_counter()
+                proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+                times.append(time.perf_counter() - t0)
+                if proc.returncode != 0:
+                    raise SystemExit(f"{name}: add-robot failed: {proc.stderr.strip()}")
+            import json
+
+            res = json.loads(proc.stdout)
+            best, mean = min(times), sum(times) / len(times)
+            worst = max(worst, best)
+            t.add_row(name, str(len(res["joints"])), f"{best:.2f}", f"{mean:.2f}",
+                      "[green]ok[/]" if best < GOAL_S else "[red]slow[/]")
+    Console().print(t)
+    print(f"slowest: {worst:.2f} s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,261 @@
+"""`urma add-robot` on real robots: detection, description values against MuJoCo's own
+kinematics, MJX compilation, standing, determinism, atomic writes."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from urma_cli.main import main
+from urma_cli.registry import load_model, load_robot, robot_names
+from urma_cli.yamlio import load_yaml
+
+# name: (morphology, joints, feet, trunk)
+EXPECTED = {
+    "unitree_a1": ("quadruped", 12, ["FR_foot", "FL_foot", "RR_foot", "RL_foot"], "trunk"),
+    "unitree_go1": ("quadruped", 12, ["FR_foot", "FL_foot", "RR_foot", "RL_foot"], "base"),
+    "unitree_go2": ("quadruped", 12, ["FL_foot", "FR_foot", "RL_foot", "RR_foot"], "base"),
+    "anymal_b": ("quadruped", 12, ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"], "base"),
+    "anymal_c": ("quadruped", 12, ["LF_FOOT", "RF_FOOT", "LH_FOOT", "RH_FOOT"], "base_inertia"),
+    "solo12": ("quadruped", 12, ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"], "base_link"),
+    "hyq": ("quadruped", 12, ["lf_foot", "rf_foot", "lh_foot", "rh_foot"], "base_link"),
+    "bolt": ("biped", 6, ["FL_FOOT", "FR_FOOT"], "base_link"),
+    "talos": ("humanoid", 24, ["left_sole_link", "right_sole_link"], "base_link"),
+    "unitree_g1": ("humanoid", 23, ["left_ankle_roll_link", "right_ankle_roll_link"], "pelvis"),
+}
+KINEMATICS_ROBOTS = ["unitree_a1", "anymal_c", "solo12", "talos", "unitree_g1", "bolt"]
+
+
+def run_cli(args, monkeypatch, capsys):
+    monkeypatch.setattr(sys, "argv", ["urma", *args])
+    code = 0
+    try:
+        main()
+    except SystemExit as exc:
+        code = exc.code or 0
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def nominal_data(robot):
+    m = load_model(robot.model_path)
+    d = mujoco.MjData(m)
+    d.qpos[2] = robot.info["nominal_height"]
+    d.qpos[7:] = robot.nominal_qpos
+    mujoco.mj_forward(m, d)
+    return m, d
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_detection_registry(name):
+    """Morphology, joints, feet and trunk as detected and stored for the registry robots."""
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose, resolve_source
+    from urma_cli.onboarding.structure import build
+    from urma_cli.onboarding.urdf import read_urdf
+    from urma_cli.onboarding.xmlsafe import read_xml
+
+    morph, nj, feet, trunk = EXPECTED[name]
+    r = load_robot(name)
+    assert (r.morphology, len(r.joints), [f["name"] for f in r.feet], r.info["trunk"]) == (morph, nj, feet, trunk)
+    # detection run again from the source (no files written): same answer
+    cmd = r.info["source"]["command"].split()
+    fix = cmd[cmd.index("--fix") + 1].strip("'").split(",") if "--fix" in cmd else []
+    file, _ = resolve_source(r.info["source"]["file"])
+    src = read_urdf(file, read_xml(file))
+    nominal, _ = nominal_pose(src, AddRobotOptions(path=str(file)), [])
+    st = build(src, nominal, fix, None, None, None)
+    assert st.morphology == morph and st.trunk == trunk
+    assert [f.name for f in st.feet] == feet and [j.name for j in st.joints] == r.joints
+
+
+@pytest.mark.parametrize("name", KINEMATICS_ROBOTS)
+def test_description_matches_mujoco(name):
+    """Joint positions/axes and foot positions of description.yaml (Pinocchio) against MuJoCo's
+    xanchor/xaxis/geom_xpos at the nominal pose, in the trunk frame."""
+    r = load_robot(name)
+    m, d = nominal_data(r)
+    tb = m.body(r.info["trunk"]).id
+    R, p = d.xmat[tb].reshape(3, 3), d.xpos[tb]
+    desc = {j["name"]: j for j in r.description["joints"]}
+    assert list(desc) == r.joints
+    for jn in r.joints:
+        jid = m.joint(jn).id
+        np.testing.assert_allclose(desc[jn]["position"], R.T @ (d.xanchor[jid] - p), atol=2e-5, err_msg=jn)
+        np.testing.assert_allclose(desc[jn]["axis"], R.T @ d.xaxis[jid], atol=2e-5, err_msg=jn)
+        assert desc[jn]["range"] == pytest.approx(list(m.jnt_range[jid]), abs=1e-5)
+        assert desc[jn]["armature"] == pytest.approx(m.dof_armature[m.jnt_dofadr[jid]], abs=1e-9)
+        assert desc[jn]["armature"] > 0
+    # child_joints: controlled joints whose nearest controlled ancestor is this joint
+    for jn in r.joints:
+        jid = m.joint(jn).id
+        count = 0
+        for other in r.joints:
+            b = m.body_parentid[m.jnt_bodyid[m.joint(other).id]]
+            while b > 0 and m.body_jntnum[b] == 0:
+                b = m.body_parentid[b]
+            if b > 0 and m.body_jntadr[b] == jid:
+                count += 1
+        assert desc[jn]["child_joints"] == count, jn
+    for f, fd in zip(r.feet, r.description["feet"]):
+        gid = m.geom(f["geom"]).id
+        np.testing.assert_allclose(fd["position"], R.T @ (d.geom_xpos[gid] - p), atol=2e-5, err_msg=f["name"])
+    assert r.mass == pytest.approx(float(m.body_subtreemass[1]), rel=1e-5)
+    lo, hi = np.asarray(r.description["bbox"]["min"]), np.asarray(r.description["bbox"]["max"])
+    np.testing.assert_allclose(r.size, hi - lo, atol=1e-5)
+    # the lowest point of the bounding box is the floor: feet touch it in the nominal pose
+    assert lo[2] == pytest.approx(-r.info["nominal_height"], abs=2e-3)
+
+
+@pytest.mark.parametrize("name", KINEMATICS_ROBOTS)
+def test_model_contract(name):
+    """Actuators, gains, limits, contact filtering and primitive collisions of model.xml."""
+    r = load_robot(name)
+    m = load_model(r.model_path)
+    assert m.opt.timestep == pytest.approx(0.005)
+    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    assert m.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE and m.njnt == len(r.joints) + 1
+    assert [m.joint(i).name for i in range(1, m.njnt)] == r.joints  # qpos order
+    assert [m.actuator(i).name for i in range(m.nu)] == r.joints
+    desc = {j["name"]: j for j in r.description["joints"]}
+    for i, jn in enumerate(r.joints):
+        assert m.actuator_trnid[i, 0] == m.joint(jn).id
+        assert m.actuator_gainprm[i, 0] == pytest.approx(r.control["kp"])
+        assert -m.actuator_biasprm[i, 2] == pytest.approx(r.control["kd"])
+        assert list(m.actuator_forcerange[i]) == pytest.approx([-desc[jn]["torque_limit"], desc[jn]["torque_limit"]], rel=1e-5)
+        assert list(m.actuator_ctrlrange[i]) == pytest.approx(desc[jn]["range"], abs=1e-5)
+    floor = m.geom("floor").id
+    assert (m.geom_contype[floor], m.geom_conaffinity[floor]) == (1, 0)
+    allowed = {mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_BOX}
+    for g in range(m.ngeom):
+        if g == floor:
+            continue
+        assert int(m.geom_type[g]) in {int(t) for t in allowed}
+        assert (m.geom_contype[g], m.geom_conaffinity[g]) == (0, 1)
+    for f in r.feet:
+        assert m.geom_bodyid[m.geom(f["geom"]).id] == m.body(f["body"]).id
+    text = r.model_path.read_text()
+    assert 'file="/' not in text and "/work/" not in text
+
+
+def test_mjx_put_model_all_registry_robots():
+    import contextlib
+    import io
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        from mujoco import mjx
+    for name in robot_names():
+        r = load_robot(name)
+        if r.info.get("source", {}).get("file", "").startswith("package://"):
+            mjx.put_model(load_model(r.model_path))
+
+
+def test_visual_meshes_resolve():
+    """Visual meshes stay package:// references; visual=True resolves and compiles them."""
+    r = load_robot("solo12")
+    text = r.model_path.read_text()
+    assert 'file="package://solo_description/meshes/' in text
+    mv = load_model(r.model_path, visual=True)
+    m = load_model(r.model_path, visual=False)
+    assert mv.nmesh > 0 and m.nmesh == 0
+    vis = [g for g in range(mv.ngeom) if mv.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+    assert vis and all(mv.geom_group[g] == 2 and mv.geom_contype[g] == 0 and mv.geom_conaffinity[g] == 0 for g in vis)
+    assert mv.body_subtreemass[1] == pytest.approx(m.body_subtreemass[1])
+
+
+def hold(model_path: Path, info: dict, seconds: float = 1.0):
+    m = load_model(model_path)
+    d = mujoco.MjData(m)
+    q0 = np.array([info["nominal_pose"][j] for j in info["joints"]])
+    d.qpos[7:] = q0
+    d.ctrl[:] = q0
+    mujoco.mj_forward(m, d)
+    h0 = d.qpos[2]
+    mujoco.mj_step(m, d, nstep=int(seconds / m.opt.timestep))
+    tilt = np.degrees(np.arccos(d.xmat[1].reshape(3, 3)[2, 2]))
+    return h0, d.qpos[2], tilt
+
+
+@pytest.mark.parametrize("name", ["unitree_a1", "unitree_go2", "anymal_b", "anymal_c", "solo12", "hyq"])
+def test_registry_quadrupeds_stand(name):
+    r = load_robot(name)
+    h0, h, tilt = hold(r.model_path, r.info)
+    assert h0 == pytest.approx(r.info["nominal_height"], abs=2e-3)
+    assert h > 0.6 * h0 and tilt < 15, (h0, h, tilt)
+    assert r.info["can_stand"] is True
+
+
+def test_bolt_marked_cannot_stand():
+    r = load_robot("bolt")
+    h0, h, tilt = hold(r.model_path, r.info)
+    assert not (h > 0.5 * h0 and tilt < 25)
+    assert r.info["can_stand"] is False and "point feet" in r.info["stand_note"]
+
+
+@pytest.fixture(scope="module")
+def solo8(tmp_path_factory):
+    """solo.urdf (8 dof, not in the registry) onboarded twice into two temporary folders."""
+    outs = []
+    mp = pytest.MonkeyPatch()
+    for k in range(2):
+        out = tmp_path_factory.mktemp(f"solo8_{k}")
+        mp.setattr(sys, "argv", ["urma", "add-robot", "package://solo_description/robots/solo.urdf",
+                                 "--name", "solo8", "--out", str(out)])
+        try:
+            main()
+        except SystemExit as exc:
+            assert not exc.code, f"add-robot exited {exc.code}"
+        outs.append(out / "solo8")
+    mp.undo()
+    return outs
+
+
+def test_new_robot_compiles_and_stands(solo8):
+    path = solo8[0]
+    r = load_robot(path)
+    assert r.morphology == "quadruped" and len(r.joints) == 8 and len(r.feet) == 4
+    assert r.info["source"]["pose"].endswith("#standing")
+    assert r.info["source"]["command"] == ("urma add-robot package://solo_description/robots/solo.urdf --name solo8")
+    m = load_model(r.model_path)
+    assert m.nu == 8
+    h0, h, tilt = hold(r.model_path, r.info)
+    assert h > 0.8 * h0 and tilt < 10, (h0, h, tilt)
+    assert sorted(p.name for p in path.iterdir()) == sorted(
+        ["model.xml", "robot.yaml", "description.yaml", "control.yaml", "rewards.yaml", "randomization.yaml"])
+    assert not [p for p in path.parent.iterdir() if p.name.startswith(".")], "temporary folder left behind"
+
+
+def test_deterministic(solo8):
+    a, b = solo8
+    for f in sorted(p.name for p in a.iterdir()):
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+
+
+def test_force_overwrites(solo8, monkeypatch, capsys, tmp_path):
+    out = solo8[1].parent
+    (solo8[1] / "stale.txt").write_text("old")
+    code, _, err = run_cli(["add-robot", "package://solo_description/robots/solo.urdf", "--name", "solo8",
+                            "--out", str(out), "--force", "--kp", "3"], monkeypatch, capsys)
+    assert code == 0, err
+    assert not (solo8[1] / "stale.txt").exists()
+    assert load_yaml(solo8[1] / "control.yaml")["kp"] == 3.0
+    assert load_model(solo8[1] / "model.xml").actuator_gainprm[0, 0] == pytest.approx(3.0)
+
+
+def test_fix_locks_joints_at_nominal():
+    """talos: --fix removes the joints from the model and bakes their nominal value in."""
+    r = load_robot("talos")
+    locked = r.info["locked"]
+    assert len(locked) == 8 and all(not set(locked) & set(r.joints) for _ in [0])
+    m = load_model(r.model_path)
+    names = {m.joint(i).name for i in range(m.njnt)}
+    assert not names & set(locked)
+
+
+def test_repairs_recorded():
+    """iCub's URDF has zero inertias on the right leg: repaired and said so in robot.yaml."""
+    info = load_robot("icub").info
+    assert any("r_upper_leg" in rep and "inertia" in rep for rep in info["repairs"])

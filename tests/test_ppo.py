@@ -1,0 +1,135 @@
+"""PPO pieces: GAE against a reference loop, masked Gaussian log-probabilities, learning-rate
+annealing, and PPO improving the return of a toy point-mass task within seconds."""
+
+from __future__ import annotations
+
+import math
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from urma_cli.learn import ppo
+from urma_cli.learn.networks import make_network
+from urma_cli.learn.synthetic import synthetic_observation
+
+
+def test_gae_matches_reference_loop():
+    rng = np.random.default_rng(0)
+    T, B, gamma, lam = 7, 3, 0.99, 0.9
+    r, v = rng.normal(size=(T, B)).astype(np.float32), rng.normal(size=(T, B)).astype(np.float32)
+    d = rng.random((T, B)) < 0.3
+    last = rng.normal(size=B).astype(np.float32)
+    adv, ret = ppo.compute_gae(jnp.asarray(r), jnp.asarray(v), jnp.asarray(d), jnp.asarray(last), gamma, lam)
+    ref = np.zeros((T, B))
+    nxt_adv, nxt_v = np.zeros(B), last
+    for t in reversed(range(T)):
+        nd = 1.0 - d[t]
+        delta = r[t] + gamma * nxt_v * nd - v[t]
+        nxt_adv = delta + gamma * lam * nd * nxt_adv
+        ref[t] = nxt_adv
+        nxt_v = v[t]
+    np.testing.assert_allclose(np.asarray(adv), ref, rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(np.asarray(ret), ref + v, rtol=1e-5, atol=1e-5)
+
+
+def test_masked_logp_and_entropy():
+    mean = jnp.array([[0.0, 1.0, 5.0]])
+    log_std = jnp.array([[0.0, math.log(2.0), 3.0]])
+    a = jnp.array([[0.5, 0.0, -100.0]])
+    mask = jnp.array([[True, True, False]])
+    expected = (-0.5 * 0.25 - 0.5 * math.log(2 * math.pi)) + (-0.5 * 0.25 - math.log(2.0) - 0.5 * math.log(2 * math.pi))
+    assert abs(float(ppo.gaussian_logp(mean, log_std, a, mask)[0]) - expected) < 1e-5
+    ent = 2 * 0.5 * (1 + math.log(2 * math.pi)) + math.log(2.0)
+    assert abs(float(ppo.gaussian_entropy(log_std, mask)[0]) - ent) < 1e-5
+
+
+def test_learning_rate_anneals_linearly_to_zero():
+    cfg = ppo.PPOConfig()
+    assert ppo.learning_rate_at(cfg, 0, 100) == 4e-4
+    assert abs(ppo.learning_rate_at(cfg, 25, 100) - 3e-4) < 1e-12
+    assert ppo.learning_rate_at(cfg, 100, 100) == 0.0
+    assert ppo.learning_rate_at(cfg, 150, 100) == 0.0
+
+
+class PointMass:
+    """Batched toy task with the env's Observation layout: two "joints" x_j in [-1, 1] must be
+    driven to targets shown in ``general``; x += 0.1 * clip(a); reward exp(-|x - target|² / 0.25);
+    episodes are truncated after 20 steps."""
+
+    J, F, T_EP = 2, 1, 20
+
+    def __init__(self, n, seed):
+        self.n, self.rng = n, np.random.default_rng(seed)
+        self.base = synthetic_observation(n, self.J, self.F, seed=seed)
+        self.x = np.zeros((n, self.J))
+        self.target = np.zeros((n, self.J))
+        self.t = np.zeros(n, int)
+        self._reset(np.ones(n, bool))
+
+    def _reset(self, rows):
+        k = int(rows.sum())
+        self.x[rows] = self.rng.uniform(-1, 1, (k, self.J))
+        self.target[rows] = self.rng.uniform(-0.8, 0.8, (k, self.J))
+        self.t[rows] = 0
+
+    def obs(self):
+        jo = np.zeros((self.n, self.J, 3), np.float32)
+        jo[..., 0] = self.x
+        g = np.zeros((self.n, 16), np.float32)
+        g[:, :2] = self.target
+        cg = np.zeros((self.n, 20), np.float32)
+        cg[:, :2] = self.target
+        cg[:, 2] = self.t / self.T_EP
+        return self.base._replace(joint_obs=jo, general=g, critic_general=cg)
+
+    def step(self, a):
+        self.x = np.clip(self.x + 0.1 * np.clip(a, -1, 1), -1.5, 1.5)
+        reward = np.exp(-np.sum((self.x - self.target) ** 2, -1) / 0.25).astype(np.float32)
+        self.t += 1
+        trunc = self.t >= self.T_EP
+        final = self.obs()
+        self._reset(trunc)
+        return self.obs(), reward, trunc, final
+
+
+def test_ppo_improves_toy_return():
+    cfg = ppo.PPOConfig(epochs=4, minibatches=4, learning_rate=5e-4)
+    env = PointMass(64, seed=0)
+    net = make_network("single", PointMass.J, 1)
+    obs = env.obs()
+    params = jax.jit(net.init)(jax.random.key(0), obs)
+    opt = ppo.make_optimizer(cfg)
+    state = ppo.TrainState(params, opt.init(params))
+    act, value, update = ppo.make_act_fn(net), ppo.make_value_fn(net), ppo.make_update_fn(net, opt, cfg)
+    key = jax.random.key(1)
+    T = 40
+    returns = []
+    for it in range(14):
+        bufs = {k: [] for k in ("obs", "a", "logp", "v", "r", "d")}
+        raw = []
+        for t in range(T):
+            key, k = jax.random.split(key)
+            a, logp, v = (np.asarray(x) for x in act(state.params, obs, k))
+            nobs, r, trunc, final = env.step(a)
+            raw.append(float(r.mean()))
+            r = r + cfg.gamma * np.where(trunc, np.asarray(value(state.params, final)), 0.0)
+            for name, x in zip(bufs, (obs, a, logp, v, r, trunc)):
+                bufs[name].append(x)
+            obs = nobs
+        returns.append(float(np.mean(raw)))
+        stack = lambda xs: jnp.asarray(np.stack(xs))  # noqa: E731
+        adv, ret = ppo.compute_gae(stack(bufs["r"]), stack(bufs["v"]), stack(bufs["d"]),
+                                   value(state.params, obs), cfg.gamma, cfg.gae_lambda)
+        flat = lambda x: x.reshape((-1,) + x.shape[2:])  # noqa: E731
+        o = jax.tree_util.tree_map(lambda *xs: flat(jnp.asarray(np.stack(xs))), *bufs["obs"])
+        batch = ppo.Batch(o, flat(stack(bufs["a"])), flat(stack(bufs["logp"])), flat(adv), flat(ret),
+                          flat(stack(bufs["v"])))
+        key, k = jax.random.split(key)
+        state, metrics = update(state, batch, cfg.learning_rate, k)
+        metrics = jax.device_get(metrics)
+        assert all(np.isfinite(float(v)) for v in metrics.values())
+    # mean per-step reward of the rollouts: clearly better than the initial random policy
+    assert np.mean(returns[-3:]) > np.mean(returns[:2]) + 0.15, returns
+    assert set(metrics) >= {"policy_loss", "value_loss", "approx_kl", "clip_fraction", "entropy",
+                            "explained_variance", "action_std", "learning_rate", "grad_norm"}

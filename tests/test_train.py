@@ -1,0 +1,132 @@
+"""`urma train` end to end on two registry robots (quadruped + biped): run folder, checkpoint,
+resume (counters and parameters continue), Ctrl-C, and the user errors."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import flax.serialization
+import jax
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from urma_cli.errors import UrmaError
+from urma_cli.learn.checkpoint import list_checkpoints, save_checkpoint
+from urma_cli.learn.config import preset_config, with_overrides
+from urma_cli.learn.trainer import Trainer
+from urma_cli.main import app
+from urma_cli.registry import robot_names
+
+ROBOTS = "unitree_go2,bolt"
+SMALL = ["--envs-per-robot", "4", "--rollout-steps", "32", "--epochs", "2", "--minibatches", "2",
+         "--checkpoint-every", "128", "--quiet"]
+
+pytestmark = pytest.mark.skipif(not {"unitree_go2", "bolt"} <= set(robot_names()),
+                                reason="registry robots unitree_go2 and bolt not onboarded")
+
+
+def _invoke(*args):
+    return CliRunner().invoke(app, ["train", *args], catch_exceptions=True)
+
+
+def _rows(run: Path):
+    with open(run / "metrics.csv", newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _params(js: Path):
+    return flax.serialization.msgpack_restore(js.with_suffix(".msgpack").read_bytes())["params"]
+
+
+def test_train_checkpoint_and_resume(tmp_path):
+    run = tmp_path / "run"
+    res = _invoke("--robots", ROBOTS, "--steps", "256", "--run-dir", str(run), *SMALL)
+    assert res.exit_code == 0, res.output + repr(res.exception)
+    # the run folder
+    for f in ("config.yaml", "metrics.csv", "curves.png"):
+        assert (run / f).is_file(), f
+    assert list((run / "tensorboard").glob("events.out.tfevents.*"))
+    rows = _rows(run)
+    assert [int(r["iteration"]) for r in rows] == [1, 2]
+    assert int(rows[-1]["steps_per_robot"]) == 256 and int(rows[-1]["global_step"]) == 512
+    for col in ("return/unitree_go2", "episode_length/bolt", "xy_tracking_fraction/bolt", "approx_kl",
+                "clip_fraction", "explained_variance", "action_std", "learning_rate", "temperature_joints"):
+        assert col in rows[0]
+    assert float(rows[0]["learning_rate"]) == pytest.approx(4e-4)
+    assert float(rows[1]["learning_rate"]) == pytest.approx(2e-4)
+    ckpts = list_checkpoints(run / "checkpoints")
+    assert [p.name for p in ckpts] == ["ckpt_00000001.json", "ckpt_00000002.json"]
+    meta = json.loads(ckpts[-1].read_text())
+    assert meta["global_step"] == 512 and meta["robots"] == ["unitree_go2", "bolt"] and meta["arch"] == "urma"
+    assert meta["numpy_rng"]["bit_generator"] == "PCG64" and len(meta["jax_key"]) == 2
+    first = _params(ckpts[-1])
+
+    # an existing run folder needs --resume
+    res = _invoke("--robots", ROBOTS, "--steps", "256", "--run-dir", str(run), *SMALL)
+    assert res.exit_code != 0 and isinstance(res.exception, UrmaError) and "--resume" in str(res.exception)
+    # the architecture must match
+    res = _invoke("--resume", "--run-dir", str(run), "--arch", "padding")
+    assert isinstance(res.exception, UrmaError) and "architecture" in str(res.exception)
+
+    # resume in-process: exactly the checkpoint's parameters and counters
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2", "bolt"]), steps=384, envs_per_robot=4,
+                         rollout_steps=32, epochs=2, minibatches=2, checkpoint_every=128)
+    tr = Trainer(cfg, run, resume=True)
+    assert (tr.iteration, tr.global_step, tr.steps_per_robot) == (2, 512, 256)
+    restored = flax.serialization.to_state_dict(tr.state.params)
+    jax.tree_util.tree_map(np.testing.assert_array_equal, restored, first)
+    # PPO sanity on real env data: with lr 0 the first minibatch ratio is exactly 1
+    batch, _ = tr.collect()
+    _, m = tr.update(tr.state, batch, 0.0, jax.random.key(0))
+    assert abs(float(m["approx_kl"])) < 1e-5 and float(m["clip_fraction"]) == 0.0
+    tr.close()
+
+    # resume through the CLI to 384 steps per robot: counters continue, parameters change
+    res = _invoke("--resume", "--run-dir", str(run), "--steps", "384", "--quiet")
+    assert res.exit_code == 0, res.output + repr(res.exception)
+    rows = _rows(run)
+    assert [int(r["iteration"]) for r in rows] == [1, 2, 3]
+    meta = json.loads(list_checkpoints(run / "checkpoints")[-1].read_text())
+    assert meta["iteration"] == 3 and meta["global_step"] == 768
+    after = _params(list_checkpoints(run / "checkpoints")[-1])
+    diffs = jax.tree_util.tree_leaves(jax.tree_util.tree_map(lambda a, b: float(np.abs(a - b).max()), after, first))
+    assert max(diffs) > 0
+
+
+def test_interrupt_saves_checkpoint(tmp_path):
+    cfg = with_overrides(preset_config("cpu", ["bolt"]), steps=10_000, envs_per_robot=4, rollout_steps=32,
+                         epochs=2, minibatches=2, checkpoint_every=10_000)
+    tr = Trainer(cfg, tmp_path / "run")
+
+    def ctrl_c(trainer, row):
+        raise KeyboardInterrupt
+
+    assert tr.train(ctrl_c) == "interrupted"
+    tr.close()
+    ckpts = list_checkpoints(tmp_path / "run" / "checkpoints")
+    assert len(ckpts) == 1 and json.loads(ckpts[0].read_text())["steps_per_robot"] == 128
+
+
+def test_user_errors(tmp_path):
+    res = _invoke("--robots", "no_such_robot", "--run-dir", str(tmp_path / "a"), *SMALL)
+    assert isinstance(res.exception, UrmaError) and "unknown robot" in str(res.exception)
+    res = _invoke("--robots", "bolt", "--exclude", "bolt", "--run-dir", str(tmp_path / "b"), *SMALL)
+    assert isinstance(res.exception, UrmaError) and "empty" in str(res.exception)
+    res = _invoke("--robots", "bolt,unitree_go2", "--arch", "single", "--run-dir", str(tmp_path / "c"), *SMALL)
+    assert isinstance(res.exception, UrmaError) and "single" in str(res.exception)
+    res = _invoke("--resume", "--run-dir", str(tmp_path / "nothing"))
+    assert isinstance(res.exception, UrmaError)
+
+
+def test_incomplete_checkpoints_are_ignored(tmp_path):
+    from urma_cli.learn.ppo import TrainState
+
+    state = TrainState({"w": np.zeros(3)}, {"m": np.ones(2)})
+    save_checkpoint(tmp_path, 1, state, {"arch": "urma"})
+    # a kill -9 while writing checkpoint 2: weights written, side file not (or only its temp file)
+    (tmp_path / "ckpt_00000002.msgpack").write_bytes(b"partial")
+    (tmp_path / ".ckpt_00000002.json.tmp").write_text("{")
+    assert [p.name for p in list_checkpoints(tmp_path)] == ["ckpt_00000001.json"]

@@ -1,0 +1,141 @@
+"""`urma eval`: deterministic evaluation of a run, with the paper's transfer experiments."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+console = Console()
+err = Console(stderr=True)
+
+HELP = """Evaluate a trained run: per robot mean return, episode length, fall rate, xy/yaw tracking errors and mean |action|.
+
+Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, about 1-2 s per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
+
+Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
+
+Without --from the newest run under runs/ is used."""
+
+
+def _fmt(v, spec="{:.3f}"):
+    return "–" if v is None else spec.format(v)
+
+
+COLUMNS = (("return", "mean_return", "{:.2f}"), ("ep. length", "mean_episode_length", "{:.0f}"),
+           ("fall rate", "fall_rate", "{:.0%}"), ("xy err", "xy_error", "{:.3f}"),
+           ("yaw err", "yaw_error", "{:.3f}"), ("|action|", "mean_abs_action", "{:.3f}"))
+
+
+def results_table(summaries: list[dict], runs: list[str]) -> Table:
+    compare = len(runs) > 1
+    t = Table(header_style="bold", show_edge=False)
+    t.add_column("robot")
+    for title, _, _ in COLUMNS:
+        if compare:
+            for k, run in enumerate(runs):
+                t.add_column(f"{title}\n[dim]{'AB'[k] if k < 2 else k}[/]", justify="right")
+        else:
+            t.add_column(title, justify="right")
+    robots = list(dict.fromkeys(s["robot"] for s in summaries))
+    for robot in robots:
+        cells = [robot]
+        for _, key, spec in COLUMNS:
+            for run in runs:
+                s = next((s for s in summaries if s["robot"] == robot and s["run"] == run), None)
+                cells.append(_fmt(None if s is None else s[key], spec))
+        t.add_row(*cells)
+    if len(robots) > 1:
+        cells = ["[bold]mean[/]"]
+        for _, key, spec in COLUMNS:
+            for run in runs:
+                vals = [s[key] for s in summaries if s["run"] == run]
+                cells.append(_fmt(sum(vals) / len(vals) if vals else None, spec))
+        t.add_row(*cells)
+    return t
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("eval", help=HELP)
+    def eval_(
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
+        robots: Optional[str] = typer.Option(None, "--robots", "-r",
+                                             help="robots to evaluate: all | group | NAME,NAME [default: the run's]"),
+        exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
+        drop: Optional[str] = typer.Option(None, "--drop", help="feet | joints | joint/foot names or patterns, comma-separated"),
+        perturb: Optional[str] = typer.Option(None, "--perturb", help="ATTR=FACTOR,... e.g. gains=3 or armature=0.333"),
+        shuffle: bool = typer.Option(False, "--shuffle-descriptions", help="permute joint descriptions across joints"),
+        episodes: int = typer.Option(4, "--episodes", "-n", help="episodes per robot"),
+        seconds: float = typer.Option(20.0, "--seconds", help="episode length cap in seconds (50 policy steps/s)"),
+        seed: int = typer.Option(0, "--seed", help="seed of the command schedule and the env"),
+        randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
+        compare: Optional[Path] = typer.Option(None, "--compare", help="a second run evaluated the same way, side by side"),
+        plot: Optional[Path] = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
+        as_json: bool = typer.Option(False, "--json", help="print a JSON list, one object per robot (and run)"),
+        threads: int = typer.Option(0, "--threads", help="physics threads [default: all cores]"),
+    ) -> None:
+        from ..evaluate.evaluation import EvalConfig, evaluate
+        from ..evaluate.policy import Policy
+        from ..evaluate.runs import resolve_run
+        from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
+        from ..registry import resolve_robot_set
+
+        note = err if as_json else console
+        run = resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))
+        runs = [run]
+        if compare is not None:
+            runs.append(resolve_run(compare))
+        tcfg = TransformConfig(drop=parse_drop(drop), perturb=parse_perturb(perturb), shuffle_descriptions=shuffle,
+                               seed=seed)
+        cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, transform=tcfg,
+                         threads=threads)
+        cfg.validate()
+        robot_set = resolve_robot_set(robots, exclude) if robots else resolve_robot_set(",".join(run.robots), exclude)
+        labels = [r.label for r in runs]
+        if len(set(labels)) < len(labels):
+            labels = [f"{r.label}[{k}]" for k, r in enumerate(runs)]
+        summaries: list[dict] = []
+        for r, label in zip(runs, labels):
+            policy = Policy(r)
+            unseen = [x.name for x in robot_set if x.name not in policy.train_robots]
+            if not as_json:
+                console.print(f"[bold]urma eval[/] {label} ({policy.arch}, {policy.steps_per_robot} steps/robot) on "
+                              f"{', '.join(x.name for x in robot_set)}"
+                              + (f"  [yellow]zero-shot: {', '.join(unseen)}[/]" if unseen else ""), highlight=False)
+            progress = Progress(TextColumn(f"[bold]{label}[/]"), BarColumn(), MofNCompleteColumn(),
+                                TextColumn("steps"), TimeElapsedColumn(), console=err if as_json else console,
+                                transient=True, disable=not (err if as_json else console).is_terminal)
+            with progress:
+                task = progress.add_task("eval", total=cfg.max_steps)
+                results = evaluate(policy, robot_set, cfg,
+                                   progress=lambda i, n: progress.update(task, completed=i))
+            for res in results:
+                s = res.summary()
+                s["run"] = label
+                s["run_path"] = str(r.path)
+                s["checkpoint"] = r.checkpoint.name
+                s["zero_shot"] = res.robot in unseen
+                summaries.append(s)
+        if as_json:
+            print(json.dumps(summaries, indent=1))
+        else:
+            if len(runs) > 1:
+                console.print("  ".join(f"{'AB'[k] if k < 2 else k} = {lab}" for k, lab in enumerate(labels)),
+                              highlight=False)
+            console.print(results_table(summaries, labels))
+            extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
+                     "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
+                     "shuffled descriptions" if shuffle else "", "randomised" if randomize else ""]
+            console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}"
+                          + "".join(f", {e}" for e in extra if e), highlight=False)
+        if plot is not None:
+            from ..evaluate.plotting import plot_eval
+
+            title = "urma eval " + " vs ".join(labels)
+            out = plot_eval(summaries, plot, title=title)
+            note.print(f"bar chart: {out}", highlight=False)

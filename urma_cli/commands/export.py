@@ -1,0 +1,50 @@
+"""`urma export`: a URMA actor for one robot as ONNX, with a deployment manifest."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+
+console = Console()
+
+HELP = """Export a run's actor (deterministic action = the policy mean) for one robot as ONNX, and beside it a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, and the description vectors the network is given.
+
+ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
+
+URMA runs only. --robot defaults to the run's first training robot; any registry robot works (zero-shot). Without --from the newest run under runs/ is used."""
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("export", help=HELP)
+    def export(
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
+        out: Path = typer.Option(Path("policy.onnx"), "--out", "-o", help="ONNX file to write (manifest: same name .yaml)"),
+        robot: Optional[str] = typer.Option(None, "--robot", help="robot to export for [default: the run's first]"),
+        no_verify: bool = typer.Option(False, "--no-verify", help="skip the onnxruntime check"),
+    ) -> None:
+        from ..errors import UrmaError
+        from ..evaluate.onnx_export import export_policy
+        from ..evaluate.policy import Policy
+        from ..evaluate.runs import resolve_run
+        from ..registry import load_robot
+
+        try:
+            import onnx  # noqa: F401
+        except ImportError:
+            raise UrmaError("the onnx package is not installed (pip install 'urma[export]')") from None
+        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False))
+        policy = Policy(run)
+        r = load_robot(robot or run.robots[0])
+        rep = export_policy(policy, r, out, verify=not no_verify)
+        console.print(f"wrote {rep['onnx']} ({r.name}: {rep['joints']} joints, {rep['feet']} feet"
+                      f"{'' if rep['feet_observed'] else ', no foot observations'}) and {rep['manifest']}",
+                      highlight=False)
+        v = rep["verification"] or {}
+        if v.get("checked"):
+            console.print(f"onnxruntime vs JAX on {v['samples']} observations: max |error| {v['max_abs_error']:.2e}",
+                          highlight=False)
+        elif v:
+            console.print(f"[yellow]not verified:[/] {v.get('reason')}", highlight=False)

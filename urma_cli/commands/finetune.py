@@ -1,0 +1,79 @@
+"""`urma finetune`: continue a run on target robots with the learning rate divided by 3."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+
+console = Console()
+
+HELP = """Fine-tune a trained run on target robots (paper §4.3): a new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count.
+
+Default budget: 20M steps per robot for the paper preset (as in the paper), 1M steps per robot for the cpu preset (about 500 iterations of 32 envs x 64 steps; tens of minutes for one robot on two cores). The new config.yaml records the parent (run, checkpoint, robots, steps) and both learning rates; `urma train --resume` is not the way to continue it, `urma finetune --resume --run-dir DIR` is.
+
+Targets outside the training set: URMA just works (zero-shot start). multi_head and single runs are fine-tuned with observations padded to the parent's joint/foot counts; the padding baseline is refused unless the targets are exactly its training robots (its one-hot robot id has no entry for a new robot).
+
+Without --from the newest run under runs/ is used."""
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("finetune", help=HELP)
+    def finetune(
+        target: Optional[str] = typer.Option(None, "--target", "-t", help="robots to fine-tune on: NAME[,NAME] or a group"),
+        from_: Optional[Path] = typer.Option(None, "--from", help="source run [default: newest under runs/]"),
+        steps: Optional[int] = typer.Option(None, "--steps", help="fine-tuning budget, steps per robot [default: by preset]"),
+        run_dir: Optional[Path] = typer.Option(None, "--run-dir",
+                                               help="new run folder [default: runs/<YYYYmmdd-HHMMSS>-<arch>-finetune]"),
+        envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="parallel envs per robot [default: the parent's]"),
+        rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration [default: the parent's]"),
+        checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every", help="steps per robot between checkpoints"),
+        seed: Optional[int] = typer.Option(None, "--seed", help="random seed [default: the parent's]"),
+        threads: Optional[int] = typer.Option(None, "--threads", help="physics threads [default: all cores]"),
+        resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
+        max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
+    ) -> None:
+        from ..commands.train import run_training
+        from ..errors import UrmaError
+        from ..evaluate.finetune import default_finetune_dir, plan_finetune, resume_finetune, start_finetune
+        from ..evaluate.runs import resolve_run
+        from ..registry import resolve_robot_set
+
+        if resume:
+            if run_dir is None:
+                raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
+            trainer = resume_finetune(run_dir)
+            console.print(f"resuming fine-tuning run {run_dir} at {trainer.steps_per_robot} steps/robot",
+                          highlight=False)
+        else:
+            if not target:
+                raise UrmaError("--target is required (the robot(s) to fine-tune on)")
+            parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
+                                                                       highlight=False))
+            targets = [r.name for r in resolve_robot_set(target)]
+            cfg, record = plan_finetune(parent, targets, steps, envs_per_robot=envs_per_robot,
+                                        rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
+                                        env_threads=threads)
+            run_dir = run_dir or default_finetune_dir(cfg.arch)
+            console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
+                          f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",
+                          highlight=False)
+            unseen = record["unseen_targets"]
+            console.print(f"targets: {', '.join(cfg.robots)}" + (f" (not in the source run: {', '.join(unseen)})"
+                                                                 if unseen else ""), highlight=False)
+            console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
+                          f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
+            trainer = start_finetune(parent, cfg, record, run_dir)
+            console.print(f"run folder: {run_dir}", highlight=False)
+        try:
+            status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
+        finally:
+            trainer.close()
+        console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
+                      f"checkpoint in {Path(run_dir) / 'checkpoints'}", highlight=False)
+        if status == "interrupted":
+            console.print(f"resume with: urma finetune --resume --run-dir {run_dir}", highlight=False)
+            raise typer.Exit(130)

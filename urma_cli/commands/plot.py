@@ -1,0 +1,41 @@
+"""`urma plot`: training curves of one or more runs as one PNG."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich.console import Console
+
+console = Console()
+
+HELP = """Plot training curves (episode return, episode length, xy tracking; mean over robots thick, each robot thin) of one or more runs from their metrics.csv on one figure, one colour per run.
+
+Without RUN the newest run under runs/ is plotted. The default output is curves.png in the run folder for one run, runs/compare.png for several."""
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("plot", help=HELP)
+    def plot(
+        runs: Optional[List[Path]] = typer.Argument(None, help="run folders"),
+        out: Optional[Path] = typer.Option(None, "--out", "-o", help="PNG file to write"),
+        labels: Optional[str] = typer.Option(None, "--labels", help="comma-separated legend labels, one per run"),
+    ) -> None:
+        from ..errors import UrmaError
+        from ..evaluate.plotting import plot_runs
+        from ..evaluate.runs import resolve_run
+
+        if not runs:
+            runs = [resolve_run(None, announce=lambda p: console.print(f"using the newest run: {p}",
+                                                                     highlight=False)).path]
+        for r in runs:
+            if not (Path(r) / "metrics.csv").is_file():
+                raise UrmaError("not a run folder (no metrics.csv)", path=r)
+        names = [s.strip() for s in labels.split(",")] if labels else None
+        if names is not None and len(names) != len(runs):
+            raise UrmaError(f"--labels gives {len(names)} labels for {len(runs)} runs")
+        if out is None:
+            out = Path(runs[0]) / "curves.png" if len(runs) == 1 else Path("runs") / "compare.png"
+        path = plot_runs(runs, out, names)
+        console.print(f"wrote {path}", highlight=False)

@@ -1,0 +1,52 @@
+"""`urma render`: an offscreen MuJoCo video of a policy driving one robot."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+console = Console()
+
+HELP = """Render a video of a run's policy (deterministic actions, randomisation off, a constant --command) driving one robot, with the robot's visual meshes and a camera tracking the trunk. Writes seconds x fps frames as .mp4 (H.264 via imageio-ffmpeg) or .gif.
+
+Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used."""
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("render", help=HELP)
+    def render(
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
+        robot: Optional[str] = typer.Option(None, "--robot", help="robot to render [default: the run's first]"),
+        out: Path = typer.Option(Path("policy.mp4"), "--out", "-o", help="video file (.mp4 or .gif)"),
+        seconds: float = typer.Option(5.0, "--seconds", help="video length in seconds"),
+        command: Optional[str] = typer.Option(None, "--command", help="VX,VY,YAW (m/s, m/s, rad/s) [default: 0.5,0,0]"),
+        fps: int = typer.Option(25, "--fps", help="frames per second (at most 50, the control rate)"),
+        width: int = typer.Option(640, "--width", help="frame width in pixels"),
+        height: int = typer.Option(480, "--height", help="frame height in pixels"),
+        seed: int = typer.Option(0, "--seed", help="env seed"),
+    ) -> None:
+        from ..evaluate.render import parse_command, select_backend
+
+        cmd = parse_command(command)
+        backend = select_backend()  # before MuJoCo is imported
+        from ..evaluate.policy import Policy
+        from ..evaluate.render import render_video
+        from ..evaluate.runs import resolve_run
+        from ..registry import load_robot
+
+        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False))
+        r = load_robot(robot or run.robots[0])
+        policy = Policy(run)
+        progress = Progress(TextColumn("[bold]rendering[/]"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),
+                            TimeElapsedColumn(), console=console, transient=True, disable=not console.is_terminal)
+        with progress:
+            task = progress.add_task("render", total=int(round(seconds * fps)))
+            rep = render_video(policy, r, out, seconds=seconds, command=cmd, fps=fps, width=width, height=height,
+                               seed=seed, progress=lambda i, n: progress.update(task, completed=i))
+        console.print(f"wrote {rep['path']}: {rep['frames']} frames at {fps} fps ({seconds:g} s, {width}x{height}, "
+                      f"MUJOCO_GL={backend}), command {', '.join(f'{c:g}' for c in cmd)}, falls {rep['falls']}",
+                      highlight=False)

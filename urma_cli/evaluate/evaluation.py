@@ -1,0 +1,195 @@
+"""``urma eval``: deterministic evaluation of a run on any robots, with the paper's transfer
+experiments as observation transformations (:mod:`.transforms`).
+
+Protocol (choices where SPEC is silent):
+
+- Actions are the policy mean (no sampling); randomisation, observation noise and dropout are
+  off and the reward uses the final penalty coefficients (``EnvConfig.evaluation()``), unless
+  ``randomize=True`` (then the robots' randomisation files apply, curriculum still off).
+- ``episodes`` environments per robot each run exactly one episode of at most
+  ``seconds * 50`` policy steps (default 20 s = 1000 steps, the training episode length);
+  rows that end early (a fall) are reset by the env and ignored from then on.
+- Commands come from a schedule fixed by the seed, not from the env: episode ``e`` of every
+  robot (and of every run compared) gets the same sequence: an initial command uniform in
+  [-1, 1]^3, resampled with probability 0.002 per step (SPEC §1). The schedule is written
+  into the env before each step and into the observation, so two runs (or two robots) are
+  compared on exactly the same commands.
+- Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
+  episode length (steps), fall rate (fraction of episodes that terminated before the cap),
+  xy and yaw tracking errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env,
+  averaged over the episode's steps), mean absolute action (over real joints and steps).
+"""
+
+from __future__ import annotations
+
+import math
+
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+from ..errors import UrmaError
+from .transforms import ObservationTransform, TransformConfig
+
+CONTROL_HZ = 50
+METRICS = ("mean_return", "std_return", "mean_episode_length", "fall_rate", "xy_error", "yaw_error",
+           "mean_abs_action")
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    episodes: int = 4
+    seconds: float = 20.0
+    seed: int = 0
+    randomize: bool = False
+    transform: TransformConfig = field(default_factory=TransformConfig)
+    threads: int = 0
+    command_resample_prob: float = 0.002
+
+    @property
+    def max_steps(self) -> int:
+        return max(1, int(round(self.seconds * CONTROL_HZ)))
+
+    def validate(self) -> None:
+        if self.episodes < 1:
+            raise UrmaError("--episodes must be at least 1")
+        if self.seconds <= 0:
+            raise UrmaError("--seconds must be positive")
+
+
+def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float = 0.002) -> np.ndarray:
+    """Commands ``[episodes, steps, 3]``: the same for every robot and every run at one seed."""
+    out = np.empty((episodes, steps, 3))
+    for e in range(episodes):
+        rng = np.random.default_rng([seed, e])
+        new = rng.uniform(-1.0, 1.0, size=(steps, 3))
+        resample = rng.random(steps) < resample_prob
+        resample[0] = True
+        idx = np.maximum.accumulate(np.where(resample, np.arange(steps), 0))
+        out[e] = new[idx]
+    return out
+
+
+def with_command(obs, command: np.ndarray):
+    """``obs`` with the command columns of the actor and critic general observations replaced."""
+    from ..env.task import OBS_SCALES
+
+    c = (np.asarray(command) * OBS_SCALES["command"]).astype(np.float32)
+    general = np.array(obs.general, copy=True)
+    general[:, 3:6] = c
+    critic = np.array(obs.critic_general, copy=True)
+    critic[:, 6:9] = c  # lin_vel(3) then the actor's 16 values
+    return obs._replace(general=general, critic_general=critic)
+
+
+@dataclass
+class RobotResult:
+    robot: str
+    run: str
+    episodes: int
+    returns: np.ndarray
+    lengths: np.ndarray
+    falls: np.ndarray
+    xy_error: np.ndarray
+    yaw_error: np.ndarray
+    abs_action: np.ndarray
+    settings: dict
+
+    def summary(self) -> dict:
+        return {
+            "robot": self.robot,
+            "run": self.run,
+            "episodes": int(self.episodes),
+            "mean_return": float(self.returns.mean()),
+            "std_return": float(self.returns.std()),
+            "mean_episode_length": float(self.lengths.mean()),
+            "fall_rate": float(self.falls.mean()),
+            "xy_error": float(self.xy_error.mean()),
+            "yaw_error": float(self.yaw_error.mean()),
+            "mean_abs_action": float(self.abs_action.mean()),
+            **self.settings,
+        }
+
+
+def make_env(robots, cfg: EvalConfig):
+    from ..env import EnvConfig, MultiRobotEnv
+
+    kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
+              command_resample_prob=0.0)
+    env_cfg = EnvConfig(curriculum=False, **kw) if cfg.randomize else EnvConfig.evaluation(**kw)
+    return MultiRobotEnv(list(robots), env_cfg, seed=cfg.seed)
+
+
+def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int, int], None] | None = None
+             ) -> list[RobotResult]:
+    """Evaluate ``policy`` (a :class:`~.policy.Policy`) on ``robots`` (registry ``Robot``s)."""
+    cfg.validate()
+    env = make_env(robots, cfg)
+    try:
+        return _run(policy, env, robots, cfg, progress)
+    finally:
+        env.close()
+
+
+def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
+    names = [r.name for r in robots]
+    policy.bind(names, env.J_max, env.F_max)
+    transform = ObservationTransform(robots, env.robot_index, env.J_max, env.F_max, cfg.transform)
+    B, T, n = env.num_envs, cfg.max_steps, cfg.episodes
+    episode_of_row = np.tile(np.arange(n), len(robots))
+    sched = command_schedule(cfg.seed, n, T, cfg.command_resample_prob)[episode_of_row]  # [B, T, 3]
+    mask = np.asarray(env.joint_mask)
+    n_joints = np.maximum(mask.sum(axis=1), 1)
+    active = np.ones(B, bool)
+    ret = np.zeros(B)
+    length = np.zeros(B)
+    fell = np.zeros(B, bool)
+    xy = np.zeros(B)
+    yaw = np.zeros(B)
+    act_abs = np.zeros(B)
+    steps = np.zeros(B)
+    obs = env.reset()
+    env.command[:] = sched[:, 0]
+    obs = with_command(obs, sched[:, 0])
+    for t in range(T):
+        a = policy(transform(obs))
+        res = env.step(a)
+        info = res.info
+        act_abs += np.where(active, np.abs(a).sum(axis=1) / n_joints, 0.0)
+        xy += np.where(active, info["xy_error"], 0.0)
+        yaw += np.where(active, info["yaw_error"], 0.0)
+        steps += active
+        done = np.asarray(info["done"]) & active
+        if done.any():
+            ret[done] = info["episode_return"][done]
+            length[done] = info["episode_length"][done]
+            fell[done] = np.asarray(res.terminated)[done]
+            active &= ~done
+        if progress is not None:
+            progress(t + 1, T)
+        if not active.any():
+            break
+        nxt = sched[:, min(t + 1, T - 1)]
+        env.command[:] = nxt
+        obs = with_command(res.obs, nxt)
+    if active.any():  # cannot happen with truncation at T; kept for safety
+        ret[active] = env.episode_return[active]
+        length[active] = steps[active]
+    steps = np.maximum(steps, 1)
+    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize, **cfg.transform.describe()}
+    out = []
+    for r_i, name in enumerate(names):
+        rows = env.robot_index == r_i
+        out.append(RobotResult(robot=name, run=policy.run.label, episodes=n, returns=ret[rows],
+                               lengths=length[rows], falls=fell[rows], xy_error=(xy / steps)[rows],
+                               yaw_error=(yaw / steps)[rows], abs_action=(act_abs / steps)[rows],
+                               settings=dict(settings)))
+    return out
+
+
+
+
+
+
+__all__ = ["EvalConfig", "RobotResult", "command_schedule", "evaluate", "with_command", "METRICS"]

@@ -1,0 +1,180 @@
+"""Fine-tuning (paper §4.3, SPEC §5): continue a run on target robots with the learning rate
+divided by 3, reusing the trainer (same PPO, logs and checkpoints) in a new run folder.
+
+Choices where the paper is silent (documented in ``urma finetune --help``):
+
+- The new run starts from the parent's newest checkpoint **parameters**; the Adam moments are
+  fresh (they were estimated on the parent's batch of robots) and the step counter of the new
+  run starts at 0, so its learning rate anneals linearly from ``lr_parent / 3`` to 0 over the
+  fine-tuning budget (the paper's "learning rate divided by 3").
+- The reward curriculum continues where the parent stopped: the env is told
+  ``parent steps per robot + fine-tuning steps``, so a converged policy keeps its final penalty
+  coefficients instead of restarting the penalty ramp at zero.
+- Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
+  for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
+  cores), so a CPU fine-tune finishes in a sitting.
+- Robots outside the parent's training set: URMA has no robot-count or joint-count dependent
+  parameter and just works. ``multi_head`` and ``single`` are fine-tuned with observations
+  zero-padded to the parent's ``J_max``/``F_max`` (a target with more joints or feet is
+  refused). ``padding``'s one-hot id is defined over the parent's robots, so it is refused
+  unless the target set is exactly the parent's set (then it is a plain lr/3 continuation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from datetime import datetime
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import UrmaError
+from ..yamlio import load_yaml, write_yaml
+from .policy import pad_observation
+from .runs import RunInfo
+
+LR_DIVISOR = 3.0
+DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
+
+
+def default_finetune_dir(arch: str, root: Path | str = "runs") -> Path:
+    return Path(root) / f"{datetime.now().strftime('%Y%m%d-%H%M%S')}-{arch}-finetune"
+
+
+class FinetuneEnv:
+    """A ``MultiRobotEnv`` seen through the parent network's layout: observations padded to
+    the parent's ``J_max``/``F_max`` (baselines only) and the curriculum offset by the parent's
+    steps per robot. Everything else is the wrapped env's."""
+
+    def __init__(self, env, j_max: int, f_max: int, step_offset: int):
+        self.inner = env
+        self.J_max, self.F_max = max(j_max, env.J_max), max(f_max, env.F_max)
+        self.step_offset = int(step_offset)
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+    def _pad(self, obs):
+        if obs is None or (obs.joint_obs.shape[1] == self.J_max and obs.foot_obs.shape[1] == self.F_max):
+            return obs
+        return pad_observation(obs, self.J_max, self.F_max)
+
+    def set_global_step(self, n) -> None:
+        if isinstance(n, dict):
+            self.inner.set_global_step({k: v + self.step_offset for k, v in n.items()})
+        else:
+            self.inner.set_global_step(np.asarray(n) + self.step_offset)
+
+    def reset(self):
+        return self._pad(self.inner.reset())
+
+    def step(self, actions):
+        res = self.inner.step(np.asarray(actions)[:, : self.inner.J_max])
+        info = res.info
+        if info.get("final_obs") is not None:
+            info = dict(info, final_obs=self._pad(info["final_obs"]))
+        return res._replace(obs=self._pad(res.obs), info=info)
+
+    def close(self) -> None:
+        self.inner.close()
+
+
+def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, **overrides):
+    """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml)."""
+    from ..learn.checkpoint import read_meta
+    from ..learn.config import TrainConfig, validate
+
+    pcfg = TrainConfig.from_dict(parent.train)
+    meta = read_meta(parent.checkpoint)
+    arch = str(meta.get("arch", pcfg.arch))
+    parent_robots = list(meta.get("robots", pcfg.robots))
+    if not targets:
+        raise UrmaError("--target names no robot")
+    if arch == "padding":
+        if sorted(targets) != sorted(parent_robots):
+            raise UrmaError(f"the padding baseline's one-hot robot id covers its {len(parent_robots)} training robots "
+                            f"({', '.join(parent_robots)}); it cannot be fine-tuned on {', '.join(targets)} "
+                            "(fine-tune URMA or multi_head instead, or give exactly its training robots)",
+                            path=parent.path)
+        targets = parent_robots  # the one-hot order of the parent
+    if arch == "single" and len(targets) != 1:
+        raise UrmaError("a single-robot run is fine-tuned on one target robot", path=parent.path)
+    lr = pcfg.ppo.learning_rate / LR_DIVISOR
+    if steps is None:
+        steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
+    kw = {k: v for k, v in overrides.items() if v is not None}
+    cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, learning_rate=lr), **kw)
+    validate(cfg)
+    record = {
+        "parent_run": str(parent.path),
+        "parent_checkpoint": parent.checkpoint.name,
+        "parent_robots": parent_robots,
+        "parent_steps_per_robot": int(meta.get("steps_per_robot", 0)),
+        "parent_learning_rate": pcfg.ppo.learning_rate,
+        "learning_rate_divisor": LR_DIVISOR,
+        "learning_rate": lr,
+        "targets": list(targets),
+        "unseen_targets": [t for t in targets if t not in parent_robots],
+        "j_max": int(meta.get("j_max", 0)),
+        "f_max": int(meta.get("f_max", 1)),
+        "arch": arch,
+        "optimizer": "fresh Adam moments; lr annealed linearly from lr_parent/3 to 0 over the budget",
+        "curriculum_offset": int(meta.get("steps_per_robot", 0)),
+    }
+    return cfg, record
+
+
+def _env_factory(record: dict[str, Any]):
+    from ..learn.trainer import _default_env_factory
+
+    pad = record["arch"] != "urma"
+
+    def factory(robots, cfg, seed):
+        env = _default_env_factory(robots, cfg, seed)
+        j, f = (record["j_max"], record["f_max"]) if pad else (0, 0)
+        if pad and (env.J_max > j or env.F_max > f):
+            env.close()
+            raise UrmaError(f"the {record['arch']} parent was built for at most {j} joints and {f} feet; "
+                            f"the targets need {env.J_max} and {env.F_max} (only URMA handles any robot)")
+        return FinetuneEnv(env, j, f, record["curriculum_offset"])
+
+    return factory
+
+
+def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path):
+    """A ``Trainer`` for the new run, initialised with the parent's parameters."""
+    from ..learn import ppo
+    from ..learn.checkpoint import load_checkpoint
+    from ..learn.trainer import Trainer
+
+    run_dir = Path(run_dir)
+    if run_dir.exists() and any(run_dir.iterdir()):
+        raise UrmaError("run folder exists; choose another --run-dir (or --resume it)", path=run_dir)
+    trainer = Trainer(cfg, run_dir, resume=False, env_factory=_env_factory(record))
+    try:
+        state, _ = load_checkpoint(parent.checkpoint, trainer.state)
+        trainer.state = ppo.TrainState(state.params, trainer.optimizer.init(state.params))
+        conf = load_yaml(run_dir / "config.yaml")
+        conf["finetune"] = record
+        write_yaml(run_dir / "config.yaml", conf)
+    except BaseException:
+        trainer.close()
+        raise
+    return trainer
+
+
+def resume_finetune(run_dir: Path):
+    """A ``Trainer`` continuing an interrupted fine-tuning run (its own newest checkpoint)."""
+    from ..learn.trainer import Trainer, load_run_config
+
+    run_dir = Path(run_dir)
+    conf = load_yaml(run_dir / "config.yaml")
+    if not isinstance(conf, dict) or "finetune" not in conf:
+        raise UrmaError("not a fine-tuning run (no 'finetune' section in config.yaml)", path=run_dir)
+    rec = conf["finetune"]
+    cfg = load_run_config(run_dir)
+    # config.yaml rounds floats to 6 digits; the exact lr is the parent's divided by 3
+    lr = float(rec["parent_learning_rate"]) / float(rec.get("learning_rate_divisor", LR_DIVISOR))
+    cfg = replace(cfg, ppo=replace(cfg.ppo, learning_rate=lr))
+    return Trainer(cfg, run_dir, resume=True, env_factory=_env_factory(conf["finetune"]))

@@ -1,0 +1,142 @@
+"""A trained run's actor as a deterministic policy (the mean action), usable on any robot set.
+
+The network is rebuilt from the run's ``config.yaml`` and the checkpoint's side file
+(architecture, ``j_max``, ``f_max``, training robot list) and the parameters are restored from
+the newest checkpoint (msgpack, checksum verified).
+
+Robots outside the training set:
+
+- ``urma``: no parameter depends on the number of joints, feet or robots, so any robot works
+  (zero-shot transfer).
+- ``multi_head`` and ``single``: their input and output layers have the padded sizes of the
+  training set, so observations are zero-padded to the training ``J_max``/``F_max`` (exactly
+  what the padding inside training does); a robot with more joints or feet is refused.
+- ``padding``: additionally the one-hot robot id is defined over the training robots only, so
+  the env's robot index is mapped to the training index, and robots the run was not trained on
+  are refused with a clear error (there is no meaningful one-hot for them).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+import numpy as np
+
+from ..errors import UrmaError
+from .runs import RunInfo
+
+ACTOR_GENERAL_DIM = 16   # ang_vel 3, command 3, gravity 3, general vector 7 (ARCHITECTURE.md)
+CRITIC_GENERAL_DIM = 20  # lin_vel 3 + actor general 16 + trunk height 1
+
+
+def zero_observation(batch: int, j: int, f: int):
+    """An all-zero ``Observation`` of the given padded sizes (network initialisation)."""
+    import descriptors
+    from ..env import Observation
+
+    return Observation(
+        joint_obs=np.zeros((batch, j, 3), np.float32),
+        joint_desc=np.zeros((batch, j, descriptors.JOINT_DIM), np.float32),
+        joint_mask=np.ones((batch, j), bool),
+        foot_obs=np.zeros((batch, f, 2), np.float32),
+        foot_desc=np.zeros((batch, f, descriptors.FOOT_DIM), np.float32),
+        foot_mask=np.ones((batch, f), bool),
+        general=np.zeros((batch, ACTOR_GENERAL_DIM), np.float32),
+        critic_general=np.zeros((batch, CRITIC_GENERAL_DIM), np.float32),
+        robot_id=np.zeros(batch, np.int32),
+        morph_group=np.zeros(batch, np.int32),
+    )
+
+
+def pad_observation(obs, j_max: int, f_max: int, robot_id: np.ndarray | None = None):
+    """Zero-pad the joint and foot axes of ``obs`` to ``j_max``/``f_max`` (masks False) and
+    optionally replace the robot ids."""
+    B, J = obs.joint_obs.shape[:2]
+    F = obs.foot_obs.shape[1]
+    if J > j_max or F > f_max:
+        raise ValueError(f"cannot pad {J} joints / {F} feet to {j_max} / {f_max}")
+
+    def pad(x, n, axis=1):
+        if x.shape[axis] == n:
+            return x
+        width = [(0, 0)] * x.ndim
+        width[axis] = (0, n - x.shape[axis])
+        return np.pad(np.asarray(x), width)
+
+    return obs._replace(
+        joint_obs=pad(obs.joint_obs, j_max), joint_desc=pad(obs.joint_desc, j_max),
+        joint_mask=pad(obs.joint_mask, j_max), foot_obs=pad(obs.foot_obs, f_max),
+        foot_desc=pad(obs.foot_desc, f_max), foot_mask=pad(obs.foot_mask, f_max),
+        robot_id=obs.robot_id if robot_id is None else robot_id.astype(np.int32))
+
+
+class Policy:
+    """Deterministic actor of a run: ``policy.bind(robot_names, J, F)`` then ``policy(obs)``."""
+
+    def __init__(self, run: RunInfo):
+        import jax
+
+        from ..learn import networks, ppo
+        from ..learn.checkpoint import load_checkpoint, read_meta
+        from ..learn.config import TrainConfig
+
+        self.run = run
+        self.cfg = TrainConfig.from_dict(run.train)
+        meta = read_meta(run.checkpoint)
+        net_rec = run.config.get("network") or {}
+        self.arch = str(meta.get("arch", self.cfg.arch))
+        self.j_max = int(meta.get("j_max", net_rec.get("j_max", 0)))
+        self.f_max = int(meta.get("f_max", net_rec.get("f_max", 1)))
+        self.train_robots = list(meta.get("robots", self.cfg.robots))
+        self.steps_per_robot = int(meta.get("steps_per_robot", 0))
+        if self.j_max <= 0:
+            raise UrmaError("checkpoint does not record j_max", path=run.checkpoint)
+        self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=self.cfg.layer_norm),
+                                        j_max=self.j_max, num_robots=len(self.train_robots))
+        params = self.net.init(jax.random.key(0), zero_observation(2, self.j_max, self.f_max))
+        template = ppo.TrainState(params, ppo.make_optimizer(self.cfg.ppo).init(params))
+        state, _ = load_checkpoint(run.checkpoint, template)
+        self.params = state.params
+        self._mean = jax.jit(lambda p, o: self.net.apply(p, o, method="policy")[0])
+        self._bound: dict[str, Any] | None = None
+
+    @property
+    def actor_params(self) -> dict:
+        return self.params["params"]["actor"]
+
+    def check_robots(self, robots: Sequence[str], j: int, f: int) -> None:
+        """Refuse robot sets this architecture cannot act for (see the module docs)."""
+        if self.arch == "urma":
+            return
+        if j > self.j_max or f > self.f_max:
+            raise UrmaError(f"the {self.arch} run {self.run.label} was built for at most {self.j_max} joints and "
+                            f"{self.f_max} feet; the robots {', '.join(robots)} need {j} and {f} "
+                            "(only URMA handles any number of joints)")
+        if self.arch == "padding":
+            unknown = [r for r in robots if r not in self.train_robots]
+            if unknown:
+                raise UrmaError(f"the padding baseline's one-hot robot id covers its training robots only "
+                                f"({', '.join(self.train_robots)}); it cannot act for {', '.join(unknown)} "
+                                "(URMA can: it needs no robot id)")
+
+    def bind(self, robots: Sequence[str], j: int, f: int) -> "Policy":
+        """Prepare acting for envs of ``robots`` (env order) with ``j``/``f`` padded joints/feet."""
+        self.check_robots(robots, j, f)
+        remap = np.array([self.train_robots.index(r) if r in self.train_robots else 0 for r in robots], np.int32)
+        self._bound = {"robots": list(robots), "j": j, "f": f, "remap": remap}
+        return self
+
+    def adapt(self, obs):
+        """The env's observation as this network expects it (padding, robot ids)."""
+        if self._bound is None:
+            raise RuntimeError("Policy.bind() first")
+        if self.arch == "urma":
+            return obs
+        ids = self._bound["remap"][np.asarray(obs.robot_id)]
+        return pad_observation(obs, self.j_max, self.f_max, ids)
+
+    def __call__(self, obs) -> np.ndarray:
+        """Deterministic action (the Gaussian mean, clipped ±10) ``[B, J_env]``, 0 on padding."""
+        j = obs.joint_obs.shape[1]
+        mean = np.asarray(self._mean(self.params, self.adapt(obs)))[:, :j]
+        return np.where(np.asarray(obs.joint_mask), mean, 0.0).astype(np.float32)

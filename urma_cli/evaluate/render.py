@@ -1,0 +1,235 @@
+"""``urma render``: an offscreen MuJoCo video of a policy driving one robot.
+
+The policy acts in the ordinary (collision-only) environment with randomisation off and a
+constant command; after every policy step the simulated ``qpos`` is copied into the robot's
+*visual* model (``load_model(visual=True)``: the same joints plus the package meshes), and
+frames are rendered from a camera that tracks the trunk. A fall resets the robot as in
+training. ``seconds * fps`` frames are written (fps at most the 50 Hz control rate; frame
+``i`` shows the state after ``floor(i * 50 / fps)`` policy steps).
+
+OpenGL: MuJoCo picks its backend from ``MUJOCO_GL`` when it is first imported. When the
+variable is unset, EGL is tried first and OSMesa second, each in a short subprocess, and the
+first that can create a renderer is used; with neither, a clear error names the Debian/Ubuntu
+packages (``apt-get install -y libegl1`` or ``libosmesa6``).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import UrmaError
+
+CONTROL_HZ = 50
+BACKENDS = ("egl", "osmesa")
+_PROBE = ("import mujoco\n"
+          "m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom type=\"sphere\" size=\".1\"/></worldbody></mujoco>')\n"
+          "r = mujoco.Renderer(m, 16, 16)\nd = mujoco.MjData(m)\nr.update_scene(d)\nr.render()\nr.close()\n")
+
+
+def probe_backend(backend: str, timeout: float = 60.0) -> bool:
+    """Can MuJoCo render offscreen with ``MUJOCO_GL=backend`` here? (subprocess)"""
+    env = dict(os.environ, MUJOCO_GL=backend)
+    if backend == "osmesa":
+        env.setdefault("PYOPENGL_PLATFORM", "osmesa")
+    try:
+        r = subprocess.run([sys.executable, "-c", _PROBE], env=env, capture_output=True, timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return r.returncode == 0
+
+
+def available_backend() -> str | None:
+    """The offscreen backend to use: ``MUJOCO_GL`` if set, else the first of EGL, OSMesa that works."""
+    if os.environ.get("MUJOCO_GL"):
+        return os.environ["MUJOCO_GL"]
+    for b in BACKENDS:
+        if probe_backend(b):
+            return b
+    return None
+
+
+def select_backend() -> str:
+    """Set ``MUJOCO_GL`` (before MuJoCo is imported) or raise a UrmaError naming the packages."""
+    b = available_backend()
+    if b is None:
+        raise UrmaError("no offscreen OpenGL backend works here (tried EGL and OSMesa); install one, e.g. "
+                        "`apt-get install -y libegl1` (EGL) or `apt-get install -y libosmesa6` (OSMesa)")
+    os.environ["MUJOCO_GL"] = b
+    if b == "osmesa":
+        os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+    return b
+
+
+def parse_command(text: str | None) -> np.ndarray:
+    if not text:
+        return np.array([0.5, 0.0, 0.0])
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise UrmaError(f"--command expects VX,VY,YAW numbers, got '{text}'") from None
+    if len(vals) != 3:
+        raise UrmaError(f"--command expects three values VX,VY,YAW, got {len(vals)}")
+    return np.array(vals)
+
+
+def frame_steps(seconds: float, fps: int) -> list[int]:
+    """Policy step after which each frame is taken: ``floor(i * 50 / fps)`` for i < seconds*fps."""
+    n = int(round(seconds * fps))
+    return [int(math.floor(i * CONTROL_HZ / fps)) for i in range(n)]
+
+
+def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0.0, 0.0), fps: int = 25,
+                 width: int = 640, height: int = 480, seed: int = 0, progress=None) -> dict:
+    out = Path(out)
+    kind = out.suffix.lower()
+    if kind not in (".mp4", ".gif"):
+        raise UrmaError("the video file must end in .mp4 or .gif", path=out)
+    if not 1 <= fps <= CONTROL_HZ:
+        raise UrmaError(f"--fps must be between 1 and the control rate {CONTROL_HZ}")
+    if seconds <= 0 or width < 16 or height < 16:
+        raise UrmaError("--seconds must be positive and --width/--height at least 16")
+    if kind == ".mp4" and (width % 2 or height % 2):
+        raise UrmaError("mp4 (H.264) needs an even --width and --height")
+    backend = select_backend()
+    import mujoco
+
+    from ..env import EnvConfig, MultiRobotEnv
+    from .evaluation import with_command
+
+    steps_at = frame_steps(seconds, fps)
+    if not steps_at:
+        raise UrmaError("--seconds x --fps gives no frame")
+    total = steps_at[-1]
+    model = robot.load_model(visual=True)
+    model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
+    model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+    data = mujoco.MjData(model)
+    cmd = np.asarray(command, dtype=np.float64)
+    env = MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1, threads=1, episode_steps=total + 10,
+                                                      command_resample_prob=0.0), seed=seed)
+    try:
+        phys = env.slots[0].phys
+        if phys.nq != model.nq:
+            raise UrmaError(f"visual model has {model.nq} qpos values, the simulation {phys.nq}", path=robot.model_path)
+        policy.bind([robot.name], env.J_max, env.F_max)
+        try:
+            renderer = mujoco.Renderer(model, height=height, width=width)
+        except Exception as exc:
+            raise UrmaError(f"MuJoCo cannot render offscreen with MUJOCO_GL={backend}: "
+                            f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        trunk = robot.info.get("trunk")
+        cam.trackbodyid = max(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, trunk), 1) if trunk else 1
+        cam.distance = 2.2 * max(max(robot.size), 0.3)
+        cam.elevation, cam.azimuth = -20.0, 135.0
+        opt = mujoco.MjvOption()
+        frames = []
+        obs = env.reset()
+        falls = 0
+        step = 0
+
+        def snap():
+            st = phys.state[0]
+            data.qpos[:] = st[phys.qpos_i:phys.qpos_i + phys.nq]
+            mujoco.mj_forward(model, data)
+            renderer.update_scene(data, camera=cam, scene_option=opt)
+            frames.append(renderer.render().copy())
+            if progress is not None:
+                progress(len(frames), len(steps_at))
+
+        k = 0
+        while k < len(steps_at):
+            while k < len(steps_at) and steps_at[k] == step:
+                snap()
+                k += 1
+            if k >= len(steps_at):
+                break
+            env.command[:] = cmd
+            obs = with_command(obs, np.broadcast_to(cmd, (1, 3)))
+            res = env.step(policy(obs))
+            falls += int(np.asarray(res.terminated).sum())
+            obs = res.obs
+            step += 1
+        renderer.close()
+    finally:
+        env.close()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    _write(out, frames, fps)
+    return {"path": out, "frames": len(frames), "fps": fps, "seconds": seconds, "falls": falls, "backend": backend,
+            "width": width, "height": height}
+
+
+def time_bar(frames: np.ndarray) -> np.ndarray:
+    """A 3-pixel time bar along the bottom of each frame (GIF only). GIF writers merge identical
+    consecutive frames (a robot standing still), which would change the frame count; the bar
+    (whose last pixel also alternates) makes every frame distinct and shows playback time."""
+    frames = frames.copy()
+    n, h, w = frames.shape[:3]
+    for i in range(n):
+        length = max(1, int(round((i + 1) / n * w)))
+        frames[i, h - 3:, :length] = (230, 120, 30)
+        frames[i, h - 3:, length - 1] = (255, 255, 255) if i % 2 else (0, 0, 0)
+    return frames
+
+
+def _write(out: Path, frames: list[np.ndarray], fps: int) -> None:
+    try:
+        import imageio.v3 as iio
+    except ImportError:
+        raise UrmaError("imageio is not installed (pip install imageio imageio-ffmpeg)") from None
+    tmp = out.with_name(f".{out.stem}.tmp{out.suffix}")
+    if out.suffix.lower() == ".gif":
+        iio.imwrite(tmp, time_bar(np.stack(frames)), plugin="pillow", duration=1000.0 / fps, loop=0)
+    else:
+        try:
+            import imageio_ffmpeg  # noqa: F401
+        except ImportError:
+            raise UrmaError("mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg), or write a .gif") from None
+        import imageio.v2 as iio2
+
+        w = iio2.get_writer(str(tmp), format="FFMPEG", fps=fps, codec="libx264", quality=7, macro_block_size=1,
+                            pixelformat="yuv420p")
+        try:
+            for f in frames:
+                w.append_data(f)
+        finally:
+            w.close()
+    os.replace(tmp, out)
+
+
+def count_frames(path: Path) -> int:
+    """Frames in a written video (tests, reports)."""
+    import imageio.v3 as iio
+
+    path = Path(path)
+    if path.suffix.lower() == ".gif":
+        from PIL import Image
+
+        with Image.open(path) as im:
+            return int(getattr(im, "n_frames", 1))
+    return sum(1 for _ in iio.imiter(path, plugin="pyav")) if _has_pyav() else _ffmpeg_count(path)
+
+
+def _has_pyav() -> bool:
+    try:
+        import av  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _ffmpeg_count(path: Path) -> int:
+    import imageio.v2 as iio2
+
+    r = iio2.get_reader(str(path), format="FFMPEG")
+    try:
+        return sum(1 for _ in r)
+    finally:
+        r.close()

@@ -1,0 +1,175 @@
+"""The MJX trainer: rollout (``lax.scan`` over T policy steps), GAE and all PPO epochs as one
+jitted function on the accelerator, data-parallel over devices (``urma train --backend mjx``).
+
+:class:`MjxTrainer` is :class:`urma_cli.learn.trainer.Trainer` (run folder, config.yaml,
+metrics.csv, tensorboard, checkpoints, resume, Ctrl-C handling are all inherited) with the
+environment replaced by :class:`urma_cli.env.mjx_backend.MjxMultiRobotEnv` and ``iterate``
+replaced by one call of :func:`make_iteration_fn`'s function. Nothing of PPO is rewritten:
+the policy sampling and log-probabilities are :func:`ppo.gaussian_logp`, the advantages
+:func:`ppo.compute_gae`, the update :func:`ppo.make_update_fn` (traced inside the iteration).
+
+Per iteration the host sends the learning rate and the curriculum step and gets back the
+metrics and the per-step episode ends (``done``, return, length; [T, B]) for the episode
+statistics; there is no host round trip per environment step.
+
+Same choices as the CPU trainer: truncated episodes are bootstrapped with ``V(s_t)`` (the env
+provides no pre-reset observation), lr annealing by environment steps per robot, the env state
+is not checkpointed (resume restarts episodes). The iteration time is reported as
+``rollout_seconds`` with ``update_seconds = 0`` because rollout and update are one fused
+program; the first iteration includes the XLA compilation (tens of seconds to minutes on CPU).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from . import distributed
+from .config import TrainConfig
+from .trainer import TRACKING_SIGMA, Trainer
+
+
+class Rollout(NamedTuple):
+    obs: Any
+    actions: Any
+    logp: Any
+    values: Any
+    rewards: Any
+    dones: Any
+    episode_return: Any
+    episode_length: Any
+    xy_frac: Any
+    yaw_frac: Any
+    xy_term: Any
+
+
+def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
+    """``iteration(train_state, env_state, key, lr, global_step) -> (train_state, env_state, key,
+    metrics, stats)``, jitted (with env-sharded / replicated shardings when ``mesh`` is given)."""
+    import jax
+    import jax.numpy as jnp
+
+    from . import ppo
+
+    T = cfg.rollout_steps
+    gamma, lam = float(cfg.ppo.gamma), float(cfg.ppo.gae_lambda)
+
+    def iteration(train_state, env_state, key, lr, global_step):
+        params = train_state.params
+
+        def one_step(carry, _):
+            es, k = carry
+            k, k_act, k_env = jax.random.split(k, 3)
+            obs = es.obs
+            mean, log_std, value, _ = net.apply(params, obs)
+            noise = jax.random.normal(k_act, mean.shape, mean.dtype)
+            actions = jnp.where(obs.joint_mask, mean + jnp.exp(log_std) * noise, 0.0)
+            logp = ppo.gaussian_logp(mean, log_std, actions, obs.joint_mask)
+            es, out = env.step_fn(es, actions, k_env, global_step)
+            reward = out.reward + gamma * jnp.where(out.truncated & ~out.terminated, value, 0.0)
+            step = Rollout(obs=obs, actions=actions, logp=logp, values=value, rewards=reward.astype(jnp.float32),
+                           dones=out.done, episode_return=out.episode_return, episode_length=out.episode_length,
+                           xy_frac=jnp.exp(-out.xy_error ** 2 / TRACKING_SIGMA),
+                           yaw_frac=jnp.exp(-out.yaw_error ** 2 / TRACKING_SIGMA),
+                           xy_term=out.reward_terms[:, 0])
+            return (es, k), step
+
+        (env_state, key), tr = jax.lax.scan(one_step, (env_state, key), None, length=T)
+        last_value = net.apply(params, env_state.obs, method="value")
+        adv, ret = ppo.compute_gae(tr.rewards, tr.values, tr.dones, last_value, gamma, lam)
+        flat = lambda x: x.reshape((-1,) + x.shape[2:])  # noqa: E731
+        batch = ppo.Batch(obs=jax.tree_util.tree_map(flat, tr.obs), actions=flat(tr.actions), logp=flat(tr.logp),
+                          advantages=flat(adv), returns=flat(ret), values=flat(tr.values))
+        key, k_upd = jax.random.split(key)
+        train_state, metrics = update_fn(train_state, batch, lr, k_upd)
+        stats = {"done": tr.dones, "episode_return": tr.episode_return, "episode_length": tr.episode_length,
+                 "xy_frac": tr.xy_frac.mean(axis=0), "yaw_frac": tr.yaw_frac.mean(axis=0),
+                 "xy_term": tr.xy_term.mean(axis=0)}
+        return train_state, env_state, key, metrics, stats
+
+    if mesh is None:
+        return jax.jit(iteration)
+    rep, env_sh = distributed.replicated(mesh), distributed.env_sharding(mesh)
+    return jax.jit(iteration, in_shardings=(rep, env_sh, rep, rep, rep),
+                   out_shardings=(rep, env_sh, rep, rep, rep))
+
+
+class MjxTrainer(Trainer):
+    """The trainer of ``--backend mjx`` (see module docs)."""
+
+    def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, mesh=None, env_cfg=None,
+                 mjx_cfg=None):
+        import jax
+
+        from ..env import EnvConfig
+        from ..env.mjx_backend import MjxMultiRobotEnv
+        from . import ppo
+
+        self.mesh = mesh if mesh is not None else distributed.make_mesh()
+        distributed.check_divisible(cfg.envs_per_robot, self.mesh)
+        hosts = jax.process_count()
+
+        def factory(robots, c: TrainConfig, seed: int):
+            base = env_cfg or EnvConfig()
+            from dataclasses import replace
+
+            # every host builds the same (global) env description; each materialises its shard
+            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot * hosts), seed=seed,
+                                    mjx_cfg=mjx_cfg)
+
+        super().__init__(cfg, run_dir, resume=resume, env_factory=factory)
+        self.iteration_fn = make_iteration_fn(self.env, self.net, ppo.make_update_fn(self.net, self.optimizer,
+                                                                                        cfg.ppo), cfg, self.mesh)
+        init = jax.jit(self.env.initial_state, out_shardings=distributed.env_sharding(self.mesh))
+        self.key, k_env = jax.random.split(self.key)
+        self.env_state = init(k_env)
+        self.env.state = None  # the host copy is not used by the fused loop
+        self.state = distributed.put_replicated(self.state, self.mesh)
+
+    @property
+    def batch_per_iteration(self) -> int:
+        return self.env.num_envs * self.cfg.rollout_steps
+
+    def iterate(self) -> dict[str, Any]:
+        import jax
+        import jax.numpy as jnp
+
+        from .ppo import learning_rate_at
+
+        t0 = time.perf_counter()
+        lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps)
+        gs = jnp.asarray(self.env.global_step, jnp.float32)
+        self.state, self.env_state, self.key, m, stats = self.iteration_fn(
+            self.state, self.env_state, self.key, jnp.asarray(lr, jnp.float32), gs)
+        m = {name: float(v) for name, v in jax.device_get(m).items()}
+        stats = jax.device_get(stats)
+        t1 = time.perf_counter()
+        done = np.asarray(stats["done"])
+        ret, length = np.asarray(stats["episode_return"]), np.asarray(stats["episode_length"])
+        for t, i in zip(*np.nonzero(done)):
+            s = self.stats[self.robot_names[self.robot_index[i]]]
+            s.returns.append(float(ret[t, i]))
+            s.lengths.append(float(length[t, i]))
+        roll = {"xy_frac": np.asarray(stats["xy_frac"]), "yaw_frac": np.asarray(stats["yaw_frac"]),
+                "xy_term": np.asarray(stats["xy_term"]), "episodes": int(done.sum())}
+        self.iteration += 1
+        self.global_step += self.batch_per_iteration
+        self.wall_time += t1 - t0
+        self.env.set_global_step(self.steps_per_robot)
+        return self._row(m, roll, t1 - t0, 0.0)
+
+    def _row(self, m, roll, t_roll, t_upd):
+        row = super()._row(m, roll, t_roll, t_upd)
+        row["steps_per_second"] = self.batch_per_iteration / max(t_roll + t_upd, 1e-9)
+        return row
+
+    def save(self):
+        import jax
+
+        if jax.process_index() != 0:  # one writer in multi-host runs
+            self.last_checkpoint_step = self.steps_per_robot
+            return None
+        return super().save()
