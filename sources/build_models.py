@@ -1,7 +1,9 @@
 """Write the MJCF sources of the robots no package ships: silver_badger, honey_badger, hexapod.
 
-Run from the repository root: ``python sources/build_models.py`` (rewrites ``sources/*.xml``;
-deterministic, the committed files are its output, ``tests/test_custom_robots.py`` checks that).
+Run from the repository root: ``python sources/build_models.py`` (rewrites ``sources/*.xml`` and
+``sources/*.srdf``; deterministic, the committed files are its output,
+``tests/test_custom_robots.py`` checks that). The SRDF holds the nominal pose (group_state
+``standing``, the same as the XML's keyframe ``home``) for ``urma add-robot --srdf``.
 
 Each model is built from a handful of dimensions (documented in each file's header comment and
 in ``sources/README.md``), with explicit inertials from the primitive shapes (solid box, solid

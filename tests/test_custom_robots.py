@@ -177,10 +177,10 @@ def test_sources_are_the_generator_output():
 
 @pytest.mark.parametrize("name", ROBOTS)
 def test_srdf_standing_is_the_home_keyframe(name):
-    from urma_cli.onboarding.xmlsafe import read_xml
+    from defusedxml import ElementTree
 
     model = mujoco.MjModel.from_xml_path(str(source(name)))
-    root = read_xml(sources_dir() / f"{name}.srdf", "SRDF")
+    root = ElementTree.parse(sources_dir() / f"{name}.srdf").getroot()
     states = root.findall("group_state")
     assert [s.get("name") for s in states] == ["standing"]
     pose = {j.get("name"): float(j.get("value")) for j in states[0].findall("joint")}

@@ -77,15 +77,33 @@ def test_padding_actions_are_ignored(a1, other):
         np.testing.assert_array_equal(x, y)
 
 
-def test_robot_without_foot_observations_has_false_mask():
+def test_robot_without_foot_observations_has_false_mask(a1, tmp_path):
+    """silver_badger-style robots (foot_observations: false): all-false foot mask, zero foot
+    observations and descriptions; feet still count for the rewards. Uses such a registry robot,
+    or else the A1 with the flag switched off."""
+    import shutil
+
+    from urma_cli.yamlio import load_yaml, write_yaml
+
     names = [n for n in robot_names() if not load_robot(n).info.get("foot_observations", True)]
-    if not names:
-        pytest.skip("no robot with foot_observations: false in the registry yet")
-    r = load_robot(names[0])
-    with MultiRobotEnv([r], EnvConfig(envs_per_robot=2), seed=0) as env:
-        obs = env.step(np.zeros((2, env.J_max), np.float32)).obs
-        assert not obs.foot_mask.any()
-        assert np.all(obs.foot_obs == 0) and np.all(obs.foot_desc == 0)
+    if names:
+        r = load_robot(names[0])
+    else:
+        folder = tmp_path / "a1_no_feet_obs"
+        shutil.copytree(a1.path, folder)
+        info = load_yaml(folder / "robot.yaml")
+        info["foot_observations"] = False
+        info["name"] = "a1_no_feet_obs"
+        write_yaml(folder / "robot.yaml", info)
+        r = load_robot(folder)
+    with MultiRobotEnv([r, a1], EnvConfig(envs_per_robot=2), seed=0) as env:
+        obs = env.reset()
+        for _ in range(3):
+            res = env.step(np.zeros((4, env.J_max), np.float32))
+        for o in (obs, res.obs):
+            assert not o.foot_mask[:2].any() and o.foot_mask[2:, :len(a1.feet)].all()
+            assert np.all(o.foot_obs[:2] == 0) and np.all(o.foot_desc[:2] == 0)
+            assert np.abs(o.foot_desc[2:, :len(a1.feet)]).sum() > 0
 
 
 def test_determinism_same_seed_same_actions(a1):

@@ -259,3 +259,28 @@ def test_repairs_recorded():
     """iCub's URDF has zero inertias on the right leg: repaired and said so in robot.yaml."""
     info = load_robot("icub").info
     assert any("r_upper_leg" in rep and "inertia" in rep for rep in info["repairs"])
+
+
+def test_mjcf_input_roundtrip(tmp_path, monkeypatch, capsys):
+    """An MJCF source (the registry's own A1 model plus a 'home' keyframe at the nominal pose)
+    gives the same joints, feet and description as the URDF it came from."""
+    r = load_robot("unitree_a1")
+    q = [0, 0, r.info["nominal_height"], 1, 0, 0, 0, *r.nominal_qpos]
+    text = r.model_path.read_text().replace(
+        "</actuator>", f'</actuator>\n  <keyframe><key name="home" qpos="{" ".join(map(str, q))}"/></keyframe>')
+    src = tmp_path / "a1_key.xml"
+    src.write_text(text)
+    code, _, err = run_cli(["add-robot", str(src), "--name", "a1_mjcf", "--out", str(tmp_path / "out")], monkeypatch, capsys)
+    assert code == 0, err
+    b = load_robot(tmp_path / "out" / "a1_mjcf")
+    assert b.info["source"]["format"] == "mjcf" and b.info["source"]["pose"] == "keyframe home"
+    assert b.joints == r.joints and [f["name"] for f in b.feet] == [f["name"] for f in r.feet]
+    assert b.morphology == "quadruped" and b.mass == pytest.approx(r.mass, rel=1e-5)
+    np.testing.assert_allclose(b.size, r.size, atol=1e-4)
+    for ja, jb in zip(r.description["joints"], b.description["joints"]):
+        np.testing.assert_allclose(ja["position"], jb["position"], atol=1e-5)
+        np.testing.assert_allclose(ja["axis"], jb["axis"], atol=1e-5)
+        assert ja["child_joints"] == jb["child_joints"]
+    for fa, fb in zip(r.description["feet"], b.description["feet"]):
+        np.testing.assert_allclose(fa["position"], fb["position"], atol=1e-5)
+    assert b.info["can_stand"] is True

@@ -97,8 +97,9 @@ def test_train_checkpoint_and_resume(tmp_path):
 
 
 def test_interrupt_saves_checkpoint(tmp_path):
-    cfg = with_overrides(preset_config("cpu", ["bolt"]), steps=10_000, envs_per_robot=4, rollout_steps=32,
-                         epochs=2, minibatches=2, checkpoint_every=10_000)
+    # same robots and sizes as above, so the compiled learner functions are reused
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2", "bolt"]), steps=10_000, envs_per_robot=4,
+                         rollout_steps=32, epochs=2, minibatches=2, checkpoint_every=10_000)
     tr = Trainer(cfg, tmp_path / "run")
 
     def ctrl_c(trainer, row):

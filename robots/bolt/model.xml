@@ -2,14 +2,14 @@
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
   <option timestep="0.005" integrator="implicitfast" />
   <asset>
-    <mesh name="bolt_body" file="package://example-robot-data/robots/bolt_description/meshes/stl/bolt_body.stl" inertia="shell" />
-    <mesh name="bolt_hip_fe_left_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/bolt_hip_fe_left_side.stl" inertia="shell" />
-    <mesh name="upper_leg_200mm_left_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/upper_leg_200mm_left_side.stl" inertia="shell" />
-    <mesh name="lower_leg_200mm_left_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/lower_leg_200mm_left_side.stl" inertia="shell" />
-    <mesh name="bolt_foot" file="package://example-robot-data/robots/bolt_description/meshes/stl/bolt_foot.stl" inertia="shell" />
-    <mesh name="bolt_hip_fe_right_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/bolt_hip_fe_right_side.stl" inertia="shell" />
-    <mesh name="upper_leg_200mm_right_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/upper_leg_200mm_right_side.stl" inertia="shell" />
-    <mesh name="lower_leg_200mm_right_side" file="package://example-robot-data/robots/bolt_description/meshes/stl/lower_leg_200mm_right_side.stl" inertia="shell" />
+    <mesh name="bolt_body" file="package://bolt_description/meshes/stl/bolt_body.stl" inertia="shell" />
+    <mesh name="bolt_hip_fe_left_side" file="package://bolt_description/meshes/stl/bolt_hip_fe_left_side.stl" inertia="shell" />
+    <mesh name="upper_leg_200mm_left_side" file="package://bolt_description/meshes/stl/upper_leg_200mm_left_side.stl" inertia="shell" />
+    <mesh name="lower_leg_200mm_left_side" file="package://bolt_description/meshes/stl/lower_leg_200mm_left_side.stl" inertia="shell" />
+    <mesh name="bolt_foot" file="package://bolt_description/meshes/stl/bolt_foot.stl" inertia="shell" />
+    <mesh name="bolt_hip_fe_right_side" file="package://bolt_description/meshes/stl/bolt_hip_fe_right_side.stl" inertia="shell" />
+    <mesh name="upper_leg_200mm_right_side" file="package://bolt_description/meshes/stl/upper_leg_200mm_right_side.stl" inertia="shell" />
+    <mesh name="lower_leg_200mm_right_side" file="package://bolt_description/meshes/stl/lower_leg_200mm_right_side.stl" inertia="shell" />
   </asset>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />

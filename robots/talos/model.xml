@@ -2,43 +2,43 @@
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
   <option timestep="0.005" integrator="implicitfast" />
   <asset>
-    <mesh name="base_link" file="package://example-robot-data/robots/talos_data/meshes/torso/base_link.STL" inertia="shell" />
-    <mesh name="torso_1" file="package://example-robot-data/robots/talos_data/meshes/torso/torso_1.STL" inertia="shell" />
-    <mesh name="torso_2" file="package://example-robot-data/robots/talos_data/meshes/torso/torso_2.STL" inertia="shell" />
-    <mesh name="head_1" file="package://example-robot-data/robots/talos_data/meshes/head/head_1.stl" inertia="shell" />
-    <mesh name="head_2" file="package://example-robot-data/robots/talos_data/meshes/head/head_2.stl" inertia="shell" />
-    <mesh name="arm_1_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_1_collision.STL" inertia="shell" />
-    <mesh name="arm_2_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_2_collision.STL" inertia="shell" />
-    <mesh name="arm_3_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_3_collision.STL" inertia="shell" />
-    <mesh name="arm_4_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_4_collision.STL" inertia="shell" />
-    <mesh name="arm_5_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_5_collision.STL" inertia="shell" />
-    <mesh name="arm_6_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_6_collision.STL" inertia="shell" />
-    <mesh name="arm_7" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_7.STL" inertia="shell" />
-    <mesh name="base_link_2" file="package://example-robot-data/robots/talos_data/meshes/gripper/base_link.STL" inertia="shell" />
-    <mesh name="gripper_motor_double" file="package://example-robot-data/robots/talos_data/meshes/gripper/gripper_motor_double.STL" inertia="shell" />
-    <mesh name="inner_double" file="package://example-robot-data/robots/talos_data/meshes/gripper/inner_double.STL" inertia="shell" />
-    <mesh name="gripper_motor_single" file="package://example-robot-data/robots/talos_data/meshes/gripper/gripper_motor_single.STL" inertia="shell" />
-    <mesh name="inner_single" file="package://example-robot-data/robots/talos_data/meshes/gripper/inner_single.STL" inertia="shell" />
-    <mesh name="fingertip" file="package://example-robot-data/robots/talos_data/meshes/gripper/fingertip.STL" inertia="shell" />
-    <mesh name="arm_1_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_1_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_2_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_2_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_3_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_3_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_4_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_4_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_5_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_5_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_6_collision_2" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_6_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="arm_7_collision" file="package://example-robot-data/robots/talos_data/meshes/arm/arm_7_collision.STL" inertia="shell" scale="1 -1 1" />
-    <mesh name="hip_z_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_z_lo_res.stl" inertia="shell" />
-    <mesh name="hip_x_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_x_lo_res.stl" inertia="shell" />
-    <mesh name="hip_y_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_y_lo_res.stl" inertia="shell" />
-    <mesh name="knee_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/knee_lo_res.stl" inertia="shell" />
-    <mesh name="ankle_Y_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/ankle_Y_lo_res.stl" inertia="shell" />
-    <mesh name="ankle_X_lo_res" file="package://example-robot-data/robots/talos_data/meshes/v2/ankle_X_lo_res.stl" inertia="shell" />
-    <mesh name="hip_z_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_z_lo_res.stl" inertia="shell" scale="1 -1 1" />
-    <mesh name="hip_x_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_x_lo_res.stl" inertia="shell" scale="1 -1 1" />
-    <mesh name="hip_y_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/hip_y_lo_res.stl" inertia="shell" scale="1 -1 1" />
-    <mesh name="knee_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/knee_lo_res.stl" inertia="shell" scale="1 -1 1" />
-    <mesh name="ankle_Y_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/ankle_Y_lo_res.stl" inertia="shell" scale="1 -1 1" />
-    <mesh name="ankle_X_lo_res_2" file="package://example-robot-data/robots/talos_data/meshes/v2/ankle_X_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="base_link" file="package://talos_data/meshes/torso/base_link.STL" inertia="shell" />
+    <mesh name="torso_1" file="package://talos_data/meshes/torso/torso_1.STL" inertia="shell" />
+    <mesh name="torso_2" file="package://talos_data/meshes/torso/torso_2.STL" inertia="shell" />
+    <mesh name="head_1" file="package://talos_data/meshes/head/head_1.stl" inertia="shell" />
+    <mesh name="head_2" file="package://talos_data/meshes/head/head_2.stl" inertia="shell" />
+    <mesh name="arm_1_collision" file="package://talos_data/meshes/arm/arm_1_collision.STL" inertia="shell" />
+    <mesh name="arm_2_collision" file="package://talos_data/meshes/arm/arm_2_collision.STL" inertia="shell" />
+    <mesh name="arm_3_collision" file="package://talos_data/meshes/arm/arm_3_collision.STL" inertia="shell" />
+    <mesh name="arm_4_collision" file="package://talos_data/meshes/arm/arm_4_collision.STL" inertia="shell" />
+    <mesh name="arm_5_collision" file="package://talos_data/meshes/arm/arm_5_collision.STL" inertia="shell" />
+    <mesh name="arm_6_collision" file="package://talos_data/meshes/arm/arm_6_collision.STL" inertia="shell" />
+    <mesh name="arm_7" file="package://talos_data/meshes/arm/arm_7.STL" inertia="shell" />
+    <mesh name="base_link_2" file="package://talos_data/meshes/gripper/base_link.STL" inertia="shell" />
+    <mesh name="gripper_motor_double" file="package://talos_data/meshes/gripper/gripper_motor_double.STL" inertia="shell" />
+    <mesh name="inner_double" file="package://talos_data/meshes/gripper/inner_double.STL" inertia="shell" />
+    <mesh name="gripper_motor_single" file="package://talos_data/meshes/gripper/gripper_motor_single.STL" inertia="shell" />
+    <mesh name="inner_single" file="package://talos_data/meshes/gripper/inner_single.STL" inertia="shell" />
+    <mesh name="fingertip" file="package://talos_data/meshes/gripper/fingertip.STL" inertia="shell" />
+    <mesh name="arm_1_collision_2" file="package://talos_data/meshes/arm/arm_1_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_2_collision_2" file="package://talos_data/meshes/arm/arm_2_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_3_collision_2" file="package://talos_data/meshes/arm/arm_3_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_4_collision_2" file="package://talos_data/meshes/arm/arm_4_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_5_collision_2" file="package://talos_data/meshes/arm/arm_5_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_6_collision_2" file="package://talos_data/meshes/arm/arm_6_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="arm_7_collision" file="package://talos_data/meshes/arm/arm_7_collision.STL" inertia="shell" scale="1 -1 1" />
+    <mesh name="hip_z_lo_res" file="package://talos_data/meshes/v2/hip_z_lo_res.stl" inertia="shell" />
+    <mesh name="hip_x_lo_res" file="package://talos_data/meshes/v2/hip_x_lo_res.stl" inertia="shell" />
+    <mesh name="hip_y_lo_res" file="package://talos_data/meshes/v2/hip_y_lo_res.stl" inertia="shell" />
+    <mesh name="knee_lo_res" file="package://talos_data/meshes/v2/knee_lo_res.stl" inertia="shell" />
+    <mesh name="ankle_Y_lo_res" file="package://talos_data/meshes/v2/ankle_Y_lo_res.stl" inertia="shell" />
+    <mesh name="ankle_X_lo_res" file="package://talos_data/meshes/v2/ankle_X_lo_res.stl" inertia="shell" />
+    <mesh name="hip_z_lo_res_2" file="package://talos_data/meshes/v2/hip_z_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="hip_x_lo_res_2" file="package://talos_data/meshes/v2/hip_x_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="hip_y_lo_res_2" file="package://talos_data/meshes/v2/hip_y_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="knee_lo_res_2" file="package://talos_data/meshes/v2/knee_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="ankle_Y_lo_res_2" file="package://talos_data/meshes/v2/ankle_Y_lo_res.stl" inertia="shell" scale="1 -1 1" />
+    <mesh name="ankle_X_lo_res_2" file="package://talos_data/meshes/v2/ankle_X_lo_res.stl" inertia="shell" scale="1 -1 1" />
   </asset>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />

@@ -2,41 +2,41 @@
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
   <option timestep="0.005" integrator="implicitfast" />
   <asset>
-    <mesh name="pelvis" file="package://example-robot-data/robots/g1_description/meshes/pelvis.STL" inertia="shell" />
-    <mesh name="pelvis_contour_link" file="package://example-robot-data/robots/g1_description/meshes/pelvis_contour_link.STL" inertia="shell" />
-    <mesh name="left_hip_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/left_hip_pitch_link.STL" inertia="shell" />
-    <mesh name="left_hip_roll_link" file="package://example-robot-data/robots/g1_description/meshes/left_hip_roll_link.STL" inertia="shell" />
-    <mesh name="left_hip_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/left_hip_yaw_link.STL" inertia="shell" />
-    <mesh name="left_knee_link" file="package://example-robot-data/robots/g1_description/meshes/left_knee_link.STL" inertia="shell" />
-    <mesh name="left_ankle_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/left_ankle_pitch_link.STL" inertia="shell" />
-    <mesh name="left_ankle_roll_link" file="package://example-robot-data/robots/g1_description/meshes/left_ankle_roll_link.STL" inertia="shell" />
-    <mesh name="right_hip_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/right_hip_pitch_link.STL" inertia="shell" />
-    <mesh name="right_hip_roll_link" file="package://example-robot-data/robots/g1_description/meshes/right_hip_roll_link.STL" inertia="shell" />
-    <mesh name="right_hip_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/right_hip_yaw_link.STL" inertia="shell" />
-    <mesh name="right_knee_link" file="package://example-robot-data/robots/g1_description/meshes/right_knee_link.STL" inertia="shell" />
-    <mesh name="right_ankle_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/right_ankle_pitch_link.STL" inertia="shell" />
-    <mesh name="right_ankle_roll_link" file="package://example-robot-data/robots/g1_description/meshes/right_ankle_roll_link.STL" inertia="shell" />
-    <mesh name="waist_yaw_link_rev_1_0" file="package://example-robot-data/robots/g1_description/meshes/waist_yaw_link_rev_1_0.STL" inertia="shell" />
-    <mesh name="waist_roll_link_rev_1_0" file="package://example-robot-data/robots/g1_description/meshes/waist_roll_link_rev_1_0.STL" inertia="shell" />
-    <mesh name="torso_link_rev_1_0" file="package://example-robot-data/robots/g1_description/meshes/torso_link_rev_1_0.STL" inertia="shell" />
-    <mesh name="logo_link" file="package://example-robot-data/robots/g1_description/meshes/logo_link.STL" inertia="shell" />
-    <mesh name="head_link" file="package://example-robot-data/robots/g1_description/meshes/head_link.STL" inertia="shell" />
-    <mesh name="left_shoulder_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/left_shoulder_pitch_link.STL" inertia="shell" />
-    <mesh name="left_shoulder_roll_link" file="package://example-robot-data/robots/g1_description/meshes/left_shoulder_roll_link.STL" inertia="shell" />
-    <mesh name="left_shoulder_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/left_shoulder_yaw_link.STL" inertia="shell" />
-    <mesh name="left_elbow_link" file="package://example-robot-data/robots/g1_description/meshes/left_elbow_link.STL" inertia="shell" />
-    <mesh name="left_wrist_roll_link" file="package://example-robot-data/robots/g1_description/meshes/left_wrist_roll_link.STL" inertia="shell" />
-    <mesh name="left_wrist_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/left_wrist_pitch_link.STL" inertia="shell" />
-    <mesh name="left_wrist_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/left_wrist_yaw_link.STL" inertia="shell" />
-    <mesh name="left_rubber_hand" file="package://example-robot-data/robots/g1_description/meshes/left_rubber_hand.STL" inertia="shell" />
-    <mesh name="right_shoulder_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/right_shoulder_pitch_link.STL" inertia="shell" />
-    <mesh name="right_shoulder_roll_link" file="package://example-robot-data/robots/g1_description/meshes/right_shoulder_roll_link.STL" inertia="shell" />
-    <mesh name="right_shoulder_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/right_shoulder_yaw_link.STL" inertia="shell" />
-    <mesh name="right_elbow_link" file="package://example-robot-data/robots/g1_description/meshes/right_elbow_link.STL" inertia="shell" />
-    <mesh name="right_wrist_roll_link" file="package://example-robot-data/robots/g1_description/meshes/right_wrist_roll_link.STL" inertia="shell" />
-    <mesh name="right_wrist_pitch_link" file="package://example-robot-data/robots/g1_description/meshes/right_wrist_pitch_link.STL" inertia="shell" />
-    <mesh name="right_wrist_yaw_link" file="package://example-robot-data/robots/g1_description/meshes/right_wrist_yaw_link.STL" inertia="shell" />
-    <mesh name="right_rubber_hand" file="package://example-robot-data/robots/g1_description/meshes/right_rubber_hand.STL" inertia="shell" />
+    <mesh name="pelvis" file="package://g1_description/meshes/pelvis.STL" inertia="shell" />
+    <mesh name="pelvis_contour_link" file="package://g1_description/meshes/pelvis_contour_link.STL" inertia="shell" />
+    <mesh name="left_hip_pitch_link" file="package://g1_description/meshes/left_hip_pitch_link.STL" inertia="shell" />
+    <mesh name="left_hip_roll_link" file="package://g1_description/meshes/left_hip_roll_link.STL" inertia="shell" />
+    <mesh name="left_hip_yaw_link" file="package://g1_description/meshes/left_hip_yaw_link.STL" inertia="shell" />
+    <mesh name="left_knee_link" file="package://g1_description/meshes/left_knee_link.STL" inertia="shell" />
+    <mesh name="left_ankle_pitch_link" file="package://g1_description/meshes/left_ankle_pitch_link.STL" inertia="shell" />
+    <mesh name="left_ankle_roll_link" file="package://g1_description/meshes/left_ankle_roll_link.STL" inertia="shell" />
+    <mesh name="right_hip_pitch_link" file="package://g1_description/meshes/right_hip_pitch_link.STL" inertia="shell" />
+    <mesh name="right_hip_roll_link" file="package://g1_description/meshes/right_hip_roll_link.STL" inertia="shell" />
+    <mesh name="right_hip_yaw_link" file="package://g1_description/meshes/right_hip_yaw_link.STL" inertia="shell" />
+    <mesh name="right_knee_link" file="package://g1_description/meshes/right_knee_link.STL" inertia="shell" />
+    <mesh name="right_ankle_pitch_link" file="package://g1_description/meshes/right_ankle_pitch_link.STL" inertia="shell" />
+    <mesh name="right_ankle_roll_link" file="package://g1_description/meshes/right_ankle_roll_link.STL" inertia="shell" />
+    <mesh name="waist_yaw_link_rev_1_0" file="package://g1_description/meshes/waist_yaw_link_rev_1_0.STL" inertia="shell" />
+    <mesh name="waist_roll_link_rev_1_0" file="package://g1_description/meshes/waist_roll_link_rev_1_0.STL" inertia="shell" />
+    <mesh name="torso_link_rev_1_0" file="package://g1_description/meshes/torso_link_rev_1_0.STL" inertia="shell" />
+    <mesh name="logo_link" file="package://g1_description/meshes/logo_link.STL" inertia="shell" />
+    <mesh name="head_link" file="package://g1_description/meshes/head_link.STL" inertia="shell" />
+    <mesh name="left_shoulder_pitch_link" file="package://g1_description/meshes/left_shoulder_pitch_link.STL" inertia="shell" />
+    <mesh name="left_shoulder_roll_link" file="package://g1_description/meshes/left_shoulder_roll_link.STL" inertia="shell" />
+    <mesh name="left_shoulder_yaw_link" file="package://g1_description/meshes/left_shoulder_yaw_link.STL" inertia="shell" />
+    <mesh name="left_elbow_link" file="package://g1_description/meshes/left_elbow_link.STL" inertia="shell" />
+    <mesh name="left_wrist_roll_link" file="package://g1_description/meshes/left_wrist_roll_link.STL" inertia="shell" />
+    <mesh name="left_wrist_pitch_link" file="package://g1_description/meshes/left_wrist_pitch_link.STL" inertia="shell" />
+    <mesh name="left_wrist_yaw_link" file="package://g1_description/meshes/left_wrist_yaw_link.STL" inertia="shell" />
+    <mesh name="left_rubber_hand" file="package://g1_description/meshes/left_rubber_hand.STL" inertia="shell" />
+    <mesh name="right_shoulder_pitch_link" file="package://g1_description/meshes/right_shoulder_pitch_link.STL" inertia="shell" />
+    <mesh name="right_shoulder_roll_link" file="package://g1_description/meshes/right_shoulder_roll_link.STL" inertia="shell" />
+    <mesh name="right_shoulder_yaw_link" file="package://g1_description/meshes/right_shoulder_yaw_link.STL" inertia="shell" />
+    <mesh name="right_elbow_link" file="package://g1_description/meshes/right_elbow_link.STL" inertia="shell" />
+    <mesh name="right_wrist_roll_link" file="package://g1_description/meshes/right_wrist_roll_link.STL" inertia="shell" />
+    <mesh name="right_wrist_pitch_link" file="package://g1_description/meshes/right_wrist_pitch_link.STL" inertia="shell" />
+    <mesh name="right_wrist_yaw_link" file="package://g1_description/meshes/right_wrist_yaw_link.STL" inertia="shell" />
+    <mesh name="right_rubber_hand" file="package://g1_description/meshes/right_rubber_hand.STL" inertia="shell" />
   </asset>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />

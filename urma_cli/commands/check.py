@@ -35,20 +35,20 @@ def _ratio(x) -> str:
 def _table(results) -> Table:
     t = Table(title="urma check", show_lines=False)
     t.add_column("robot", no_wrap=True)
-    t.add_column("compile", no_wrap=True)
+    t.add_column("compile")
     t.add_column("hold\nmin", justify="right")
     t.add_column("hold\nfinal", justify="right")
     t.add_column("torque\nmargin", justify="right")
-    t.add_column("zero-action\nsettled", justify="right", min_width=11)
+    t.add_column("zero-\naction\nsettled", justify="right")
     t.add_column("passed", no_wrap=True)
-    t.add_column("note")
+    t.add_column("note", overflow="fold")
     for r in results:
         comp = "[green]ok[/]" if r.compile.passed else "[red]FAIL[/]"
         if r.compile.passed and "mjx_step_seconds" in r.compile.metrics:
-            comp += f" [dim](mjx {r.compile.metrics['mjx_step_seconds']:.0f} s)[/]"
+            comp += f"\n[dim]mjx {r.compile.metrics['mjx_step_seconds']:.0f} s[/]"
         margin = r.hold.metrics.get("torque_margin")
         held = r.hold.metrics.get("simulated_seconds")
-        note = "" if r.can_stand else f"can_stand: false, hold {held or 0:g} s only"
+        note = "" if r.can_stand else f"can't stand: {held or 0:g} s hold"
         t.add_row(
             r.name, comp,
             _ratio(r.hold.metrics.get("min_height_ratio")),

@@ -12,6 +12,7 @@ from rich.console import Console, Group
 from rich.live import Live
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
+from rich.text import Text
 
 from ..errors import UrmaError
 
@@ -70,7 +71,7 @@ def run_training(trainer, quiet: bool = False, max_iterations: int | None = None
 
         def on_iter(tr, row):
             progress.update(task, completed=min(tr.steps_per_robot, cfg.steps), sps=f"{row['steps_per_second']:.0f}")
-            live.update(Group(progress, _summary_line(row), _robot_table(tr, row)))
+            live.update(Group(progress, Text(_summary_line(row)), _robot_table(tr, row)))
 
         with live:
             return trainer.train(on_iter, max_iterations=max_iterations)
@@ -96,7 +97,7 @@ def register(app: typer.Typer) -> None:
         exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
         arch: Optional[str] = typer.Option(None, "--arch", help="urma | multi_head | padding | single [default: urma]"),
         preset: Optional[str] = typer.Option(None, "--preset", help="paper | cpu [default: by jax backend]"),
-        steps: Optional[int] = typer.Option(None, "--steps", help="step budget per robot"),
+        steps: Optional[int] = typer.Option(None, "--steps", help="step budget per robot (with --resume: extends or shortens the run; lr anneals over it)"),
         envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="parallel envs per robot"),
         rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration"),
         epochs: Optional[int] = typer.Option(None, "--epochs", help="PPO epochs per iteration"),

@@ -4,7 +4,8 @@ Both measurements use the same compiled models (the env's, with its sensors), th
 of environments per robot, substeps and thread pool:
 
 raw   ``mujoco.rollout`` only: one call per robot per policy step, controls = nominal pose plus
-      random offsets (pre-drawn), each call starting from the previous final state;
+      random offsets (pre-drawn), each call starting from the previous final state; every round
+      of blocks starts from a copy of the env's current states (same situations simulated);
 plain the same on the robot's plain ``model.xml`` (no env sensors, one shared model), reported as
       ``raw_plain_steps_per_s`` / ``ratio_plain`` (what the env's sensors and per-environment
       model copies cost on top);
@@ -72,15 +73,17 @@ class BenchResult:
         return dict(self.__dict__)
 
 
-def _interleaved(fns, seconds: float, block: int = 5) -> list[tuple[int, float]]:
+def _interleaved(fns, seconds: float, block: int = 5, before=None) -> list[tuple[int, float]]:
     """Run ``block`` calls of each function in turn until each has run ``seconds``; returns
     [(calls, time)] per function. Alternating keeps a load change on the machine from favouring
-    one of them."""
+    one of them. ``before()`` runs (untimed) before each round."""
     for f in fns:
         f()
     calls = [0] * len(fns)
     times = [0.0] * len(fns)
     while min(times) < seconds:
+        if before is not None:
+            before()
         for i, f in enumerate(fns):
             t0 = time.perf_counter()
             for _ in range(block):
@@ -126,6 +129,13 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
         def plain_step():
             raw_step(plain)
 
+        def sync():
+            # raw blocks start from the env's current states, so that both simulate the same
+            # situations (the env keeps resetting fallen robots; a raw batch alone would not)
+            for s, r, p in zip(env.slots, raw, plain):
+                r.state[:] = s.phys.state
+                p.state[:, 1:1 + s.phys.nq + s.phys.nv] = s.phys.state[:, 1:1 + s.phys.nq + s.phys.nv]
+
         def env_step():
             i = k[0] % 16
             k[0] += 1
@@ -134,7 +144,7 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
         if progress:
             progress("raw physics, environment and plain-model physics (interleaved)")
         unstable0 = env.total_unstable
-        (nr, tr), (ne, te), (np_, tp) = _interleaved([raw_step, env_step, plain_step], seconds)
+        (nr, tr), (ne, te), (np_, tp) = _interleaved([raw_step, env_step, plain_step], seconds, before=sync)
         raw_sps = nr * B / tr
         env_sps = ne * B / te
         plain_sps = np_ * B / tp

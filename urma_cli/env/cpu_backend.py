@@ -264,11 +264,11 @@ class RobotPhysics:
         """[N] bool: NaN/inf/huge state or a reset inside mj_step (time not as expected)."""
         s = self.state
         expected = self.substeps * self.model.opt.timestep
-        bad = ~np.isfinite(s).all(axis=1)
         with np.errstate(invalid="ignore"):
-            bad |= np.abs(s[:, 1:self.qvel_i + self.nv]).max(axis=1) > threshold
-            bad |= np.abs(s[:, self.time_i] - expected) > 0.5 * self.model.opt.timestep
-        return bad
+            # NaN and inf fail the comparison, so one reduction catches them all
+            ok = np.abs(s[:, 1:self.qvel_i + self.nv]).max(axis=1) <= threshold
+            ok &= np.abs(s[:, self.time_i] - expected) <= 0.5 * self.model.opt.timestep
+        return ~ok
 
     # ------------------------------------------------------------------ resets
     def lift_to_floor(self, qpos: np.ndarray) -> np.ndarray:

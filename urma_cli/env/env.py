@@ -352,8 +352,7 @@ class MultiRobotEnv:
         self.qd[rows, :s.J] = qv[:, ph.dadr]
         f, d = ph.free_qadr, ph.free_dadr
         self.trunk_pos[rows] = qp[:, f:f + 3]
-        quat = qp[:, f + 3:f + 7]
-        self.trunk_quat[rows] = quat / np.maximum(np.linalg.norm(quat, axis=1, keepdims=True), 1e-9)
+        self.trunk_quat[rows] = qp[:, f + 3:f + 7]   # unit: mj_step normalises free-joint quaternions
         self.lin_vel_world[rows] = qv[:, d:d + 3]
         self.ang_vel[rows] = qv[:, d + 3:d + 6]
 

@@ -70,14 +70,40 @@ def pad_observation(obs, j_max: int, f_max: int, robot_id: np.ndarray | None = N
         robot_id=obs.robot_id if robot_id is None else robot_id.astype(np.int32))
 
 
+def load_params(checkpoint, meta: dict | None = None) -> dict:
+    """The network parameters of a checkpoint (msgpack, SHA-256 checked), without building
+    an optimiser or initialising a network (initialisers compile one by one on CPU)."""
+    import hashlib
+
+    import flax.serialization
+
+    from ..learn.checkpoint import read_meta
+
+    meta = meta if meta is not None else read_meta(checkpoint)
+    pack = checkpoint.with_name(meta.get("weights", checkpoint.with_suffix(".msgpack").name))
+    try:
+        blob = pack.read_bytes()
+    except OSError:
+        raise UrmaError("checkpoint weights file is missing", path=pack) from None
+    if meta.get("sha256") and hashlib.sha256(blob).hexdigest() != meta["sha256"]:
+        raise UrmaError("checkpoint weights do not match their checksum (corrupt file)", path=pack)
+    try:
+        state = flax.serialization.msgpack_restore(blob)
+    except Exception as exc:
+        raise UrmaError(f"unreadable checkpoint weights ({str(exc).splitlines()[0][:120]})", path=pack) from None
+    if not isinstance(state, dict) or "params" not in state:
+        raise UrmaError("checkpoint weights hold no parameters", path=pack)
+    return state["params"]
+
+
 class Policy:
     """Deterministic actor of a run: ``policy.bind(robot_names, J, F)`` then ``policy(obs)``."""
 
     def __init__(self, run: RunInfo):
         import jax
 
-        from ..learn import networks, ppo
-        from ..learn.checkpoint import load_checkpoint, read_meta
+        from ..learn import networks
+        from ..learn.checkpoint import read_meta
         from ..learn.config import TrainConfig
 
         self.run = run
@@ -93,10 +119,13 @@ class Policy:
             raise UrmaError("checkpoint does not record j_max", path=run.checkpoint)
         self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=self.cfg.layer_norm),
                                         j_max=self.j_max, num_robots=len(self.train_robots))
-        params = self.net.init(jax.random.key(0), zero_observation(2, self.j_max, self.f_max))
-        template = ppo.TrainState(params, ppo.make_optimizer(self.cfg.ppo).init(params))
-        state, _ = load_checkpoint(run.checkpoint, template)
-        self.params = state.params
+        self.params = load_params(run.checkpoint, meta)
+        try:  # shapes and structure must fit the network the run describes
+            jax.eval_shape(lambda p, o: self.net.apply(p, o, method="policy"), self.params,
+                           zero_observation(2, self.j_max, self.f_max))
+        except Exception as exc:
+            raise UrmaError(f"checkpoint does not fit a {self.arch} network "
+                            f"({str(exc).splitlines()[0][:160]})", path=run.checkpoint) from None
         self._mean = jax.jit(lambda p, o: self.net.apply(p, o, method="policy")[0])
         self._bound: dict[str, Any] | None = None
 

@@ -3,7 +3,8 @@
 The policy acts in the ordinary (collision-only) environment with randomisation off and a
 constant command; after every policy step the simulated ``qpos`` is copied into the robot's
 *visual* model (``load_model(visual=True)``: the same joints plus the package meshes), and
-frames are rendered from a camera that tracks the trunk. A fall resets the robot as in
+frames are rendered from a camera that tracks the trunk. A model without visual meshes is
+drawn with its collision primitives (geom group 3, hidden otherwise). A fall resets the robot as in
 training. ``seconds * fps`` frames are written (fps at most the 50 Hz control rate; frame
 ``i`` shows the state after ``floor(i * 50 / fps)`` policy steps).
 
@@ -109,6 +110,8 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
     model = robot.load_model(visual=True)
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
     model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+    model.vis.headlight.ambient[:] = (0.45, 0.45, 0.45)  # robot models carry no lights of their own
+    model.vis.headlight.diffuse[:] = (0.75, 0.75, 0.75)
     data = mujoco.MjData(model)
     cmd = np.asarray(command, dtype=np.float64)
     env = MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1, threads=1, episode_steps=total + 10,
@@ -130,6 +133,10 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
         cam.distance = 2.2 * max(max(robot.size), 0.3)
         cam.elevation, cam.azimuth = -20.0, 135.0
         opt = mujoco.MjvOption()
+        visual = [g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH
+                  and model.geom_group[g] < 3 and model.geom_bodyid[g] > 0]
+        if not visual:  # no visual meshes in this model: show the collision primitives instead
+            opt.geomgroup[:] = 1
         frames = []
         obs = env.reset()
         falls = 0
@@ -194,8 +201,12 @@ def _write(out: Path, frames: list[np.ndarray], fps: int) -> None:
             raise UrmaError("mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg), or write a .gif") from None
         import imageio.v2 as iio2
 
-        w = iio2.get_writer(str(tmp), format="FFMPEG", fps=fps, codec="libx264", quality=7, macro_block_size=1,
-                            pixelformat="yuv420p")
+        import warnings
+
+        with warnings.catch_warnings():  # ffmpeg is fork+exec'd at once: JAX's fork warning does not apply
+            warnings.filterwarnings("ignore", message=r"os\.fork\(\) was called", category=RuntimeWarning)
+            w = iio2.get_writer(str(tmp), format="FFMPEG", fps=fps, codec="libx264", quality=7, macro_block_size=1,
+                                pixelformat="yuv420p")
         try:
             for f in frames:
                 w.append_data(f)

@@ -133,8 +133,8 @@ class Trainer:
         self.resumed_from = latest
 
         self.run_dir.mkdir(parents=True, exist_ok=True)
-        if not resume:
-            write_yaml(self.run_dir / "config.yaml", self.config_record())
+        # (re)written on resume too: a resumed run may extend --steps or change --checkpoint-every
+        write_yaml(self.run_dir / "config.yaml", self.config_record())
         self.csv = MetricsCSV(self.run_dir / "metrics.csv", self.robot_names,
                               resume_iteration=self.iteration if resume else None)
         self.tb = TensorBoard(self.run_dir / "tensorboard", purge_step=self.steps_per_robot if resume else None)

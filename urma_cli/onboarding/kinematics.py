@@ -86,13 +86,11 @@ def describe(path: Path, fmt: str, st: Structure, offsets: dict | None = None) -
     out_feet = []
     offsets = offsets or {}
     for f in st.feet:
-        body = st.bodies[f.body]
-        if not model.existFrame(f.link):
-            raise UrmaError(f"Pinocchio has no frame for foot link '{f.link}'", path=path)
-        fid = model.getFrameId(f.link)
-        M = data.oMf[fid]
-        local = np.linalg.inv(body.link_T[f.link]) @ f.geom.pose  # foot link <- geom
-        offset = offsets.get(f.link, np.zeros(3))  # MJCF: Pinocchio's frame is the body frame
-        p = M.rotation @ (local[:3, 3] + offset) + M.translation
+        top = st.bodies[f.body].top_link  # the foot geom is posed in this link's frame
+        if not model.existFrame(top):
+            raise UrmaError(f"Pinocchio has no frame for link '{top}' (foot {f.name})", path=path)
+        M = data.oMf[model.getFrameId(top)]
+        offset = offsets.get(top, np.zeros(3))  # MJCF: Pinocchio's frame is the body frame
+        p = M.rotation @ (f.geom.pose[:3, 3] + offset) + M.translation
         out_feet.append({"name": f.name, "position": R0.T @ (p - p0)})
     return {"joints": out_joints, "feet": out_feet, "pin_mass": float(pin.computeTotalMass(full))}

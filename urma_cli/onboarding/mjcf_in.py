@@ -7,7 +7,9 @@ link origin); a body without joint is welded (a fixed joint); the world body's o
 (floors) and the source's actuators, sensors and visual-only geoms are dropped. Effort
 limits come from the actuator force range (or the joint's ``actuatorfrcrange``); the
 source's velocity limits are unknown (default). Several joints in one body and ball joints
-are refused.
+are refused. A named collision geom becomes a leaf link welded to its body (so a named foot
+geom is a foot). Nominal pose: the keyframe named by ``--pose``, else one named home /
+standing / stand, else the first keyframe, else the heuristic of :mod:`.pose`.
 """
 
 from __future__ import annotations
@@ -65,9 +67,13 @@ def read_mjcf(path: Path) -> SourceRobot:
         R = quat_to_mat(m.body_iquat[b])
         inertia = R @ np.diag(m.body_inertia[b]) @ R.T
         link = Link(name=names[b], inertial=Inertial(mass=mass, com=m.body_ipos[b] - o, inertia=inertia) if mass > 0 else None)
+        shape_geoms = []
         for g in range(m.ngeom):
             if m.geom_bodyid[g] != b or (m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0):
                 continue
+            if int(m.geom_type[g]) == int(G.mjGEOM_PLANE):
+                continue
+            shape_geoms.append(g)
             T = transform(m.geom_pos[g] - o, quat_to_mat(m.geom_quat[g]))
             t, s = int(m.geom_type[g]), m.geom_size[g]
             if t == int(G.mjGEOM_SPHERE):
@@ -83,6 +89,17 @@ def read_mjcf(path: Path) -> SourceRobot:
                 a, n = m.mesh_vertadr[mid], m.mesh_vertnum[mid]
                 link.shapes.append(Shape("mesh", T, (), points=np.array(m.mesh_vert[a:a + n], dtype=float),
                                          uri=m.mesh(mid).name))
+        # a named collision geom (e.g. a foot) becomes a leaf link welded to its body, so that
+        # foot detection and foot names work as for URDF foot links
+        named = [sh for sh, g in zip(link.shapes, shape_geoms) if m.geom(g).name and m.geom(g).name not in names]
+        for sh, g in zip(list(link.shapes), shape_geoms):
+            gname = m.geom(g).name
+            if gname and gname not in names and gname not in links:
+                link.shapes.remove(sh)
+                links[gname] = Link(name=gname, shapes=[Shape(sh.kind, np.eye(4), sh.size, points=sh.points, uri=sh.uri)])
+                joints.append(Joint(name=f"{gname}_weld", kind="fixed", parent=names[b], child=gname,
+                                    origin=sh.pose, axis=np.array([1.0, 0, 0])))
+        del named
         links[names[b]] = link
         if b == roots[0]:
             continue
@@ -115,7 +132,15 @@ def read_mjcf(path: Path) -> SourceRobot:
     for l in links.values():
         if l.inertial is not None and not np.isfinite(l.inertial.mass):
             raise UrmaError(f"body '{l.name}': mass is NaN or infinite", path=path)
+    keyframes = {}
+    for k in range(m.nkey):
+        values = {}
+        for j in range(m.njnt):
+            if int(m.jnt_type[j]) in (int(J.mjJNT_HINGE), int(J.mjJNT_SLIDE)):
+                values[m.joint(j).name] = float(m.key_qpos[k, m.jnt_qposadr[j]])
+        keyframes[m.key(k).name or f"key{k}"] = values
     src = SourceRobot(name=spec.modelname or path.stem, path=path, format="mjcf", root=names[roots[0]],
                       links=links, joints=joints)
     src.link_offsets = {names[b]: offsets[b] for b in offsets}
+    src.keyframes = keyframes
     return src

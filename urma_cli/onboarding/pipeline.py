@@ -83,6 +83,12 @@ def resolve_source(spec: str) -> tuple[Path, str]:
 
 def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str, float], str]:
     srdf = Path(opts.srdf) if opts.srdf else (find_srdf(src.path) if src.format == "urdf" else None)
+    if srdf is None and src.keyframes:  # MJCF keyframes
+        if opts.pose is not None and opts.pose not in src.keyframes:
+            raise UrmaError(f"--pose {opts.pose}: no keyframe of that name (has: {', '.join(src.keyframes)})", path=src.path)
+        key = opts.pose or next((k for k in ("home", "standing", "stand") if k in src.keyframes), next(iter(src.keyframes)))
+        values = src.keyframes[key]
+        return {j.name: clip_into(values.get(j.name, 0.0), j.lower, j.upper) for j in src.movable()}, f"keyframe {key}"
     if opts.pose and srdf is None:
         raise UrmaError(f"--pose {opts.pose}: no SRDF found beside the model (give --srdf)", path=src.path)
     values: dict[str, float] = {}

@@ -80,6 +80,7 @@ class SourceRobot:
     notes: list[str] = field(default_factory=list)
     # MJCF: link frame = body frame moved to the joint anchor by this offset (body frame)
     link_offsets: dict[str, np.ndarray] = field(default_factory=dict)
+    keyframes: dict[str, dict[str, float]] = field(default_factory=dict)  # MJCF <key> name -> joint values
 
     def children(self, link: str) -> list[Joint]:
         return [j for j in self.joints if j.parent == link]

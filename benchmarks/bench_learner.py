@@ -1,0 +1,92 @@
+"""PPO learner throughput: samples per second for one epoch of the jitted update.
+
+    python benchmarks/bench_learner.py                 # cpu preset + paper minibatch size (2 of 16 minibatches)
+    python benchmarks/bench_learner.py --full          # the paper's whole 522,240-sample epoch
+    python benchmarks/bench_learner.py --arch padding --json
+
+Sizes:
+- ``paper``: 16 robots, J_max 24 (Talos), F_max 6 (hexapod), minibatch 32,640 samples; the
+  epoch has 16 minibatches (522,240 samples). Without ``--full`` only ``--paper-minibatches``
+  of them are run (the per-sample cost is the same, memory and time are not).
+- ``cpu``: the cpu preset for one quadruped (J 12, F 4): 32 envs x 64 steps = 2,048 samples
+  in 4 minibatches.
+
+The first call (compilation) is not timed; the figure is the median of ``--repeats`` timed
+epochs. Synthetic observations of the documented shapes are used (no environment).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from urma_cli.learn import ppo
+from urma_cli.learn.networks import make_network, policy_param_count
+from urma_cli.learn.synthetic import synthetic_observation
+
+
+def bench(arch: str, n_samples: int, minibatches: int, j_max: int, f_max: int, num_robots: int, repeats: int):
+    obs = synthetic_observation(n_samples, j_max, f_max, num_robots=num_robots)
+    net = make_network(arch, j_max, num_robots)
+    params = jax.jit(net.init)(jax.random.key(0), jax.tree_util.tree_map(lambda x: x[:2], obs))
+    cfg = ppo.PPOConfig(epochs=1, minibatches=minibatches)
+    opt = ppo.make_optimizer(cfg)
+    state = ppo.TrainState(params, opt.init(params))
+    rng = np.random.default_rng(0)
+    batch = ppo.Batch(
+        obs=jax.tree_util.tree_map(jnp.asarray, obs),
+        actions=jnp.asarray(rng.normal(size=(n_samples, j_max)).astype(np.float32)),
+        logp=jnp.asarray(rng.normal(size=n_samples).astype(np.float32) - 10.0),
+        advantages=jnp.asarray(rng.normal(size=n_samples).astype(np.float32)),
+        returns=jnp.asarray(rng.normal(size=n_samples).astype(np.float32)),
+        values=jnp.asarray(rng.normal(size=n_samples).astype(np.float32)),
+    )
+    update = ppo.make_update_fn(net, opt, cfg)
+    t0 = time.perf_counter()
+    state, m = update(state, batch, 1e-4, jax.random.key(1))
+    jax.block_until_ready(m)
+    compile_s = time.perf_counter() - t0
+    times = []
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        state, m = update(state, batch, 1e-4, jax.random.key(2 + i))
+        jax.block_until_ready(m)
+        times.append(time.perf_counter() - t0)
+    dt = float(np.median(times))
+    return {"arch": arch, "samples": n_samples, "minibatches": minibatches, "minibatch_size": n_samples // minibatches,
+            "j_max": j_max, "f_max": f_max, "policy_params": policy_param_count(params),
+            "first_call_s": round(compile_s, 2), "epoch_s": round(dt, 3), "samples_per_s": round(n_samples / dt, 1),
+            "backend": jax.default_backend(), "device": str(jax.devices()[0])}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--arch", default="urma", choices=["urma", "multi_head", "padding", "single"])
+    ap.add_argument("--size", default="both", choices=["both", "paper", "cpu"])
+    ap.add_argument("--full", action="store_true", help="paper size: the whole 16-minibatch epoch")
+    ap.add_argument("--paper-minibatches", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    results = []
+    if a.size in ("both", "cpu"):
+        results.append(dict(size="cpu", **bench(a.arch, 2048, 4, 12, 4, 1, a.repeats)))
+    if a.size in ("both", "paper"):
+        n_mb = 16 if a.full else a.paper_minibatches
+        results.append(dict(size="paper", **bench(a.arch, 32_640 * n_mb, n_mb, 24, 6, 16, a.repeats)))
+    if a.json:
+        print(json.dumps(results, indent=1))
+        return
+    for r in results:
+        print(f"{r['size']:>5}  {r['arch']}  {r['samples']:>7} samples ({r['minibatches']} x {r['minibatch_size']})  "
+              f"{r['samples_per_s']:>9.0f} samples/s per epoch  (epoch {r['epoch_s']:.2f} s, first call "
+              f"{r['first_call_s']:.1f} s, {r['policy_params']:,} policy params, {r['backend']})")
+
+
+if __name__ == "__main__":
+    main()

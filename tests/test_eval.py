@@ -1,0 +1,207 @@
+"""`urma eval` on real registry robots: dropped observations, perturbed and shuffled
+descriptions, fixed command schedules, the JSON schema, zero-shot robots, --compare, plots."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import descriptors
+from urma_cli.errors import UrmaError
+from urma_cli.registry import load_robot, robot_names
+
+pytestmark = pytest.mark.skipif(not {"unitree_go1", "unitree_a1"} <= set(robot_names()),
+                                reason="registry robots unitree_go1 and unitree_a1 not onboarded")
+
+QUICK = ["--episodes", "2", "--seconds", "0.4", "--threads", "1"]
+
+
+@pytest.fixture(scope="module")
+def run_dir() -> Path:
+    from urma_cli.evaluate.testing import tiny_run
+
+    return tiny_run(("unitree_go1",), train=False)  # a real checkpoint (initial parameters)
+
+
+@pytest.fixture(scope="module")
+def env_obs():
+    """Observations of a1 and go1 after 20 random-action steps with randomisation on (so that
+    contacts, air times and descriptions are non-trivial)."""
+    from urma_cli.env import EnvConfig, MultiRobotEnv
+
+    robots = [load_robot("unitree_a1"), load_robot("unitree_go1")]
+    env = MultiRobotEnv(robots, EnvConfig(envs_per_robot=3, threads=1), seed=3)
+    rng = np.random.default_rng(0)
+    obs = env.reset()
+    for _ in range(20):
+        obs = env.step(rng.normal(0, 0.5, (env.num_envs, env.J_max)).astype(np.float32)).obs
+    yield robots, env, obs
+    env.close()
+
+
+def _invoke(*args):
+    from urma_cli.main import app
+
+    return CliRunner().invoke(app, list(args), catch_exceptions=True)
+
+
+def _transform(robots, env, **kw):
+    from urma_cli.evaluate.transforms import ObservationTransform, TransformConfig
+
+    return ObservationTransform(robots, env.robot_index, env.J_max, env.F_max, TransformConfig(**kw))
+
+
+def _same_except(a, b, changed: set[str]):
+    for name in a._fields:
+        x, y = np.asarray(getattr(a, name)), np.asarray(getattr(b, name))
+        if name in changed:
+            continue
+        assert np.array_equal(x, y), f"{name} changed"
+
+
+def test_drop_feet_sets_every_foot_observation_missing_and_nothing_else(env_obs):
+    from urma_cli.env import MISSING
+
+    robots, env, obs = env_obs
+    assert np.asarray(obs.foot_obs)[np.asarray(obs.foot_mask)].any(), "no foot contact observed: weak test"
+    out = _transform(robots, env, drop=("feet",))(obs)
+    _same_except(obs, out, {"foot_obs"})
+    for r_i, r in enumerate(robots):
+        rows = env.robot_index == r_i
+        F = len(r.feet)
+        assert np.all(np.asarray(out.foot_obs)[rows, :F] == MISSING)
+        assert np.array_equal(np.asarray(out.foot_obs)[rows, F:], np.asarray(obs.foot_obs)[rows, F:])
+
+
+def test_drop_named_joint_and_joints(env_obs):
+    from urma_cli.env import MISSING
+
+    robots, env, obs = env_obs
+    out = _transform(robots, env, drop=("FR_calf_joint",))(obs)
+    _same_except(obs, out, {"joint_obs"})
+    jo, ji = np.asarray(out.joint_obs), np.asarray(obs.joint_obs)
+    for r_i, r in enumerate(robots):
+        rows = env.robot_index == r_i
+        k = r.joints.index("FR_calf_joint")
+        assert np.all(jo[rows, k] == MISSING)
+        others = [j for j in range(env.J_max) if j != k]
+        assert np.array_equal(jo[rows][:, others], ji[rows][:, others])
+    allj = _transform(robots, env, drop=("joints",))(obs)
+    _same_except(obs, allj, {"joint_obs"})
+    assert np.all(np.asarray(allj.joint_obs)[np.asarray(obs.joint_mask)] == MISSING)
+    with pytest.raises(UrmaError, match="matches no joint or foot"):
+        _transform(robots, env, drop=("no_such_joint",))
+
+
+@pytest.mark.parametrize("attr,factor", [("kp", 3.0), ("armature", 0.333), ("friction", 3.0), ("gains", 1 / 3)])
+def test_perturbation_changes_only_the_named_attribute(env_obs, attr, factor):
+    from urma_cli.evaluate.transforms import decode_joint_descriptions, description_columns
+
+    robots, env, obs = env_obs
+    out = _transform(robots, env, perturb=((attr, factor),))(obs)
+    _same_except(obs, out, {"joint_desc"})
+    cols = description_columns(attr)
+    mask = np.asarray(obs.joint_mask)
+    before, after = np.asarray(obs.joint_desc), np.asarray(out.joint_desc)
+    rest = [c for c in range(descriptors.JOINT_DIM) if c not in cols]
+    assert np.array_equal(before[..., rest], after[..., rest])
+    assert np.array_equal(before[~mask], after[~mask])
+    # the raw value behind the named columns is multiplied by the factor
+    bmin = np.stack([np.asarray(robots[i].description["bbox"]["min"]) for i in env.robot_index])
+    bmax = np.stack([np.asarray(robots[i].description["bbox"]["max"]) for i in env.robot_index])
+    raw0 = decode_joint_descriptions(before, bmin, bmax - bmin)
+    raw1 = decode_joint_descriptions(after, bmin, bmax - bmin)
+    keys = {"kp": ["kp"], "armature": ["armature"], "friction": ["friction"], "gains": ["kp", "kd", "sigma_a"]}[attr]
+    for k in keys:
+        np.testing.assert_allclose(raw1[k], raw0[k] * factor, rtol=1e-4, atol=1e-6)
+    if attr == "kp":  # against the registry's control.yaml directly: (3 kp) / 50 - 1
+        for r_i, r in enumerate(robots):
+            rows = env.robot_index == r_i
+            kp = float(r.control["kp"])
+            # randomisation moves kp by at most +-3 (SPEC §7): the description shows the sample
+            col = after[rows, 0, cols[0]]
+            assert np.all(np.abs((col + 1) * 50 / 3 - kp) <= 3.0 + 1e-3)
+    assert not np.array_equal(before[..., cols][mask], after[..., cols][mask])
+
+
+def test_shuffle_permutes_descriptions_across_joints(env_obs):
+    robots, env, obs = env_obs
+    out = _transform(robots, env, shuffle_descriptions=True, seed=1)(obs)
+    _same_except(obs, out, {"joint_desc"})
+    b, a = np.asarray(obs.joint_desc), np.asarray(out.joint_desc)
+    for r_i, r in enumerate(robots):
+        row = int(np.flatnonzero(env.robot_index == r_i)[0])
+        J = len(r.joints)
+        assert not np.array_equal(a[row, :J], b[row, :J])
+        assert sorted(map(tuple, a[row, :J])) == sorted(map(tuple, b[row, :J]))
+
+
+def test_command_schedule_is_fixed_per_seed():
+    from urma_cli.evaluate.evaluation import command_schedule
+
+    a, b = command_schedule(5, 3, 1000), command_schedule(5, 3, 1000)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, command_schedule(6, 3, 1000))
+    assert a.shape == (3, 1000, 3) and np.all(np.abs(a) <= 1.0)
+    assert np.array_equal(command_schedule(5, 2, 1000), a[:2])
+
+
+def test_eval_json_schema_zero_shot_and_determinism(run_dir):
+    args = ["eval", "--from", str(run_dir), "--robots", "unitree_go1,unitree_a1", "--json", *QUICK]
+    res = _invoke(*args)
+    assert res.exit_code == 0, res.output
+    rows = json.loads(res.stdout)
+    assert [r["robot"] for r in rows] == ["unitree_go1", "unitree_a1"]
+    keys = {"robot", "run", "episodes", "mean_return", "std_return", "mean_episode_length", "fall_rate", "xy_error",
+            "yaw_error", "mean_abs_action", "seed", "seconds", "randomize", "drop", "perturb",
+            "shuffle_descriptions", "zero_shot", "checkpoint"}
+    for r in rows:
+        assert keys <= set(r)
+        assert r["episodes"] == 2
+        assert 1 <= r["mean_episode_length"] <= 20  # 0.4 s = 20 policy steps
+        assert 0.0 <= r["fall_rate"] <= 1.0 and r["mean_abs_action"] > 0 and r["xy_error"] >= 0
+    assert rows[0]["zero_shot"] is False and rows[1]["zero_shot"] is True  # trained on go1 only
+    again = json.loads(_invoke(*args).stdout)
+    assert again == rows  # deterministic: same seed, same commands, same numbers
+    dropped = json.loads(_invoke(*args, "--drop", "feet").stdout)
+    assert dropped[0]["drop"] == ["feet"]
+    assert [d["mean_abs_action"] for d in dropped] != [r["mean_abs_action"] for r in rows]
+
+
+def test_eval_compare_plot_and_table(run_dir, tmp_path):
+    png = tmp_path / "eval.png"
+    res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",
+                  "--plot", str(png), *QUICK)
+    assert res.exit_code == 0, res.output
+    assert "unitree_go1" in res.stdout and "fall rate" in res.stdout
+    assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_eval_uses_newest_run_and_errors(run_dir, tmp_path, monkeypatch):
+    monkeypatch.chdir(run_dir.parent.parent)  # holds runs/<run>
+    res = _invoke("eval", "--json", *QUICK)
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)[0]["run"] == run_dir.name
+    monkeypatch.chdir(tmp_path)
+    res = _invoke("eval", *QUICK)
+    assert isinstance(res.exception, UrmaError) and "no run" in str(res.exception)
+    res = _invoke("eval", "--from", str(run_dir), "--perturb", "colour=3", *QUICK)
+    assert isinstance(res.exception, UrmaError) and "unknown description attribute" in str(res.exception)
+
+
+def test_padding_baseline_refuses_robots_it_has_no_id_for():
+    from urma_cli.evaluate.evaluation import EvalConfig, evaluate
+    from urma_cli.evaluate.policy import Policy
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.evaluate.testing import tiny_run
+
+    policy = Policy(resolve_run(tiny_run(("unitree_go1",), "padding", train=False)))
+    with pytest.raises(UrmaError, match="one-hot robot id"):
+        evaluate(policy, [load_robot("unitree_a1")], EvalConfig(episodes=1, seconds=0.1, threads=1))
+    res = evaluate(policy, [load_robot("unitree_go1")], EvalConfig(episodes=1, seconds=0.1, threads=1))
+    assert res[0].robot == "unitree_go1" and res[0].lengths[0] >= 1
