@@ -178,7 +178,7 @@ def test_eval_compare_plot_and_table(run_dir, tmp_path):
     res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",
                   "--plot", str(png), *QUICK)
     assert res.exit_code == 0, res.output
-    assert "unitree_go1" in res.stdout and "fall rate" in res.stdout
+    assert "unitree_go1" in res.stdout and "B-A" in res.stdout and "falls" in res.stdout
     assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

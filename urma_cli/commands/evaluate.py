@@ -27,37 +27,45 @@ def _fmt(v, spec="{:.3f}"):
     return "–" if v is None else spec.format(v)
 
 
-COLUMNS = (("return", "mean_return", "{:.2f}"), ("ep. length", "mean_episode_length", "{:.0f}"),
-           ("fall rate", "fall_rate", "{:.0%}"), ("xy err", "xy_error", "{:.3f}"),
+COLUMNS = (("return", "mean_return", "{:.2f}"), ("length", "mean_episode_length", "{:.0f}"),
+           ("falls", "fall_rate", "{:.0%}"), ("xy err", "xy_error", "{:.3f}"),
            ("yaw err", "yaw_error", "{:.3f}"), ("|action|", "mean_abs_action", "{:.3f}"))
 
 
 def results_table(summaries: list[dict], runs: list[str]) -> Table:
+    """One row per robot; with --compare one row per robot and run (A, B, ...) and a Δ row."""
     compare = len(runs) > 1
     t = Table(header_style="bold", show_edge=False)
-    t.add_column("robot")
+    t.add_column("robot", no_wrap=True)
+    if compare:
+        t.add_column("run", no_wrap=True)
     for title, _, _ in COLUMNS:
-        if compare:
-            for k, run in enumerate(runs):
-                t.add_column(f"{title}\n[dim]{'AB'[k] if k < 2 else k}[/]", justify="right")
-        else:
-            t.add_column(title, justify="right")
+        t.add_column(title, justify="right", no_wrap=True)
     robots = list(dict.fromkeys(s["robot"] for s in summaries))
-    for robot in robots:
-        cells = [robot]
-        for _, key, spec in COLUMNS:
-            for run in runs:
-                s = next((s for s in summaries if s["robot"] == robot and s["run"] == run), None)
-                cells.append(_fmt(None if s is None else s[key], spec))
-        t.add_row(*cells)
+    groups = [(robot, [next((s for s in summaries if s["robot"] == robot and s["run"] == run), None)
+                       for run in runs]) for robot in robots]
     if len(robots) > 1:
-        cells = ["[bold]mean[/]"]
-        for _, key, spec in COLUMNS:
-            for run in runs:
-                vals = [s[key] for s in summaries if s["run"] == run]
-                cells.append(_fmt(sum(vals) / len(vals) if vals else None, spec))
-        t.add_row(*cells)
+        mean = []
+        for run in runs:
+            rows = [s for s in summaries if s["run"] == run]
+            mean.append({key: sum(s[key] for s in rows) / len(rows) for _, key, _ in COLUMNS} if rows else None)
+        groups.append(("[bold]mean[/]", mean))
+    for g_i, (robot, rows) in enumerate(groups):
+        for k, s in enumerate(rows):
+            cells = [robot if k == 0 else ""]
+            if compare:
+                cells.append(_label(k))
+            cells += [_fmt(None if s is None else s[key], spec) for _, key, spec in COLUMNS]
+            t.add_row(*cells)
+        if compare and all(s is not None for s in rows[:2]):
+            a, b = rows[0], rows[1]
+            t.add_row("", "[dim]B-A[/]", *[f"[dim]{(b[key] - a[key]):+.3g}[/]" for _, key, _ in COLUMNS],
+                      end_section=g_i < len(groups) - 1)
     return t
+
+
+def _label(k: int) -> str:
+    return "AB"[k] if k < 2 else str(k)
 
 
 def register(app: typer.Typer) -> None:
@@ -125,7 +133,7 @@ def register(app: typer.Typer) -> None:
             print(json.dumps(summaries, indent=1))
         else:
             if len(runs) > 1:
-                console.print("  ".join(f"{'AB'[k] if k < 2 else k} = {lab}" for k, lab in enumerate(labels)),
+                console.print("  ".join(f"{_label(k)} = {lab}" for k, lab in enumerate(labels)),
                               highlight=False)
             console.print(results_table(summaries, labels))
             extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",

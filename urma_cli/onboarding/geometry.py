@@ -82,6 +82,22 @@ class MeshError(Exception):
     """A mesh file exists but cannot be decoded."""
 
 
+def _collada_up(path: str) -> np.ndarray:
+    """Rotation to Z-up for a COLLADA file's ``<up_axis>`` (trimesh ignores it; ROS viewers
+    apply it: iCub's Y_UP foot meshes only line up with their ankles once rotated)."""
+    with open(path, "rb") as fh:
+        head = fh.read(8192).decode("utf-8", errors="ignore")
+    import re
+
+    m = re.search(r"<up_axis>\s*([XYZ])_UP\s*</up_axis>", head)
+    axis = m.group(1) if m else "Z"
+    if axis == "Y":  # (x, y, z) -> (x, -z, y)
+        return np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
+    if axis == "X":  # (x, y, z) -> (-y, x, z)
+        return np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 1.0]])
+    return np.eye(3)
+
+
 @lru_cache(maxsize=256)
 def _hull_vertices(path: str) -> np.ndarray:
     import trimesh
@@ -93,6 +109,8 @@ def _hull_vertices(path: str) -> np.ndarray:
     verts = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=float)
     if verts.shape[0] < 4 or not np.all(np.isfinite(verts)):
         raise MeshError("no usable vertices")
+    if path.lower().endswith(".dae"):
+        verts = verts @ _collada_up(path).T
     try:
         hull = trimesh.convex.convex_hull(verts)
         verts = np.asarray(hull.vertices, dtype=float)

@@ -1,0 +1,105 @@
+"""`urma finetune` on real registry robots: lr exactly a third of the source run's, the new run
+folder records its parent and starts from its parameters, the newest run is the default, and
+the padding baseline is refused on robots outside its one-hot."""
+
+from __future__ import annotations
+
+import csv
+
+import jax
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from urma_cli.errors import UrmaError
+from urma_cli.registry import robot_names
+from urma_cli.yamlio import load_yaml
+
+pytestmark = pytest.mark.skipif(not {"unitree_go1", "unitree_a1"} <= set(robot_names()),
+                                reason="registry robots unitree_go1 and unitree_a1 not onboarded")
+
+SMALL = ["--steps", "64", "--envs-per-robot", "4", "--rollout-steps", "16", "--threads", "1", "--quiet"]
+
+
+@pytest.fixture(scope="module")
+def parent():
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.evaluate.testing import tiny_run
+
+    return resolve_run(tiny_run(("unitree_go1",), train=False))
+
+
+def _invoke(*args):
+    from urma_cli.main import app
+
+    return CliRunner().invoke(app, list(args), catch_exceptions=True)
+
+
+def test_plan_divides_the_learning_rate_by_exactly_three(parent):
+    from urma_cli.evaluate.finetune import DEFAULT_STEPS, plan_finetune
+    from urma_cli.learn.config import TrainConfig
+
+    src = TrainConfig.from_dict(parent.train)
+    cfg, rec = plan_finetune(parent, ["unitree_a1"])
+    assert cfg.ppo.learning_rate == src.ppo.learning_rate / 3
+    assert cfg.robots == ("unitree_a1",) and cfg.steps == DEFAULT_STEPS["cpu"]
+    assert rec["unseen_targets"] == ["unitree_a1"] and rec["parent_robots"] == ["unitree_go1"]
+    assert rec["parent_learning_rate"] == src.ppo.learning_rate
+
+
+def test_finetune_starts_from_the_parent_parameters(parent, tmp_path):
+    from urma_cli.evaluate.finetune import plan_finetune, start_finetune
+    from urma_cli.evaluate.policy import load_params
+
+    cfg, rec = plan_finetune(parent, ["unitree_a1"], steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    trainer = start_finetune(parent, cfg, rec, tmp_path / "ft")
+    try:
+        want = load_params(parent.checkpoint)
+        got = jax.device_get(trainer.state.params)
+        eq = jax.tree_util.tree_map(lambda a, b: bool(np.array_equal(np.asarray(a), np.asarray(b))), got, want)
+        assert all(jax.tree_util.tree_leaves(eq))
+        assert trainer.cfg.ppo.learning_rate == rec["parent_learning_rate"] / 3
+        assert load_yaml(tmp_path / "ft" / "config.yaml")["finetune"]["parent_run"] == str(parent.path)
+    finally:
+        trainer.close()
+
+
+def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatch):
+    monkeypatch.chdir(parent.path.parent.parent)  # holds runs/<parent>: --from left out
+    out = tmp_path / "ft_cli"
+    res = _invoke("finetune", "--target", "unitree_a1", "--run-dir", str(out), *SMALL)
+    assert res.exit_code == 0, res.output
+    assert "using the newest run" in res.stdout and "/ 3 =" in res.stdout
+    conf = load_yaml(out / "config.yaml")
+    ft, train = conf["finetune"], conf["train"]
+    assert ft["parent_run"] == str(parent.path) and ft["parent_checkpoint"] == parent.checkpoint.name
+    assert train["robots"] == ["unitree_a1"] and train["steps"] == 64
+    assert train["ppo"]["learning_rate"] == pytest.approx(ft["parent_learning_rate"] / 3, rel=1e-5)
+    with open(out / "metrics.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 1  # 64 steps per robot = 1 iteration of 4 envs x 16 steps
+    # the first update of a fine-tuning run uses lr_parent / 3 (annealing starts at the new run's 0)
+    assert float(rows[0]["learning_rate"]) == pytest.approx(ft["parent_learning_rate"] / 3, rel=1e-5)
+    assert list((out / "checkpoints").glob("ckpt_*.json"))
+    # urma plot on the fine-tuned run and its parent
+    png = tmp_path / "curves.png"
+    res = _invoke("plot", str(out), "--out", str(png))
+    assert res.exit_code == 0, res.output
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_finetune_errors(parent, tmp_path, monkeypatch):
+    from urma_cli.evaluate.finetune import plan_finetune
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.evaluate.testing import tiny_run
+
+    pad = resolve_run(tiny_run(("unitree_go1",), "padding", train=False))
+    with pytest.raises(UrmaError, match="one-hot robot id"):
+        plan_finetune(pad, ["unitree_a1"])
+    cfg, _ = plan_finetune(pad, ["unitree_go1"])  # its own training robots: a plain lr/3 continuation
+    assert cfg.robots == ("unitree_go1",)
+    monkeypatch.chdir(tmp_path)
+    res = _invoke("finetune", "--target", "unitree_a1", *SMALL)
+    assert isinstance(res.exception, UrmaError) and "no run" in str(res.exception)
+    res = _invoke("finetune", "--from", str(parent.path), *SMALL)
+    assert isinstance(res.exception, UrmaError) and "--target" in str(res.exception)
