@@ -1,7 +1,9 @@
 """Time `urma add-robot` for every registry robot built from example-robot-data (goal: < 10 s each).
 
-Each robot is onboarded in a fresh `urma` process (what a user waits for, imports included)
-into a temporary --out folder, with the exact options of scripts/build_registry.sh.
+Each robot is onboarded in a fresh `urma` process (what a user waits for, imports included:
+about 2-3 s of it is importing JAX for the MJX check, trimesh and Pinocchio) into a temporary
+--out folder, with the exact options of scripts/build_registry.sh. Reports wall time and the
+child process's CPU time (user + system), which does not depend on other load.
 
     python benchmarks/bench_add_robot.py [--robots unitree_a1,talos] [--repeat 1]
 """
@@ -9,6 +11,8 @@ into a temporary --out folder, with the exact options of scripts/build_registry.
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import shlex
 import subprocess
 import sys
@@ -42,17 +46,20 @@ def main() -> None:
     cmds = registry_commands()
     wanted = [r for r in a.robots.split(",") if r] or list(cmds)
     t = Table(title=f"urma add-robot wall time (fresh process each, goal < {GOAL_S:g} s)")
-    for col in ("robot", "joints", "best s", "mean s", "goal"):
+    for col in ("robot", "joints", "best s", "mean s", "cpu s", "goal"):
         t.add_column(col, justify="right" if col != "robot" else "left")
     worst = 0.0
     with tempfile.TemporaryDirectory() as tmp:
         for name in wanted:
-            times = []
+            times, cpus = [], []
             for k in range(a.repeat):
+                ru = resource.getrusage(resource.RUSAGE_CHILDREN)
                 cmd = [sys.executable, "-m", "urma_cli", "add-robot", *cmds[name], "--out", tmp, "--force", "--json"]
                 t0 = time.perf_counter()
                 proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
                 times.append(time.perf_counter() - t0)
+                ru2 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpus.append(ru2.ru_utime + ru2.ru_stime - ru.ru_utime - ru.ru_stime)
                 if proc.returncode != 0:
                     raise SystemExit(f"{name}: add-robot failed: {proc.stderr.strip()}")
             import json
@@ -60,10 +67,11 @@ def main() -> None:
             res = json.loads(proc.stdout)
             best, mean = min(times), sum(times) / len(times)
             worst = max(worst, best)
-            t.add_row(name, str(len(res["joints"])), f"{best:.2f}", f"{mean:.2f}",
+            t.add_row(name, str(len(res["joints"])), f"{best:.2f}", f"{mean:.2f}", f"{min(cpus):.2f}",
                       "[green]ok[/]" if best < GOAL_S else "[red]slow[/]")
     Console().print(t)
-    print(f"slowest: {worst:.2f} s")
+    print(f"slowest: {worst:.2f} s wall; load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs "
+          "(wall times grow with the load; cpu s is the process's own CPU time)")
 
 
 if __name__ == "__main__":

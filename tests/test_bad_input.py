@@ -146,3 +146,31 @@ def test_existing_robot_without_force(tmp_path, monkeypatch, capsys):
     assert code == 2 and "already exists" in err and "--force" in err
     assert (out_dir / "solo8" / "robot.yaml").read_text() == "name: solo8\n"
     assert sorted(p.name for p in (out_dir / "solo8").iterdir()) == ["robot.yaml"]
+
+
+def test_all_masses_zero(tmp_path, monkeypatch, capsys):
+    import re as _re
+
+    text = _re.sub(r'<mass value="[^"]+"', '<mass value="0"', A1.read_text())
+    f = write(tmp_path, "a1_massless.urdf", text)
+    expect_refusal([str(f)], monkeypatch, capsys, tmp_path, r"no link has a positive mass", str(f))
+
+
+def test_unreadable_mesh_falls_back_to_capsule(tmp_path):
+    """A collision mesh that exists but cannot be decoded: capsule along the link, and said so."""
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
+    from urma_cli.onboarding.structure import build
+    from urma_cli.onboarding.urdf import read_urdf
+    from urma_cli.onboarding.xmlsafe import read_xml
+
+    bad = write(tmp_path, "broken_thigh.stl", b"solid nonsense\nthis is not an STL\n")
+    text = GO2.read_text()
+    thigh = re.search(r'<link\s+name="FL_thigh"\s*>.*?</link>', text, re.S).group(0)
+    mesh = re.search(r'<collision>.*?filename="([^"]+)"', thigh, re.S).group(1)
+    f = write(tmp_path, "go2_broken.urdf", text.replace(thigh, thigh.replace(mesh, str(bad))))
+    src = read_urdf(f, read_xml(f))
+    nominal, _ = nominal_pose(src, AddRobotOptions(path=str(f)), [])
+    st = build(src, nominal, [], None, None, None)
+    assert any("FL_thigh" in n and "unreadable" in n and "capsule" in n for n in st.notes), st.notes
+    thigh_body = next(b for b in st.bodies if "FL_thigh" in b.link_T)
+    assert any(g.kind == "capsule" and g.link == "FL_thigh" for g in thigh_body.geoms)

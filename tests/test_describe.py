@@ -64,7 +64,7 @@ def test_describe_table(monkeypatch, capsys):
     monkeypatch.setenv("COLUMNS", "250")
     code, out, err = run_cli(["describe", "unitree_go1"], monkeypatch, capsys)
     assert code == 0, err
-    for word in ("joint descriptions (23)", "foot descriptions (10)", "FR_hip_joint", "torque_limit", "FR_foot"):
+    for word in ("joint descriptions (23", "foot descriptions (10", "FR_hip_joint", "torque limit", "FR_foot", "kp 20"):
         assert word in out
 
 
@@ -95,4 +95,4 @@ def test_robots_table(monkeypatch, capsys):
     monkeypatch.setenv("COLUMNS", "200")
     code, out, err = run_cli(["robots"], monkeypatch, capsys)
     assert code == 0, err
-    assert "unitree_a1" in out and "humanoid" in out and "a1_description:a1.urdf" in out
+    assert "unitree_a1" in out and "humanoid" in out and "a1.urdf" in out and "talos_reduced.urdf" in out

@@ -59,7 +59,7 @@ def test_finetune_starts_from_the_parent_parameters(parent, tmp_path):
         eq = jax.tree_util.tree_map(lambda a, b: bool(np.array_equal(np.asarray(a), np.asarray(b))), got, want)
         assert all(jax.tree_util.tree_leaves(eq))
         assert trainer.cfg.ppo.learning_rate == rec["parent_learning_rate"] / 3
-        assert load_yaml(tmp_path / "ft" / "config.yaml")["finetune"]["parent_run"] == str(parent.path)
+        assert load_yaml(tmp_path / "ft" / "config.yaml")["finetune"]["parent_run"] == str(parent.path.resolve())
     finally:
         trainer.close()
 
@@ -72,7 +72,7 @@ def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatc
     assert "using the newest run" in res.stdout and "/ 3 =" in res.stdout
     conf = load_yaml(out / "config.yaml")
     ft, train = conf["finetune"], conf["train"]
-    assert ft["parent_run"] == str(parent.path) and ft["parent_checkpoint"] == parent.checkpoint.name
+    assert ft["parent_run"] == str(parent.path.resolve()) and ft["parent_checkpoint"] == parent.checkpoint.name
     assert train["robots"] == ["unitree_a1"] and train["steps"] == 64
     assert train["ppo"]["learning_rate"] == pytest.approx(ft["parent_learning_rate"] / 3, rel=1e-5)
     with open(out / "metrics.csv", newline="") as fh:

@@ -284,3 +284,67 @@ def test_mjcf_input_roundtrip(tmp_path, monkeypatch, capsys):
     for fa, fb in zip(r.description["feet"], b.description["feet"]):
         np.testing.assert_allclose(fa["position"], fb["position"], atol=1e-5)
     assert b.info["can_stand"] is True
+
+
+def _source(uri: str):
+    from urma_cli.onboarding.pipeline import resolve_source
+    from urma_cli.onboarding.urdf import read_urdf
+    from urma_cli.onboarding.xmlsafe import read_xml
+
+    file, _ = resolve_source(uri)
+    return read_urdf(file, read_xml(file))
+
+
+def test_overrides_feet_morphology_pose():
+    """--feet / --morphology / --pose / --srdf reach the detection (no files written)."""
+    from urma_cli.errors import UrmaError
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
+    from urma_cli.onboarding.structure import build
+
+    src = _source("package://hyq_description/robots/hyq_no_sensors.urdf")
+    q_std, pose_std = nominal_pose(src, AddRobotOptions(path=""), [])
+    q_str, pose_str = nominal_pose(src, AddRobotOptions(path="", pose="straight_standing"), [])
+    assert pose_std.endswith("#standing") and pose_str.endswith("#straight_standing") and q_std != q_str
+    h_std = build(src, q_std, [], None, None, None).nominal_height
+    h_str = build(src, q_str, [], None, None, None).nominal_height
+    assert h_str > h_std  # straight legs stand taller
+    st = build(src, q_std, [], ["lf_foot", "rf_foot"], None, "biped")
+    assert [f.name for f in st.feet] == ["lf_foot", "rf_foot"] and st.morphology == "biped"
+    with pytest.raises(UrmaError, match="no group_state 'flying'"):
+        nominal_pose(src, AddRobotOptions(path="", pose="flying"), [])
+    with pytest.raises(UrmaError, match="unknown link"):
+        build(src, q_std, [], ["nope"], None, None)
+    with pytest.raises(UrmaError, match="matches no movable joint"):
+        build(src, q_std, ["nothing_*"], None, None, None)
+
+
+def test_quadruped_with_arm_is_a_quadruped():
+    """ANYmal with a Kinova arm: the arm is not a leg (its end is far above the floor)."""
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
+    from urma_cli.onboarding.structure import build
+
+    src = _source("package://anymal_b_simple_description/robots/anymal-kinova.urdf")
+    q, pose = nominal_pose(src, AddRobotOptions(path=""), [])
+    st = build(src, q, [], None, None, None)
+    assert pose.endswith("#standing_with_arm_up")
+    assert st.morphology == "quadruped" and len(st.feet) == 4 and len(st.joints) == 18
+
+
+@pytest.mark.parametrize("name", ["talos", "unitree_g1", "romeo", "icub"])
+def test_humanoid_models_stand_with_stiff_pd(name):
+    """The humanoids fall at the paper's gains (kp below m·g·h: they need the policy, so
+    can_stand is false), but their models -- soles, masses, pose -- hold with 10x stiffer PD."""
+    r = load_robot(name)
+    assert r.info["can_stand"] is False and "10x stiffer PD" in r.info["stand_note"]
+    m = load_model(r.model_path)
+    m.actuator_gainprm[:, 0] *= 10
+    m.actuator_biasprm[:, 1:3] *= 10
+    m.actuator_forcelimited[:] = 0
+    d = mujoco.MjData(m)
+    d.qpos[7:] = r.nominal_qpos
+    d.ctrl[:] = r.nominal_qpos
+    mujoco.mj_forward(m, d)
+    h0 = d.qpos[2]
+    mujoco.mj_step(m, d, nstep=200)
+    tilt = np.degrees(np.arccos(d.xmat[1].reshape(3, 3)[2, 2]))
+    assert d.qpos[2] > 0.9 * h0 and tilt < 15, (d.qpos[2], h0, tilt)

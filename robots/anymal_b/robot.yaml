@@ -1,5 +1,5 @@
 name: anymal_b
-display_name: anymal_b
+display_name: ANYbotics ANYmal B
 morphology: quadruped
 held_out: false
 source: {file: 'package://anymal_b_simple_description/robots/anymal.urdf', format: urdf, pose: 'package://anymal_b_simple_description/srdf/anymal.srdf#standing',

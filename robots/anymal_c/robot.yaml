@@ -1,5 +1,5 @@
 name: anymal_c
-display_name: anymal_c
+display_name: ANYbotics ANYmal C
 morphology: quadruped
 held_out: false
 source: {file: 'package://anymal_c_simple_description/urdf/anymal.urdf', format: urdf, pose: 'package://anymal_c_simple_description/srdf/anymal.srdf#standing',

@@ -12,19 +12,20 @@ feet:
 - {name: l_sole, body: l_ankle_2, geom: l_sole}
 - {name: r_sole, body: r_ankle_2, geom: r_sole}
 foot_observations: true
-symmetry_pairs: []
+symmetry_pairs:
+- [r_sole, l_sole]
 nominal_pose: {l_hip_pitch: 0.20944, l_hip_roll: 0.08727, l_hip_yaw: 0.0, l_knee: -0.1745, l_ankle_pitch: -0.0279,
   l_ankle_roll: -0.08726, r_hip_pitch: 0.20944, r_hip_roll: 0.08727, r_hip_yaw: 0.0, r_knee: -0.1745,
   r_ankle_pitch: -0.0279, r_ankle_roll: -0.08726, torso_pitch: 0.0, torso_roll: 0.0, torso_yaw: -0.05236,
   l_shoulder_pitch: 0.0, l_shoulder_roll: 0.35, l_shoulder_yaw: 0.5, l_elbow: 0.5, r_shoulder_pitch: 0.0,
   r_shoulder_roll: 0.35, r_shoulder_yaw: 0.5, r_elbow: 0.5}
-nominal_height: 0.592974
+nominal_height: 0.593888
 locked: {neck_yaw: 0.0, l_wrist_prosup: 0.0, l_wrist_yaw: 0.0, l_wrist_pitch: 0.0, neck_pitch: 0.0, neck_roll: 0.0,
   r_wrist_prosup: 0.0, r_wrist_yaw: 0.0, r_wrist_pitch: 0.0}
-termination: {kind: height, min_height: 0.2965}
+termination: {kind: height, min_height: 0.2969}
 can_stand: false
-stand_note: "falls under PD at the nominal pose within 1 s (height 0.2852 of 0.593 m, tilt 65.19\xB0);\
-  \ falls even with 10x stiffer PD"
+stand_note: "falls under PD at the nominal pose within 1 s (height 0.3267 of 0.5939 m, tilt 53.45\xB0\
+  ); stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
 repairs: ['r_hip_1: inertia moments 0, 0, 0 floored at 1e-06', 'r_hip_2: inertia moments -5.42e-20, -5.42e-20,
     0 floored at 1e-06', 'r_upper_leg: inertia moments -1.8e-22, 0, 4.08e-18 floored at 1e-06', 'r_lower_leg:
     inertia moments -6.11e-21, 8.47e-22, 1.11e-18 floored at 1e-06', 'r_ankle_1: inertia moments 4.89e-21,

@@ -137,26 +137,26 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="LHipYaw" joint="LHipYaw" kp="49.723" kv="1.1049" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="LHipRoll" joint="LHipRoll" kp="49.723" kv="1.1049" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
-    <position name="LHipPitch" joint="LHipPitch" kp="49.723" kv="1.1049" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="LKneePitch" joint="LKneePitch" kp="49.723" kv="1.1049" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="LAnklePitch" joint="LAnklePitch" kp="49.723" kv="1.1049" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="LAnkleRoll" joint="LAnkleRoll" kp="49.723" kv="1.1049" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="RHipYaw" joint="RHipYaw" kp="49.723" kv="1.1049" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="RHipRoll" joint="RHipRoll" kp="49.723" kv="1.1049" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
-    <position name="RHipPitch" joint="RHipPitch" kp="49.723" kv="1.1049" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="RKneePitch" joint="RKneePitch" kp="49.723" kv="1.1049" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="RAnklePitch" joint="RAnklePitch" kp="49.723" kv="1.1049" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="RAnkleRoll" joint="RAnkleRoll" kp="49.723" kv="1.1049" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="TrunkYaw" joint="TrunkYaw" kp="49.723" kv="1.1049" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
-    <position name="LShoulderPitch" joint="LShoulderPitch" kp="49.723" kv="1.1049" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="LShoulderYaw" joint="LShoulderYaw" kp="49.723" kv="1.1049" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
-    <position name="LElbowRoll" joint="LElbowRoll" kp="49.723" kv="1.1049" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="LElbowYaw" joint="LElbowYaw" kp="49.723" kv="1.1049" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
-    <position name="RShoulderPitch" joint="RShoulderPitch" kp="49.723" kv="1.1049" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="RShoulderYaw" joint="RShoulderYaw" kp="49.723" kv="1.1049" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
-    <position name="RElbowRoll" joint="RElbowRoll" kp="49.723" kv="1.1049" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="RElbowYaw" joint="RElbowYaw" kp="49.723" kv="1.1049" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
+    <position name="LHipYaw" joint="LHipYaw" kp="49.7231" kv="1.105" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="LHipRoll" joint="LHipRoll" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
+    <position name="LHipPitch" joint="LHipPitch" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="LKneePitch" joint="LKneePitch" kp="49.7231" kv="1.105" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="LAnklePitch" joint="LAnklePitch" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="LAnkleRoll" joint="LAnkleRoll" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="RHipYaw" joint="RHipYaw" kp="49.7231" kv="1.105" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="RHipRoll" joint="RHipRoll" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
+    <position name="RHipPitch" joint="RHipPitch" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="RKneePitch" joint="RKneePitch" kp="49.7231" kv="1.105" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="RAnklePitch" joint="RAnklePitch" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="RAnkleRoll" joint="RAnkleRoll" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="TrunkYaw" joint="TrunkYaw" kp="49.7231" kv="1.105" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
+    <position name="LShoulderPitch" joint="LShoulderPitch" kp="49.7231" kv="1.105" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="LShoulderYaw" joint="LShoulderYaw" kp="49.7231" kv="1.105" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
+    <position name="LElbowRoll" joint="LElbowRoll" kp="49.7231" kv="1.105" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="LElbowYaw" joint="LElbowYaw" kp="49.7231" kv="1.105" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
+    <position name="RShoulderPitch" joint="RShoulderPitch" kp="49.7231" kv="1.105" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="RShoulderYaw" joint="RShoulderYaw" kp="49.7231" kv="1.105" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
+    <position name="RElbowRoll" joint="RElbowRoll" kp="49.7231" kv="1.105" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="RElbowYaw" joint="RElbowYaw" kp="49.7231" kv="1.105" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
   </actuator>
 </mujoco>

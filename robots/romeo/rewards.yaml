@@ -2,4 +2,4 @@ coefficients: {xy_velocity: 3.0, yaw_rate: 1.5, z_velocity: 2.0, ang_vel_rp: 0.0
   joint_limits: 10.0, joint_acc: 2.738e-07, torque: 2.464e-05, action_rate: 0.01, height: 30.0, collisions: 1.0,
   air_time: 0.1, symmetry: 0.5}
 curriculum_steps: 50000000
-scaffolded_from: icub
+scaffolded_from: unitree_g1

@@ -1,5 +1,5 @@
 name: talos
-display_name: talos
+display_name: PAL Robotics Talos
 morphology: humanoid
 held_out: false
 source: {file: 'package://talos_data/robots/talos_reduced.urdf', format: urdf, pose: 'package://talos_data/srdf/talos.srdf#half_sitting',

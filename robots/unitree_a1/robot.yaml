@@ -1,5 +1,5 @@
 name: unitree_a1
-display_name: unitree_a1
+display_name: Unitree A1
 morphology: quadruped
 held_out: false
 source: {file: 'package://a1_description/urdf/a1.urdf', format: urdf, pose: 'package://a1_description/srdf/a1.srdf#standing',

@@ -1,5 +1,5 @@
 name: unitree_g1
-display_name: unitree_g1
+display_name: Unitree G1
 morphology: humanoid
 held_out: false
 source: {file: 'package://g1_description/urdf/g1_29dof_rev_1_0.urdf', format: urdf, pose: 'heuristic:

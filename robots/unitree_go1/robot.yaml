@@ -1,5 +1,5 @@
 name: unitree_go1
-display_name: unitree_go1
+display_name: Unitree Go1
 morphology: quadruped
 held_out: false
 source: {file: 'package://go1_description/urdf/go1.urdf', format: urdf, pose: 'package://go1_description/srdf/go1.srdf#standing',

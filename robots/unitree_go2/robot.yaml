@@ -1,5 +1,5 @@
 name: unitree_go2
-display_name: unitree_go2
+display_name: Unitree Go2
 morphology: quadruped
 held_out: false
 source: {file: 'package://go2_description/urdf/go2.urdf', format: urdf, pose: 'package://go2_description/srdf/go2.srdf#standing',

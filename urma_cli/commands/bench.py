@@ -33,11 +33,20 @@ def bench_env_cmd(
     threads: int = typer.Option(0, "--threads", "-t", min=0, help="Physics threads (0 = all CPU cores)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the environment and the random actions."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object instead of a table."),
+    backend: str = typer.Option("cpu", "--backend",
+                                help="cpu: the table above; mjx: env steps/s of the MJX env (jitted scan of 16 "
+                                     "steps, all randomisation on; compile time reported apart)."),
 ) -> None:
     from ..env.bench import bench_env
     from ..registry import resolve_robot_set
 
     robot_list = resolve_robot_set(robots)
+    if backend != "cpu":
+        from ..env.mjx_backend import resolve_backend
+
+        if resolve_backend(backend) == "mjx":
+            _bench_mjx(robot_list, envs_per_robot, seconds, seed, json_out)
+            return
     err = Console(stderr=True)
     progress = None if json_out else (lambda what: err.print(f"[dim]measuring {what}, {seconds:g} s each ...[/]"))
     res = bench_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, threads=threads, seed=seed,
@@ -54,6 +63,26 @@ def bench_env_cmd(
     t.add_row("ratio env / raw", f"{res.ratio:.3f}")
     t.add_row("raw physics, plain model.xml (no env sensors, shared model)", f"{res.raw_plain_steps_per_s:,.0f}")
     t.add_row("ratio env / plain", f"{res.ratio_plain:.3f}")
+    Console().print(t)
+    if res.unstable:
+        err.print(f"[yellow]{res.unstable} unstable environment(s) were reset during the run[/]")
+
+
+def _bench_mjx(robot_list, envs_per_robot: int, seconds: float, seed: int, json_out: bool) -> None:
+    from ..env.mjx_bench import bench_mjx_env
+
+    err = Console(stderr=True)
+    progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))
+    res = bench_mjx_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, seed=seed, progress=progress)
+    if json_out:
+        typer.echo(json.dumps(res.to_dict()))
+        return
+    t = Table(title=f"urma bench env --backend mjx: {len(res.robots)} robot(s) × {res.envs_per_robot} envs "
+                    f"on {res.device}, {res.substeps} substeps")
+    t.add_column("measure")
+    t.add_column("value", justify="right")
+    t.add_row("environment (all randomisation on), env steps/s", f"{res.env_steps_per_s:,.0f}")
+    t.add_row("first call (XLA compile + 1 call), s", f"{res.compile_seconds:.1f}")
     Console().print(t)
     if res.unstable:
         err.print(f"[yellow]{res.unstable} unstable environment(s) were reset during the run[/]")

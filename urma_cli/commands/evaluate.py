@@ -16,7 +16,7 @@ err = Console(stderr=True)
 
 HELP = """Evaluate a trained run: per robot mean return, episode length, fall rate, xy/yaw tracking errors and mean |action|.
 
-Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, about 1-2 s per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
+Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
 
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
 

@@ -10,7 +10,9 @@ from rich.console import Console
 
 console = Console()
 
-HELP = """Export a run's actor (deterministic action = the policy mean) for one robot as ONNX, and beside it a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, and the description vectors the network is given.
+HELP = """Export a URMA actor for one robot as ONNX, with a deployment manifest.
+
+The ONNX graph computes the deterministic action (the policy mean); beside it is a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, and the description vectors the network is given.
 
 ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
 

@@ -10,7 +10,9 @@ from rich.console import Console
 
 console = Console()
 
-HELP = """Fine-tune a trained run on target robots (paper §4.3): a new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count.
+HELP = """Fine-tune a run on target robots with the learning rate divided by 3 (paper §4.3).
+
+A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count.
 
 Default budget: 20M steps per robot for the paper preset (as in the paper), 1M steps per robot for the cpu preset (about 500 iterations of 32 envs x 64 steps; tens of minutes for one robot on two cores). The new config.yaml records the parent (run, checkpoint, robots, steps) and both learning rates; `urma train --resume` is not the way to continue it, `urma finetune --resume --run-dir DIR` is.
 

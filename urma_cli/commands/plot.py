@@ -10,7 +10,9 @@ from rich.console import Console
 
 console = Console()
 
-HELP = """Plot training curves (episode return, episode length, xy tracking; mean over robots thick, each robot thin) of one or more runs from their metrics.csv on one figure, one colour per run.
+HELP = """Plot the training curves of one or more runs as one PNG.
+
+The panels show episode return, episode length and xy tracking (mean over robots thick, each robot thin) from each run's metrics.csv, one colour per run.
 
 Without RUN the newest run under runs/ is plotted. The default output is curves.png in the run folder for one run, runs/compare.png for several."""
 

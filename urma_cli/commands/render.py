@@ -11,7 +11,9 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 console = Console()
 
-HELP = """Render a video of a run's policy (deterministic actions, randomisation off, a constant --command) driving one robot, with the robot's visual meshes and a camera tracking the trunk. Writes seconds x fps frames as .mp4 (H.264 via imageio-ffmpeg) or .gif.
+HELP = """Render an offscreen MuJoCo video of a policy driving one robot.
+
+The run's policy acts with deterministic actions, randomisation off and a constant --command; frames show the robot's visual meshes (its collision shapes when it has none) from a camera tracking the trunk. Writes seconds x fps frames as .mp4 (H.264 via imageio-ffmpeg) or .gif.
 
 Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used."""
 
@@ -29,9 +31,10 @@ def register(app: typer.Typer) -> None:
         height: int = typer.Option(480, "--height", help="frame height in pixels"),
         seed: int = typer.Option(0, "--seed", help="env seed"),
     ) -> None:
-        from ..evaluate.render import parse_command, select_backend
+        from ..evaluate.render import parse_command, select_backend, validate_video
 
         cmd = parse_command(command)
+        validate_video(out, seconds, fps, width, height)
         backend = select_backend()  # before MuJoCo is imported
         from ..evaluate.policy import Policy
         from ..evaluate.render import render_video

@@ -10,31 +10,37 @@ from rich.table import Table
 
 
 def _short(source: str) -> str:
-    """``package://a1_description/urdf/a1.urdf`` → ``a1_description:a1.urdf`` (the table is narrow)."""
-    if source.startswith("package://"):
-        pkg, _, rel = source[len("package://"):].partition("/")
-        return f"{pkg}:{rel.rsplit('/', 1)[-1]}"
+    """The source file's name (the table is narrow; ``--json`` has the full ``package://`` URI)."""
     return source.rsplit("/", 1)[-1]
 
 
 def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON list instead of a table.")) -> None:
-    """List the registry: name, morphology, joints, feet, mass, L×W×H, source, held-out."""
+    """List the registry: name, morphology, joints, feet, mass, L×W×H, trunk height, held-out, source."""
     from ..registry import load_robot, robot_names
 
-    rows = [load_robot(n).summary() for n in robot_names()]
+    rows = []
+    for n in robot_names():
+        r = load_robot(n)
+        row = r.summary()
+        row["trunk"] = r.info.get("trunk")
+        row["nominal_height"] = round(float(r.info.get("nominal_height", 0.0)), 3)
+        row["can_stand"] = r.info.get("can_stand")
+        rows.append(row)
     if json_out:
         typer.echo(json.dumps(rows, indent=2))
         return
-    t = Table(title=f"urma registry ({len(rows)} robots)")
-    for col, kw in (("name", {"no_wrap": True}), ("morphology", {}), ("joints", {"justify": "right"}),
-                    ("feet", {"justify": "right"}), ("mass kg", {"justify": "right"}), ("L×W×H m", {"no_wrap": True}),
-                    ("source", {"overflow": "fold", "ratio": None}), ("held out", {})):
-        t.add_column(col, **kw)
+    from rich import box
+
+    t = Table(title=f"urma registry ({len(rows)} robots)", box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True)
+    for col, kw in (("name", {}), ("morphology", {}), ("J", {"justify": "right"}), ("feet", {"justify": "right"}),
+                    ("kg", {"justify": "right"}), ("L×W×H m", {}), ("h m", {"justify": "right"}), ("held", {})):
+        t.add_column(col, no_wrap=True, **kw)
+    t.add_column("source", overflow="fold", min_width=10)
     for r in rows:
         t.add_row(r["name"], r["morphology"], str(r["joints"]),
                   str(r["feet"]) + ("" if r["foot_observations"] else " (no obs)"),
-                  f"{r['mass']:.2f}", " × ".join(f"{x:.2f}" for x in r["size"]), _short(r["source"]),
-                  "yes" if r["held_out"] else "")
+                  f"{r['mass']:.1f}", "×".join(f"{x:.2f}" for x in r["size"]), f"{r['nominal_height']:.2f}",
+                  "yes" if r["held_out"] else "", _short(r["source"]))
     Console().print(t)
 
 
@@ -93,39 +99,36 @@ def describe(
         return
     console = Console()
     g = data["general"]
-    console.print(f"[bold]{data['robot']}[/]  trunk {data['trunk']}  kp {g['kp']}  kd {g['kd']}  sigma_a {g['sigma_a']}  "
-                  f"mass {g['mass']:.2f} kg  L×W×H {' × '.join(f'{x:.2f}' for x in g['size'])} m")
+    shared = ("gains", "mass", "size")  # the same for every joint and foot: shown once
+    n_joint = sum(n for c, n in JOINT_COLUMNS if c not in shared)
+    tail = (data["joints"] or data["feet"])[0]["vector"][n_joint:] if (data["joints"] or data["feet"]) else []
+    console.print(f"[bold]{data['robot']}[/]  trunk {data['trunk']}")
+    console.print(f"general  kp {g['kp']:g}  kd {g['kd']:g}  sigma_a {g['sigma_a']:g}  mass {g['mass']:.2f} kg  "
+                  f"L×W×H {' × '.join(f'{x:.2f}' for x in g['size'])} m  [dim]→ {' '.join(f'{x:.3g}' for x in tail)}[/]")
 
     def fmt(v) -> str:
         if isinstance(v, (list, tuple)):
             return " ".join(f"{float(x):.3g}" for x in v)
         return f"{float(v):.3g}"
 
-    def table(title, rows, columns, raw_of):
-        t = Table(title=title)
+    def table(title, rows, columns):
+        t = Table(title=title, caption="each cell: raw value, then [dim]normalised[/] (descriptors)")
         t.add_column("name", no_wrap=True)
         for col, n in columns:
-            t.add_column(f"{col}\n[dim]raw → norm[/]", justify="right")
+            t.add_column(col.replace("_", " "), justify="right")
         for row in rows:
             cells, k = [], 0
             for col, n in columns:
                 norm = row["vector"][k:k + n]
                 k += n
-                raw = raw_of(row, col)
-                cells.append(f"{raw}\n[dim]{fmt(norm)}[/]")
+                cells.append(f"{fmt(row['raw'][col])}\n[dim]{fmt(norm)}[/]")
             t.add_row(row["name"], *cells)
         console.print(t)
 
-    gen = {"gains": [g["kp"], g["kd"], g["sigma_a"]], "mass": g["mass"], "size": g["size"]}
-
-    def raw_joint(row, col):
-        if col == "range":
-            return fmt(row["raw"]["range"])
-        return fmt(row["raw"][col]) if col in row["raw"] else fmt(gen[col])
-
-    table("joint descriptions (23)", data["joints"], JOINT_COLUMNS, raw_joint)
-    table("foot descriptions (10)", data["feet"], FOOT_COLUMNS,
-          lambda row, col: fmt(row["raw"]["position"]) if col == "position" else fmt(gen[col]))
+    table(f"joint descriptions (23 = these {n_joint} + 7 general)", data["joints"],
+          [(c, n) for c, n in JOINT_COLUMNS if c not in shared])
+    table("foot descriptions (10 = position 3 + 7 general)", data["feet"],
+          [(c, n) for c, n in FOOT_COLUMNS if c not in shared])
 
 
 def register(app: typer.Typer) -> None:

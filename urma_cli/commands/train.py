@@ -113,7 +113,16 @@ def register(app: typer.Typer) -> None:
         threads: Optional[int] = typer.Option(None, "--threads", help="physics threads [default: all cores]"),
         max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
+        backend: Optional[str] = typer.Option(None, "--backend",
+                                              help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted, "
+                                                   "data-parallel over devices) [default: mjx on a GPU, else cpu]"),
+        distributed: bool = typer.Option(False, "--distributed",
+                                         help="multi-host: call jax.distributed.initialize() first (also "
+                                              "URMA_DISTRIBUTED=1); --envs-per-robot is then per host"),
     ) -> None:
+        from ..learn.distributed import initialize as _init_distributed
+
+        _init_distributed(distributed)  # before JAX touches a device
         from ..learn.config import default_preset, preset_config, with_overrides
         from ..learn.trainer import Trainer, default_run_dir, load_run_config, newest_run_dir
         from ..registry import resolve_robot_set
@@ -141,7 +150,14 @@ def register(app: typer.Typer) -> None:
             if run_dir.exists() and any(run_dir.iterdir()):
                 raise UrmaError("run folder exists; use --resume to continue it or choose another --run-dir",
                                 path=run_dir)
-        trainer = Trainer(cfg, run_dir, resume=resume)
+        from ..env.mjx_backend import resolve_backend
+
+        if resolve_backend(backend) == "mjx":
+            from ..learn.jax_trainer import MjxTrainer
+
+            trainer = MjxTrainer(cfg, run_dir, resume=resume)
+        else:
+            trainer = Trainer(cfg, run_dir, resume=resume)
         try:
             console.print(f"[bold]urma train[/] {cfg.arch} on {len(cfg.robots)} robot(s) "
                           f"({', '.join(cfg.robots)}), preset {cfg.preset}: batch {cfg.batch_size} = "

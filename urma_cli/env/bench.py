@@ -1,7 +1,7 @@
 """Speed of the environment against raw batched MuJoCo physics (``urma bench env``).
 
 Both measurements use the same compiled models (the env's, with its sensors), the same number
-of environments per robot, substeps and thread pool:
+of environments per robot, substeps and physics threads (the env's Stepper):
 
 raw   ``mujoco.rollout`` only: one call per robot per policy step, controls = nominal pose plus
       random offsets (pre-drawn), each call starting from the previous final state; every round
@@ -34,23 +34,25 @@ FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
 
 
 class _RawBatch:
-    """One robot's batch for raw stepping: models, thread data, state and pre-drawn controls."""
+    """One robot's batch for raw stepping (the Stepper's batch interface) with pre-drawn controls."""
 
-    def __init__(self, models, datas, state, control):
+    def __init__(self, models, datas, state, controls):
         self.models, self.datas = models, datas
         self.state = np.ascontiguousarray(state, dtype=np.float64).copy()
-        self.control = control
+        self.controls = controls
+        self.control = controls[0]
         n, nstate = self.state.shape
         m = models[0]
-        self.out = np.zeros((n, control.shape[2], nstate))
-        self.sens = np.zeros((n, control.shape[2], m.nsensordata)) if m.nsensordata else None
-        self.ws = np.zeros((n, m.nv))
+        self.out_state = np.zeros((n, controls.shape[2], nstate))
+        self.out_sens = np.zeros((n, controls.shape[2], m.nsensordata)) if m.nsensordata else None
+        self.warmstart = np.zeros((n, m.nv))
 
-    def step(self, pool, i, nstep):
+    def prepare(self, i):
+        self.control = self.controls[i]
         self.state[:, 0] = 0.0
-        pool.rollout(self.models, self.datas, self.state, self.control[i], skip_checks=True, nstep=nstep,
-                     initial_warmstart=self.ws, state=self.out, sensordata=self.sens, chunk_size=None)
-        self.state[:] = self.out[:, -1]
+
+    def finish(self):
+        self.state[:] = self.out_state[:, -1]
 
 
 @dataclass
@@ -124,7 +126,10 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
             i = k[0] % 16
             k[0] += 1
             for b in batches:
-                b.step(env._pool, i, cfg.substeps)
+                b.prepare(i)
+            env._stepper.run(batches, cfg.substeps)
+            for b in batches:
+                b.finish()
 
         def plain_step():
             raw_step(plain)

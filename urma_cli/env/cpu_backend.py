@@ -20,9 +20,9 @@ is any contact MuJoCo finds (penetration within the margin); the templates'
 
 The PD law runs inside the physics step: actuators are MuJoCo position actuators with
 ``gainprm[0] = kp``, ``biasprm[1:3] = (-kp, -kd)``, ``forcerange = +-torque limit``; the env
-writes ``ctrl = q_target``. One ``mujoco.rollout.Rollout`` thread pool (persistent) runs all
-robots, one call per robot per policy step (models in one call must have the same sizes), with
-``nstep = substeps``. Models are shared by all environments of a robot unless a randomisation
+writes ``ctrl = q_target``. A :class:`Stepper` (one persistent ``mujoco.rollout.Rollout``
+thread pool) runs all robots of a policy step in consecutive calls, one per robot (models in
+one call must have the same sizes), ``nstep = substeps``. Models are shared by all environments of a robot unless a randomisation
 group changes model parameters; then each environment has its own MjModel copy (the list form
 of ``rollout``). Warm starts are zero at each policy step, which keeps results independent of
 which thread ran an environment (deterministic).
@@ -161,6 +161,11 @@ class RobotPhysics:
         self.qvel_i = 1 + model.nq
         self.nq, self.nv, self.nu = model.nq, model.nv, model.nu
         self.nsens = model.nsensordata
+        # state indices of the joints and of the free joint (qpos 7, qvel 6)
+        self.q_idx = self.qpos_i + self.qadr
+        self.qd_idx = self.qvel_i + self.dadr
+        self.trunk_qpos_idx = slice(self.qpos_i + self.free_qadr, self.qpos_i + self.free_qadr + 7)
+        self.trunk_qvel_idx = slice(self.qvel_i + self.free_dadr, self.qvel_i + self.free_dadr + 6)
         # nominal state (qpos0 with the nominal pose)
         self.data0 = mujoco.MjData(model)
         self.state0 = np.empty(self.nstate)
@@ -236,15 +241,21 @@ class RobotPhysics:
             mujoco.mj_setConst(m, self.datas[0])
 
     # ------------------------------------------------------------------ stepping
-    def step(self, pool: mujoco.rollout.Rollout, ctrl: np.ndarray) -> None:
-        """Advance all N environments by ``substeps`` physics steps with ``ctrl`` [N, nu]."""
+    def prepare(self, ctrl: np.ndarray) -> None:
+        """Set the controls [N, nu] (held over the substeps), time 0 and zero warm starts."""
         self.control[:] = ctrl[:, None, :]
         self.state[:, self.time_i] = 0.0
         self.warmstart[:] = 0.0
-        pool.rollout(self.models, self.datas, self.state, self.control,
-                     skip_checks=True, nstep=self.substeps, initial_warmstart=self.warmstart,
-                     state=self.out_state, sensordata=self.out_sens, chunk_size=None)
+
+    def finish(self) -> None:
+        """Take the final substep's state as the new state."""
         self.state[:] = self.out_state[:, -1]
+
+    def step(self, stepper: "Stepper", ctrl: np.ndarray) -> None:
+        """Advance all N environments by ``substeps`` physics steps with ``ctrl`` [N, nu]."""
+        self.prepare(ctrl)
+        stepper.run([self], self.substeps)
+        self.finish()
 
     def contacts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """From the last step's sensors: foot contact [N, F] and trunk contact [N] during the
@@ -286,3 +297,34 @@ class RobotPhysics:
                     pen = max(pen, -float(con.dist))
             qpos[k, zi] += pen + 0.002 if pen > 0 else 0.0
         return qpos
+
+
+class Stepper:
+    """Persistent physics threads: ``run(batches)`` steps every batch, back to back.
+
+    A batch has ``models`` (one per environment), ``datas`` (one per thread), ``state``,
+    ``control``, ``warmstart``, ``out_state`` and ``out_sens`` arrays with the environments on
+    the first axis. All batches of a policy step go to one ``mujoco.rollout.Rollout`` thread
+    pool in consecutive calls, with no numpy work in between (measured on the 2-core machine:
+    interleaving the env's numpy work between the per-robot calls cost 30-50 % more physics
+    time for 13 robots x 3 envs, and a Python-thread split of the batches was slower still
+    because the workers contend for the GIL between calls). Every environment is stepped
+    independently (zero warm start), so the result does not depend on the number of threads.
+    """
+
+    def __init__(self, nthread: int):
+        import mujoco.rollout
+
+        self.nthread = max(1, int(nthread))
+        self._pool = mujoco.rollout.Rollout(nthread=self.nthread if self.nthread > 1 else 0)
+
+    def run(self, batches, nstep: int) -> None:
+        pool = self._pool
+        for b in batches:
+            pool.rollout(b.models, b.datas, b.state, b.control, skip_checks=True, nstep=nstep,
+                         initial_warmstart=b.warmstart, state=b.out_state, sensordata=b.out_sens)
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.close()
+            self._pool = None

@@ -5,7 +5,8 @@ feet are padded to ``J_max`` / ``F_max``. One step:
 
 1. actions [B, J_max] (NaN -> 0, clipped to +-10, padding ignored), optional 1-step delay;
    ``ctrl = q_nominal + sigma_a * a + joint_offset`` (seen nominal and sigma_a, unseen offset);
-2. physics: one ``mujoco.rollout`` call per robot (4 substeps, all threads), see cpu_backend;
+2. physics: consecutive ``mujoco.rollout`` calls, one per robot (4 substeps, one persistent
+   thread pool), see cpu_backend;
 3. joint velocity limits (randomised) are enforced by clipping the joint velocities after the
    policy step (MuJoCo has no joint velocity limit);
 4. task math from :mod:`urma_cli.env.task` over the padded arrays: rewards, terminations,
@@ -34,7 +35,7 @@ from urma_cli.registry import REWARD_TERMS, Robot
 
 from . import task
 from .config import MISSING, EnvConfig
-from .cpu_backend import RobotPhysics
+from .cpu_backend import RobotPhysics, Stepper
 from .randomization import RandomizationSpec, sample_parameters
 from .robot_table import RobotTable, build_table
 
@@ -81,8 +82,6 @@ class MultiRobotEnv:
     """Batched multi-embodiment locomotion environment on MuJoCo's C engine."""
 
     def __init__(self, robots: list[Robot], cfg: EnvConfig | None = None, seed: int = 0):
-        import mujoco.rollout
-
         if not robots:
             raise UrmaError("MultiRobotEnv needs at least one robot")
         names = [r.name for r in robots]
@@ -97,7 +96,7 @@ class MultiRobotEnv:
         n = cfg.envs_per_robot
         self.num_envs = B = n * len(robots)
         nthread = cfg.num_threads
-        self._pool = mujoco.rollout.Rollout(nthread=nthread if nthread > 1 else 0)
+        self._stepper = Stepper(nthread)
         self.slots: list[_Slot] = []
         for i, r in enumerate(robots):
             phys = RobotPhysics(r, n, cfg.timestep, cfg.substeps, nthread)
@@ -165,11 +164,11 @@ class MultiRobotEnv:
         # dynamic state (padded)
         self.q = np.zeros((B, J))
         self.qd = np.zeros((B, J))
-        self.trunk_pos = np.zeros((B, 3))
-        self.trunk_quat = np.zeros((B, 4))
-        self.trunk_quat[:, 0] = 1.0
-        self.lin_vel_world = np.zeros((B, 3))
-        self.ang_vel = np.zeros((B, 3))
+        self.trunk_qpos = np.zeros((B, 7))     # free joint: position, quaternion (w, x, y, z)
+        self.trunk_qvel = np.zeros((B, 6))     # free joint: linear velocity (world), angular (trunk)
+        self.trunk_qpos[:, 3] = 1.0
+        self.trunk_pos, self.trunk_quat = self.trunk_qpos[:, :3], self.trunk_qpos[:, 3:7]   # views
+        self.lin_vel_world, self.ang_vel = self.trunk_qvel[:, :3], self.trunk_qvel[:, 3:6]
         self.last_action = np.zeros((B, J))
         self.command = np.zeros((B, 3))
         self.contact = np.zeros((B, F), bool)
@@ -225,8 +224,11 @@ class MultiRobotEnv:
         tau_sq = np.zeros((B, J))
         contact = np.zeros((B, self.F_max), bool)
         for s in self.slots:
+            s.phys.prepare(target[s.rows, :s.J])
+        self._stepper.run([s.phys for s in self.slots], cfg.substeps)
+        for s in self.slots:
             ph, rows = s.phys, s.rows
-            ph.step(self._pool, target[rows, :s.J])
+            ph.finish()
             bad = ph.unstable(cfg.unstable_threshold)
             if bad.any():
                 ph.state[bad] = ph.state0
@@ -332,9 +334,9 @@ class MultiRobotEnv:
         return (ph.state[k, ph.qpos_i:ph.qpos_i + ph.nq].copy(), ph.state[k, ph.qvel_i:ph.qvel_i + ph.nv].copy())
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.close()
-            self._pool = None
+        if self._stepper is not None:
+            self._stepper.close()
+            self._stepper = None
 
     def __enter__(self):
         return self
@@ -344,17 +346,11 @@ class MultiRobotEnv:
 
     # ------------------------------------------------------------------ internals
     def _read_state(self, s: _Slot) -> None:
-        ph, rows = s.phys, s.rows
-        st = ph.state
-        qp = st[:, ph.qpos_i:ph.qpos_i + ph.nq]
-        qv = st[:, ph.qvel_i:ph.qvel_i + ph.nv]
-        self.q[rows, :s.J] = qp[:, ph.qadr]
-        self.qd[rows, :s.J] = qv[:, ph.dadr]
-        f, d = ph.free_qadr, ph.free_dadr
-        self.trunk_pos[rows] = qp[:, f:f + 3]
-        self.trunk_quat[rows] = qp[:, f + 3:f + 7]   # unit: mj_step normalises free-joint quaternions
-        self.lin_vel_world[rows] = qv[:, d:d + 3]
-        self.ang_vel[rows] = qv[:, d + 3:d + 6]
+        ph, rows, st = s.phys, s.rows, s.phys.state
+        self.q[rows, :s.J] = st[:, ph.q_idx]
+        self.qd[rows, :s.J] = st[:, ph.qd_idx]
+        self.trunk_qpos[rows] = st[:, ph.trunk_qpos_idx]   # mj_step keeps the quaternion unit
+        self.trunk_qvel[rows] = st[:, ph.trunk_qvel_idx]
 
     def _push(self) -> None:
         B = self.num_envs

@@ -135,6 +135,15 @@ class StepOut(NamedTuple):
 
 
 def _mjx():
+    """``mujoco.mjx``, imported with stdout silenced (it prints a notice when the optional
+    ``warp`` package is missing, which would corrupt ``--json`` output)."""
+    import contextlib
+    import io
+    import sys
+
+    if "mujoco.mjx" not in sys.modules:
+        with contextlib.redirect_stdout(io.StringIO()):
+            from mujoco import mjx  # noqa: F401
     from mujoco import mjx
 
     return mjx

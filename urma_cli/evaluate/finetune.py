@@ -107,7 +107,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, learning_rate=lr), **kw)
     validate(cfg)
     record = {
-        "parent_run": str(parent.path),
+        "parent_run": str(parent.path.resolve()),
         "parent_checkpoint": parent.checkpoint.name,
         "parent_robots": parent_robots,
         "parent_steps_per_robot": int(meta.get("steps_per_robot", 0)),

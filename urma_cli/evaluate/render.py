@@ -85,10 +85,8 @@ def frame_steps(seconds: float, fps: int) -> list[int]:
     return [int(math.floor(i * CONTROL_HZ / fps)) for i in range(n)]
 
 
-def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0.0, 0.0), fps: int = 25,
-                 width: int = 640, height: int = 480, seed: int = 0, progress=None) -> dict:
-    out = Path(out)
-    kind = out.suffix.lower()
+def validate_video(out: Path, seconds: float, fps: int, width: int, height: int) -> None:
+    kind = Path(out).suffix.lower()
     if kind not in (".mp4", ".gif"):
         raise UrmaError("the video file must end in .mp4 or .gif", path=out)
     if not 1 <= fps <= CONTROL_HZ:
@@ -97,6 +95,14 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
         raise UrmaError("--seconds must be positive and --width/--height at least 16")
     if kind == ".mp4" and (width % 2 or height % 2):
         raise UrmaError("mp4 (H.264) needs an even --width and --height")
+    if not frame_steps(seconds, fps):
+        raise UrmaError("--seconds x --fps gives no frame")
+
+
+def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0.0, 0.0), fps: int = 25,
+                 width: int = 640, height: int = 480, seed: int = 0, progress=None) -> dict:
+    out = Path(out)
+    validate_video(out, seconds, fps, width, height)
     backend = select_backend()
     import mujoco
 
@@ -104,8 +110,6 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
     from .evaluation import with_command
 
     steps_at = frame_steps(seconds, fps)
-    if not steps_at:
-        raise UrmaError("--seconds x --fps gives no frame")
     total = steps_at[-1]
     model = robot.load_model(visual=True)
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
@@ -239,7 +243,11 @@ def _has_pyav() -> bool:
 def _ffmpeg_count(path: Path) -> int:
     import imageio.v2 as iio2
 
-    r = iio2.get_reader(str(path), format="FFMPEG")
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=r"os\.fork\(\) was called", category=RuntimeWarning)
+        r = iio2.get_reader(str(path), format="FFMPEG")
     try:
         return sum(1 for _ in r)
     finally:

@@ -128,6 +128,7 @@ class MjxTrainer(Trainer):
         self.env_state = init(k_env)
         self.env.state = None  # the host copy is not used by the fused loop
         self.state = distributed.put_replicated(self.state, self.mesh)
+        self.key = distributed.put_replicated(self.key, self.mesh)
 
     @property
     def batch_per_iteration(self) -> int:
@@ -141,9 +142,9 @@ class MjxTrainer(Trainer):
 
         t0 = time.perf_counter()
         lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps)
-        gs = jnp.asarray(self.env.global_step, jnp.float32)
+        rep = lambda x: distributed.put_replicated(jnp.asarray(x, jnp.float32), self.mesh)  # noqa: E731
         self.state, self.env_state, self.key, m, stats = self.iteration_fn(
-            self.state, self.env_state, self.key, jnp.asarray(lr, jnp.float32), gs)
+            self.state, self.env_state, self.key, rep(lr), rep(self.env.global_step))
         m = {name: float(v) for name, v in jax.device_get(m).items()}
         stats = jax.device_get(stats)
         t1 = time.perf_counter()

@@ -23,7 +23,13 @@ ROBOT_METRICS = ["return", "episode_length", "xy_tracking_fraction"]
 
 
 def columns(robots: list[str]) -> list[str]:
-    return GLOBAL_COLUMNS + [f"{m}/{r}" for m in ROBOT_METRICS for r in robots]
+    """Global columns, the 14 weighted reward terms (per-step means as the env returns them:
+    coefficient x curriculum x dt x term; ``step_reward`` is the clipped total incl. bootstrap),
+    then the per-robot columns."""
+    from ..registry import REWARD_TERMS
+
+    return (GLOBAL_COLUMNS + ["step_reward"] + [f"reward/{t}" for t in REWARD_TERMS]
+            + [f"{m}/{r}" for m in ROBOT_METRICS for r in robots])
 
 
 class MetricsCSV:
@@ -116,6 +122,12 @@ def plot_curves(metrics_path: Path, out: Path, robots: list[str], max_episode_le
                 continue
             ax.plot(x, y, label=None if (many and label not in ("mean",)) else label,
                     lw=2.0 if label == "mean" else 1.0, alpha=1.0 if label == "mean" else 0.7)
+        if title == "PPO" and len(rows) > 2:
+            # the first update's KL (Adam's first steps) would flatten the rest of the curve
+            ys = [v for r in rows[1:] for v in (r.get("approx_kl", math.nan), r.get("clip_fraction", math.nan),
+                                                  r.get("explained_variance", math.nan)) if not math.isnan(v)]
+            if ys:
+                ax.set_ylim(min(-0.05, min(ys)), max(1.05, max(ys)))
         if title == "episode length" and max_episode_length:
             ax.axhline(max_episode_length, color="k", ls=":", lw=0.8)
         ax.set_title(title)

@@ -204,6 +204,7 @@ class Trainer:
         done_buf = np.empty((T, B), np.bool_)
         xy_frac = np.zeros(B)
         xy_term = np.zeros(B)
+        term_sums: dict[str, float] = {}
         yaw_frac = np.zeros(B)
         episodes = 0
         obs = self.obs
@@ -227,8 +228,10 @@ class Trainer:
                 xy_frac += np.exp(-np.asarray(info["xy_error"]) ** 2 / TRACKING_SIGMA)
             if "yaw_error" in info:
                 yaw_frac += np.exp(-np.asarray(info["yaw_error"]) ** 2 / TRACKING_SIGMA)
-            if "reward_terms" in info and "xy_velocity" in info["reward_terms"]:
-                xy_term += np.asarray(info["reward_terms"]["xy_velocity"])
+            for name, val in info.get("reward_terms", {}).items():
+                term_sums[name] = term_sums.get(name, 0.0) + float(np.mean(val))
+                if name == "xy_velocity":
+                    xy_term += np.asarray(val)
             if "done" in info:
                 finished = np.flatnonzero(np.asarray(info["done"]))
                 episodes += len(finished)
@@ -245,7 +248,8 @@ class Trainer:
         flat = lambda x: jnp.asarray(x).reshape((T * B,) + x.shape[2:])  # noqa: E731
         batch = Batch(obs=jax.tree_util.tree_map(flat, obs_buf), actions=flat(act_buf), logp=flat(logp_buf),
                       advantages=flat(adv), returns=flat(ret), values=flat(val_buf))
-        roll = {"xy_frac": xy_frac / T, "yaw_frac": yaw_frac / T, "xy_term": xy_term / T, "episodes": episodes}
+        roll = {"xy_frac": xy_frac / T, "yaw_frac": yaw_frac / T, "xy_term": xy_term / T, "episodes": episodes,
+                "terms": {k: v / T for k, v in term_sums.items()}, "reward": float(rew_buf.mean())}
         return batch, roll
 
     def iterate(self) -> dict[str, Any]:
@@ -297,6 +301,9 @@ class Trainer:
         row["xy_tracking_fraction"] = float(np.mean(xys))
         row["yaw_tracking"] = float(roll["yaw_frac"].mean())
         row["xy_tracking"] = float(roll["xy_term"].mean())
+        row["step_reward"] = roll["reward"]
+        for name, v in roll["terms"].items():
+            row[f"reward/{name}"] = v
         return row
 
     # ------------------------------------------------------------------ the loop

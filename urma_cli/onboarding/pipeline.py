@@ -3,7 +3,15 @@
 Everything is computed first; files are written into a temporary folder next to the
 destination which is renamed into place at the end, so a failure leaves nothing behind.
 The same input gives the same files byte for byte (no times, no absolute paths: the stored
-command leaves out ``--out`` and ``--force``, which do not change the content).
+command leaves out ``--out`` and ``--force``, which do not change the content). Scaffolded
+numbers of a robot that is not in the paper depend on the registry's other robots (nearest
+neighbour), so rebuilding the registry is idempotent once all its robots exist.
+
+Besides the fields of the registry docstring, robot.yaml records ``locked`` (joints fixed with
+``--fix`` and their value), ``repairs`` (inertias/masses changed so MuJoCo accepts them) and
+``notes`` (defaults used, meshes replaced, ...). ``can_stand`` comes from a one-second hold of
+the nominal pose under the position actuators (zero action); when it fails, the same hold with
+10x stiffer PD says whether the model or the gains are the reason (``stand_note``).
 """
 
 from __future__ import annotations
@@ -117,6 +125,19 @@ def _bbox(st: Structure) -> tuple[np.ndarray, np.ndarray]:
     pts = [shape_points(g.kind, st.world[i] @ g.pose, g.size) for i, b in enumerate(st.bodies) for g in b.geoms]
     pts = np.concatenate(pts)
     return pts.min(0), pts.max(0)
+
+
+def _display_name(name: str) -> str:
+    """The paper's name for its robots (templates/paper_robots.yaml), else the registry name."""
+    from ..paths import templates_dir
+    from ..yamlio import load_yaml
+
+    f = templates_dir() / "paper_robots.yaml"
+    try:
+        entry = (load_yaml(f).get("robots") or {}).get(name) or {} if f.is_file() else {}
+    except (UrmaError, AttributeError):
+        entry = {}
+    return str(entry.get("display_name") or name)
 
 
 def _symmetry_pairs(feet: list[dict]) -> list[list[str]]:
@@ -262,7 +283,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     termination = dict(scaf.termination) if scaf is not None else None
     info = {
         "name": name,
-        "display_name": name,
+        "display_name": _display_name(name),
         "morphology": st.morphology,
         "held_out": bool(opts.held_out),
         "source": {"file": recorded, "format": fmt, "pose": pose_source, "command": opts.command},
@@ -289,9 +310,9 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         info["can_stand"] = bool(stand["stood"])
         info["stand_note"] = (
             f"holds the nominal pose for {stand['seconds']:g} s under PD (height {stand['height']} of "
-            f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)" if stand["stood"] else
+            f"{stand['start_height']} m, tilt {stand['tilt_deg']} deg)" if stand["stood"] else
             f"falls under PD at the nominal pose within {stand['seconds']:g} s (height {stand['height']} of "
-            f"{stand['start_height']} m, tilt {stand['tilt_deg']}°)"
+            f"{stand['start_height']} m, tilt {stand['tilt_deg']} deg)"
             + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
                else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
                if stand.get("stood_stiff") else "; falls even with 10x stiffer PD"))

@@ -125,6 +125,8 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
     movable = src.movable()
     if not movable:
         raise UrmaError("no movable joints (nothing to control)", path=src.path)
+    if not sum(l.inertial.mass for l in src.links.values() if l.inertial is not None) > 0:
+        raise UrmaError("no link has a positive mass", path=src.path)
     for p in fix:
         if not any(fnmatch.fnmatchcase(j.name, p) for j in movable):
             raise UrmaError(f"--fix pattern '{p}' matches no movable joint", path=src.path)

@@ -1,0 +1,143 @@
+"""The MJX backend against the CPU backend on a real registry robot (unitree_a1, 2 envs).
+
+Same robot, same initial state (randomisation off: the nominal pose lifted to the floor),
+same commands and the same action sequence; the CPU env runs MuJoCo's C engine in float64,
+the MJX env runs JAX on the CPU in float32. Measured on this machine over 50 policy steps
+(200 physics steps, the robot standing and sagging into its PD stance, feet in contact):
+
+* zero actions:         joint positions agree to ~2e-5 rad, trunk position to ~2e-6 m;
+* actions 0.5 sin(...): joint positions agree to ~4e-3 rad, trunk position to ~6e-4 m
+  (contacts make small float32/float64 differences grow, mostly in the joint velocities).
+
+The tolerances below are ~10x / ~3x those figures: 1e-3 rad / 1e-3 m with zero actions,
+1e-2 rad / 3e-3 m with the sinusoidal actions; observations of joint positions, trunk
+angular velocity, gravity and commands follow from those.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from urma_cli.registry import load_robot, robot_names
+
+ROBOT = "unitree_a1"
+STEPS = 50
+
+
+def _need(name: str):
+    names = robot_names()
+    if name not in names:
+        pytest.skip(f"robot '{name}' is not in the registry")
+    return load_robot(name)
+
+
+@pytest.fixture(scope="module")
+def envs():
+    from urma_cli.env import EnvConfig, MultiRobotEnv
+    from urma_cli.env.mjx_backend import MjxMultiRobotEnv
+
+    robot = _need(ROBOT)
+    cfg = EnvConfig.evaluation(envs_per_robot=2, command_resample_prob=0.0, threads=1)
+    cpu = MultiRobotEnv([robot], cfg, seed=0)
+    mjx = MjxMultiRobotEnv([robot], cfg, seed=0)
+    yield cpu, mjx
+    cpu.close()
+    mjx.close()
+
+
+def _mjx_q_pos(env):
+    tr = env._trunk(env.state.robots)
+    return np.asarray(tr["q"]), np.asarray(tr["pos"])
+
+
+def _run(cpu, mjx, actions):
+    """Reset both, align the commands, step both; returns per-step max differences."""
+    o_cpu = cpu.reset()
+    mjx.reset()
+    mjx.set_commands(cpu.command)
+    o_mjx = mjx.state.obs
+    assert np.abs(o_cpu.joint_obs - np.asarray(o_mjx.joint_obs)).max() < 1e-5
+    assert np.abs(o_cpu.general - np.asarray(o_mjx.general)).max() < 1e-5
+    rows = []
+    for a in actions:
+        r1, r2 = cpu.step(a), mjx.step(a)
+        q, pos = _mjx_q_pos(mjx)
+        rows.append({
+            "q": np.abs(cpu.q - q).max(),
+            "pos": np.abs(cpu.trunk_pos - pos).max(),
+            "joint_pos_obs": np.abs(r1.obs.joint_obs[..., 0] - r2.obs.joint_obs[..., 0]).max(),
+            "general": np.abs(r1.obs.general - r2.obs.general).max(),
+            "critic": np.abs(r1.obs.critic_general - r2.obs.critic_general).max(),
+            "reward": np.abs(r1.reward - r2.reward).max(),
+            "terminated": bool((r1.terminated != r2.terminated).any()),
+            "contact_mismatch": float(np.mean(r1.obs.foot_obs[..., 0] != r2.obs.foot_obs[..., 0])),
+            "height": float(cpu.trunk_pos[:, 2].min()),
+        })
+    return rows
+
+
+def test_zero_actions_match_cpu_over_50_steps(envs):
+    cpu, mjx = envs
+    J = cpu.J_max
+    rows = _run(cpu, mjx, [np.zeros((2, J), np.float32)] * STEPS)
+    worst = {k: max(r[k] for r in rows) for k in ("q", "pos", "joint_pos_obs", "general", "critic", "reward")}
+    assert worst["q"] < 1e-3, worst
+    assert worst["pos"] < 1e-3, worst
+    assert worst["joint_pos_obs"] < 1e-3, worst
+    assert worst["general"] < 1e-2, worst
+    assert worst["reward"] < 1e-3, worst
+    assert not any(r["terminated"] for r in rows)
+    assert all(r["contact_mismatch"] == 0.0 for r in rows)
+    # the robot really is standing on its feet (not a trivially frozen state)
+    assert min(r["height"] for r in rows) > 0.1
+    assert np.abs(cpu.q - cpu.q_nominal).max() > 1e-3  # it sagged into its PD stance
+
+
+def test_sinusoidal_actions_match_cpu_over_50_steps(envs):
+    cpu, mjx = envs
+    J = cpu.J_max
+    phase = np.random.default_rng(0).uniform(0, 2 * np.pi, size=(2, J))
+    actions = [(0.5 * np.sin(0.2 * k + phase)).astype(np.float32) for k in range(STEPS)]
+    rows = _run(cpu, mjx, actions)
+    worst_q = max(r["q"] for r in rows)
+    worst_pos = max(r["pos"] for r in rows)
+    assert worst_q < 1e-2, [round(float(r["q"]), 5) for r in rows]
+    assert worst_pos < 3e-3, [round(float(r["pos"]), 5) for r in rows]
+    assert max(r["joint_pos_obs"] for r in rows) < 1e-2
+    assert not any(r["terminated"] for r in rows)
+    assert np.mean([r["contact_mismatch"] for r in rows]) < 0.05
+    # the actions moved the joints well beyond the tolerance
+    assert np.abs(cpu.q - cpu.q_nominal).max() > 0.05
+
+
+def test_randomised_model_fields_are_batched():
+    """With randomisation on, the MJX model's randomised leaves carry a per-bank-entry axis
+    holding the CPU sampler's values (gains, damping, armature, friction loss, ground
+    friction, trunk mass, gravity), and the descriptions differ between entries."""
+    import jax
+
+    from urma_cli.env import EnvConfig
+    from urma_cli.env.mjx_backend import MjxConfig, MjxMultiRobotEnv
+
+    robot = _need(ROBOT)
+    env = MjxMultiRobotEnv([robot], EnvConfig(envs_per_robot=2), seed=1, mjx_cfg=MjxConfig(bank_size=8))
+    part = env.parts[0]
+    fb = part.field_bank
+    for name in ("actuator_gainprm", "actuator_biasprm", "dof_damping", "dof_armature", "dof_frictionloss",
+                 "geom_friction", "body_mass", "opt.gravity"):
+        assert name in fb, sorted(fb)
+        assert fb[name].shape[0] == 8
+        v = np.asarray(fb[name])
+        assert np.ptp(v, axis=0).max() > 0, name
+    g = np.asarray(fb["opt.gravity"])[:, 2]
+    assert (-g >= 8.81 - 1e-4).all() and (-g <= 10.81 + 1e-4).all()
+    kp = np.asarray(fb["actuator_gainprm"])[:, part.act_ids, 0]
+    assert np.all(kp > 0)
+    desc = np.asarray(part.bank["joint_desc"])
+    assert np.ptp(desc, axis=0).max() > 0
+    # the batched leaves are what the vmapped model sees: one env's model equals its bank entry
+    fields = {k: v[1] for k, v in fb.items()}
+    m1 = part.mx.tree_replace(fields)
+    np.testing.assert_allclose(np.asarray(m1.dof_damping), np.asarray(fb["dof_damping"][1]))
+    assert jax.tree_util.tree_structure(m1) == jax.tree_util.tree_structure(part.mx)

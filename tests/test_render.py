@@ -1,0 +1,74 @@
+"""`urma render` writes a video of exactly seconds x fps frames (offscreen MuJoCo). Skipped, with
+the reason, where no offscreen OpenGL backend (EGL or OSMesa) exists."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from urma_cli.registry import robot_names
+
+pytestmark = pytest.mark.skipif("unitree_go1" not in robot_names(), reason="registry robot unitree_go1 not onboarded")
+
+
+@pytest.fixture(scope="module")
+def backend():
+    from urma_cli.evaluate.render import available_backend
+
+    b = available_backend()
+    if b is None:
+        pytest.skip("no offscreen OpenGL backend (tried EGL and OSMesa): apt-get install -y libegl1 or libosmesa6")
+    return b
+
+
+@pytest.fixture(scope="module")
+def run_dir():
+    from urma_cli.evaluate.testing import tiny_run
+
+    return tiny_run(("unitree_go1",), train=False)
+
+
+def _render(run_dir, out, backend, *extra):
+    # a fresh process: MuJoCo picks its GL platform when first imported
+    env = dict(os.environ, MUJOCO_GL=backend)
+    return subprocess.run([sys.executable, "-m", "urma_cli", "render", "--from", str(run_dir), "--robot", "unitree_go1",
+                           "--out", str(out), *extra], env=env, capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("suffix,seconds,fps", [(".gif", 0.6, 10), (".mp4", 0.4, 25)])
+def test_render_writes_seconds_times_fps_frames(run_dir, backend, tmp_path, suffix, seconds, fps):
+    from urma_cli.evaluate.render import count_frames
+
+    out = tmp_path / f"go1{suffix}"
+    r = _render(run_dir, out, backend, "--seconds", str(seconds), "--fps", str(fps), "--width", "160",
+                "--height", "120", "--command", "0.3,0,0")
+    assert r.returncode == 0, r.stderr + r.stdout
+    assert out.is_file() and out.stat().st_size > 0
+    assert count_frames(out) == round(seconds * fps)
+
+
+def test_render_errors(run_dir, tmp_path):
+    from typer.testing import CliRunner
+
+    from urma_cli.errors import UrmaError
+    from urma_cli.main import app
+
+    def call(*args):  # these are refused before any rendering or model loading
+        return CliRunner().invoke(app, ["render", "--from", str(run_dir), "--robot", "unitree_go1", *args])
+
+    for args, msg in ((["--out", str(tmp_path / "x.avi")], ".mp4 or .gif"),
+                      (["--out", str(tmp_path / "x.gif"), "--command", "1,2"], "three values"),
+                      (["--out", str(tmp_path / "x.gif"), "--fps", "60"], "control rate"),
+                      (["--out", str(tmp_path / "x.mp4"), "--width", "161"], "even")):
+        res = call(*args)
+        assert isinstance(res.exception, UrmaError) and msg in str(res.exception), (args, res.output)
+
+
+def test_frame_schedule():
+    from urma_cli.evaluate.render import frame_steps
+
+    assert frame_steps(1.0, 25) == list(range(0, 50, 2))
+    assert len(frame_steps(2.0, 10)) == 20 and frame_steps(0.1, 50) == [0, 1, 2, 3, 4]
