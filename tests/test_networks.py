@@ -69,7 +69,8 @@ def test_urma_joint_permutation_permutes_actions():
     net = make_network("urma", 12, 1)
     params = _init(net, obs)
     # train a little so that the network is not at its symmetric init (log-std kernel is zero)
-    params = jax.tree_util.tree_map(lambda x: x + 0.05 * jax.random.normal(jax.random.key(2), x.shape, x.dtype)
+    rng = np.random.default_rng(2)
+    params = jax.tree_util.tree_map(lambda x: np.asarray(x) + 0.05 * rng.normal(size=x.shape).astype(np.float32)
                                     if x.ndim else x, params)
     perm = np.random.default_rng(0).permutation(12)
     p_obs = obs._replace(joint_obs=obs.joint_obs[:, perm], joint_desc=obs.joint_desc[:, perm],

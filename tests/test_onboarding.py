@@ -238,10 +238,12 @@ def test_force_overwrites(solo8, monkeypatch, capsys, tmp_path):
     out = solo8[1].parent
     (solo8[1] / "stale.txt").write_text("old")
     code, _, err = run_cli(["add-robot", "package://solo_description/robots/solo.urdf", "--name", "solo8",
-                            "--out", str(out), "--force", "--kp", "3"], monkeypatch, capsys)
+                            "--out", str(out), "--force", "--kp", "3", "--like", "unitree_go1"], monkeypatch, capsys)
     assert code == 0, err
     assert not (solo8[1] / "stale.txt").exists()
     assert load_yaml(solo8[1] / "control.yaml")["kp"] == 3.0
+    assert load_yaml(solo8[1] / "rewards.yaml")["scaffolded_from"] == "unitree_go1"
+    assert "--like unitree_go1" in load_yaml(solo8[1] / "robot.yaml")["source"]["command"]
     assert load_model(solo8[1] / "model.xml").actuator_gainprm[0, 0] == pytest.approx(3.0)
 
 
@@ -348,3 +350,16 @@ def test_humanoid_models_stand_with_stiff_pd(name):
     mujoco.mj_step(m, d, nstep=200)
     tilt = np.degrees(np.arccos(d.xmat[1].reshape(3, 3)[2, 2]))
     assert d.qpos[2] > 0.9 * h0 and tilt < 15, (d.qpos[2], h0, tilt)
+
+
+def test_stored_command_reproduces_registry_robot(tmp_path, monkeypatch, capsys):
+    """robot.yaml source.command rebuilds the registry's unitree_a1 byte for byte (a paper robot:
+    its scaffolded numbers do not depend on the rest of the registry)."""
+    import shlex
+
+    r = load_robot("unitree_a1")
+    args = shlex.split(r.info["source"]["command"])[1:]
+    code, _, err = run_cli([*args, "--out", str(tmp_path), "--force"], monkeypatch, capsys)
+    assert code == 0, err
+    for f in sorted(p.name for p in r.path.iterdir()):
+        assert (tmp_path / "unitree_a1" / f).read_bytes() == (r.path / f).read_bytes(), f

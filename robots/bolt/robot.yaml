@@ -17,7 +17,7 @@ nominal_height: 0.348838
 locked: {}
 termination: {kind: height, min_height: 0.1744}
 can_stand: false
-stand_note: "falls under PD at the nominal pose within 1 s (height 0.0947 of 0.3488 m, tilt 124.17\xB0\
-  ); point feet cannot balance statically"
+stand_note: falls under PD at the nominal pose within 1 s (height 0.0947 of 0.3488 m, tilt 124.17 deg);
+  point feet cannot balance statically
 repairs: []
 notes: []

@@ -23,6 +23,6 @@ nominal_height: 0.59926
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: "holds the nominal pose for 1 s under PD (height 0.4562 of 0.5993 m, tilt 3.03\xB0)"
+stand_note: holds the nominal pose for 1 s under PD (height 0.4562 of 0.5993 m, tilt 3.03 deg)
 repairs: []
 notes: []

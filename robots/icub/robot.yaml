@@ -24,8 +24,8 @@ locked: {neck_yaw: 0.0, l_wrist_prosup: 0.0, l_wrist_yaw: 0.0, l_wrist_pitch: 0.
   r_wrist_prosup: 0.0, r_wrist_yaw: 0.0, r_wrist_pitch: 0.0}
 termination: {kind: height, min_height: 0.2969}
 can_stand: false
-stand_note: "falls under PD at the nominal pose within 1 s (height 0.3267 of 0.5939 m, tilt 53.45\xB0\
-  ); stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
+stand_note: 'falls under PD at the nominal pose within 1 s (height 0.3267 of 0.5939 m, tilt 53.45 deg);
+  stands with 10x stiffer PD: statically unstable at these gains (needs the policy)'
 repairs: ['r_hip_1: inertia moments 0, 0, 0 floored at 1e-06', 'r_hip_2: inertia moments -5.42e-20, -5.42e-20,
     0 floored at 1e-06', 'r_upper_leg: inertia moments -1.8e-22, 0, 4.08e-18 floored at 1e-06', 'r_lower_leg:
     inertia moments -6.11e-21, 8.47e-22, 1.11e-18 floored at 1e-06', 'r_ankle_1: inertia moments 4.89e-21,

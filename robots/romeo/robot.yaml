@@ -26,7 +26,7 @@ locked: {NeckYaw: 0.0, NeckPitch: 0.0, HeadPitch: 0.0, HeadRoll: 0.0, LWristRoll
   RFinger23: 0.0, RFinger31: 0.0, RFinger32: 0.0, RFinger33: 0.0, RThumb1: 0.0, RThumb2: 0.0, RThumb3: 0.0}
 termination: {kind: height, min_height: 0.4204}
 can_stand: false
-stand_note: "falls under PD at the nominal pose within 1 s (height 0.5579 of 0.8407 m, tilt 59.06\xB0\
-  ); stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
+stand_note: 'falls under PD at the nominal pose within 1 s (height 0.5579 of 0.8407 m, tilt 59.06 deg);
+  stands with 10x stiffer PD: statically unstable at these gains (needs the policy)'
 repairs: []
 notes: []

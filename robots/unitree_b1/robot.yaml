@@ -23,6 +23,6 @@ nominal_height: 0.527695
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: "holds the nominal pose for 1 s under PD (height 0.3409 of 0.5277 m, tilt 3.24\xB0)"
+stand_note: holds the nominal pose for 1 s under PD (height 0.3409 of 0.5277 m, tilt 3.24 deg)
 repairs: []
 notes: []

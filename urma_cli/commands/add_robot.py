@@ -33,7 +33,7 @@ def add_robot(
     morphology: Optional[str] = typer.Option(None, "--morphology", help="quadruped, biped, humanoid, hexapod or other (default: detected)."),
     feet: Optional[str] = typer.Option(None, "--feet", help="Comma-separated foot links (default: lowest leaf of each leg)."),
     trunk: Optional[str] = typer.Option(None, "--trunk", help="Trunk link (a link of the floating base; default: first link with mass)."),
-    pose: Optional[str] = typer.Option(None, "--pose", help="SRDF group_state for the nominal pose (default: standing / half_sitting / ...)."),
+    pose: Optional[str] = typer.Option(None, "--pose", help="Nominal pose: SRDF group_state (URDF) or keyframe (MJCF); default standing / half_sitting / home / ..."),
     srdf: Optional[str] = typer.Option(None, "--srdf", help="SRDF file (default: ../srdf/<name>.srdf beside the model)."),
     fix: Optional[str] = typer.Option(None, "--fix", help="Comma-separated joint globs to lock at their nominal value (hands, head, ...)."),
     out: Optional[str] = typer.Option(None, "--out", help="Folder to write <name>/ into (default: the registry robots/)."),

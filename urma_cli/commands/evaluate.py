@@ -129,6 +129,9 @@ def register(app: typer.Typer) -> None:
                 s["checkpoint"] = r.checkpoint.name
                 s["zero_shot"] = res.robot in unseen
                 summaries.append(s)
+        extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
+                 "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
+                 "shuffled descriptions" if shuffle else "", "randomised" if randomize else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))
         else:
@@ -136,14 +139,12 @@ def register(app: typer.Typer) -> None:
                 console.print("  ".join(f"{_label(k)} = {lab}" for k, lab in enumerate(labels)),
                               highlight=False)
             console.print(results_table(summaries, labels))
-            extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
-                     "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
-                     "shuffled descriptions" if shuffle else "", "randomised" if randomize else ""]
             console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}"
                           + "".join(f", {e}" for e in extra if e), highlight=False)
         if plot is not None:
             from ..evaluate.plotting import plot_eval
 
-            title = "urma eval " + " vs ".join(labels)
+            setting = ", ".join(e for e in extra if e)
+            title = "urma eval " + " vs ".join(labels) + (f" ({setting})" if setting else "")
             out = plot_eval(summaries, plot, title=title)
             note.print(f"bar chart: {out}", highlight=False)

@@ -24,7 +24,7 @@ With no options besides --robots it picks the preset for the hardware (paper on 
 
 [bold]--preset paper[/]: paper table 4 exactly: 3 envs/robot x 10,880-step rollouts (522,240 samples for 16 robots), minibatch 2,040 samples/robot (16 minibatches), 10 epochs, lr 4e-4 -> 0 over 100M steps/robot, checkpoint every 5M steps/robot.
 
-[bold]--preset cpu[/]: sized by measurement on this project's 2-core machine, where the URMA update ran at ~6.9k samples/s per epoch and env + policy inference at a few thousand steps/s (the learner is the bottleneck): 32 envs/robot x 64-step rollouts, 4 epochs x 4 minibatches, 20M steps/robot, checkpoint every 250k steps/robot.
+[bold]--preset cpu[/]: sized by measurement on this project's 2-core machine: one epoch of the URMA update ran at ~6.9k samples/s (idle machine, ~1.9k when loaded), env + policy inference for 32 Go2 envs at ~2.6-3.7k steps/s, so the learner is the bottleneck: 32 envs/robot x 64-step rollouts, 4 epochs x 4 minibatches, 20M steps/robot, checkpoint every 250k steps/robot.
 
 Explicit options override the preset. The run folder holds config.yaml, metrics.csv, tensorboard/, checkpoints/ and curves.png. Ctrl-C (or SIGTERM) saves a checkpoint and exits; --resume continues from the newest one.
 """

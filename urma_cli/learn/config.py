@@ -8,12 +8,13 @@ samples is ``steps * len(robots)``.
 (522,240 samples with 16 robots), minibatch 2,040 samples per robot (32,640 with 16 robots,
 i.e. 16 minibatches), 10 epochs, 100M steps per robot.
 
-``cpu`` was sized by measurement on this project's 2-core CPU machine (see
-benchmarks/bench_learner.py and docs in ``urma train --help``): the URMA update runs at about
-6.9k samples/s per epoch (J=12, 2 cores) while the MuJoCo env plus policy inference runs at
-a few thousand policy steps/s, so the learner is the bottleneck; 32 envs per robot x 64 steps,
-4 epochs of 4 minibatches keeps one iteration to ~2 s for one robot, and 20M steps per robot
-is about what one robot gets in a few hours there.
+``cpu`` was sized by measurement on this project's 2-core CPU machine
+(benchmarks/bench_learner.py; ``rollout_seconds``/``update_seconds`` in metrics.csv): one epoch
+of the URMA update ran at ~6.9k samples/s (J=12, idle machine; ~1.9k samples/s while colleagues
+loaded the cores), env + policy inference for 32 Unitree Go2 envs at ~2.6-3.7k policy steps/s.
+The learner is the bottleneck, so 32 envs per robot x 64 steps (2,048 samples per robot),
+4 epochs of 4 minibatches: one iteration is ~1.5 s idle (~4.5 s loaded) for one robot. The
+budget, 20M steps per robot, is far more than an hour on this machine; the lr anneals over it.
 """
 
 from __future__ import annotations

@@ -27,6 +27,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..registry import REWARD_TERMS
 from . import distributed
 from .config import TrainConfig
 from .trainer import TRACKING_SIGMA, Trainer
@@ -44,6 +45,7 @@ class Rollout(NamedTuple):
     xy_frac: Any
     yaw_frac: Any
     xy_term: Any
+    terms: Any
 
 
 def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
@@ -74,7 +76,7 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
                            dones=out.done, episode_return=out.episode_return, episode_length=out.episode_length,
                            xy_frac=jnp.exp(-out.xy_error ** 2 / TRACKING_SIGMA),
                            yaw_frac=jnp.exp(-out.yaw_error ** 2 / TRACKING_SIGMA),
-                           xy_term=out.reward_terms[:, 0])
+                           xy_term=out.reward_terms[:, 0], terms=jnp.mean(out.reward_terms, axis=0))
             return (es, k), step
 
         (env_state, key), tr = jax.lax.scan(one_step, (env_state, key), None, length=T)
@@ -87,7 +89,8 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
         train_state, metrics = update_fn(train_state, batch, lr, k_upd)
         stats = {"done": tr.dones, "episode_return": tr.episode_return, "episode_length": tr.episode_length,
                  "xy_frac": tr.xy_frac.mean(axis=0), "yaw_frac": tr.yaw_frac.mean(axis=0),
-                 "xy_term": tr.xy_term.mean(axis=0)}
+                 "xy_term": tr.xy_term.mean(axis=0), "terms": tr.terms.mean(axis=0),
+                 "reward": tr.rewards.mean()}
         return train_state, env_state, key, metrics, stats
 
     if mesh is None:
@@ -155,7 +158,9 @@ class MjxTrainer(Trainer):
             s.returns.append(float(ret[t, i]))
             s.lengths.append(float(length[t, i]))
         roll = {"xy_frac": np.asarray(stats["xy_frac"]), "yaw_frac": np.asarray(stats["yaw_frac"]),
-                "xy_term": np.asarray(stats["xy_term"]), "episodes": int(done.sum())}
+                "xy_term": np.asarray(stats["xy_term"]), "episodes": int(done.sum()),
+                "terms": {name: float(v) for name, v in zip(REWARD_TERMS, np.asarray(stats["terms"]))},
+                "reward": float(stats["reward"])}
         self.iteration += 1
         self.global_step += self.batch_per_iteration
         self.wall_time += t1 - t0

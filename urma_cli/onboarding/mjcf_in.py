@@ -91,7 +91,6 @@ def read_mjcf(path: Path) -> SourceRobot:
                                          uri=m.mesh(mid).name))
         # a named collision geom (e.g. a foot) becomes a leaf link welded to its body, so that
         # foot detection and foot names work as for URDF foot links
-        named = [sh for sh, g in zip(link.shapes, shape_geoms) if m.geom(g).name and m.geom(g).name not in names]
         for sh, g in zip(list(link.shapes), shape_geoms):
             gname = m.geom(g).name
             if gname and gname not in names and gname not in links:
@@ -99,7 +98,6 @@ def read_mjcf(path: Path) -> SourceRobot:
                 links[gname] = Link(name=gname, shapes=[Shape(sh.kind, np.eye(4), sh.size, points=sh.points, uri=sh.uri)])
                 joints.append(Joint(name=f"{gname}_weld", kind="fixed", parent=names[b], child=gname,
                                     origin=sh.pose, axis=np.array([1.0, 0, 0])))
-        del named
         links[names[b]] = link
         if b == roots[0]:
             continue
