@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Rebuild the registry robots that come from the example-robot-data package.
+# Rebuild the whole registry: robots from the example-robot-data package and from sources/.
 # Usage: scripts/build_registry.sh [extra add-robot options, e.g. --out DIR]
 # Each line is exactly the command stored in the robot's robot.yaml (source.command).
 set -euo pipefail
+cd "$(dirname "$0")/.."  # sources/ paths are relative to the repository root
 OPTS=("--force" "$@")
 urma add-robot package://a1_description/urdf/a1.urdf --name unitree_a1 "${OPTS[@]}"
 urma add-robot package://go1_description/urdf/go1.urdf --name unitree_go1 "${OPTS[@]}"
@@ -21,3 +22,9 @@ urma add-robot package://g1_description/urdf/g1_29dof_rev_1_0.urdf --name unitre
 urma add-robot package://romeo_description/urdf/romeo.urdf --name romeo --fix 'Neck*,Head*,*Wrist*,?Hand,?Finger*,?Thumb*' "${OPTS[@]}"
 # iCub: head/neck and wrists locked (23 joints left); this URDF has no eye or finger joints
 urma add-robot package://icub_description/robots/icub.urdf --name icub --fix 'neck_*,*_wrist_*' "${OPTS[@]}"
+# Simple humanoid (example-robot-data): the 5th humanoid, nominal pose = SRDF half_sitting
+urma add-robot package://simple_humanoid_description/urdf/simple_humanoid.urdf --name simple_humanoid "${OPTS[@]}"
+# The paper's robots no package ships (sources/README.md); MJCF keyframe "home" = nominal pose
+urma add-robot sources/silver_badger.xml --name silver_badger --no-foot-observations "${OPTS[@]}"
+urma add-robot sources/hexapod.xml --name hexapod "${OPTS[@]}"
+urma add-robot sources/honey_badger.xml --name honey_badger --held-out "${OPTS[@]}"

@@ -116,7 +116,10 @@ def model_xml(name: str, header: str, trunk: Body, trunk_z: float) -> str:
              '  <option timestep="0.005" integrator="implicitfast"/>',
              "  <worldbody>"]
     lines += body_xml(trunk, 2, True)
-    lines += ["  </worldbody>", "  <actuator>"]
+    lines += ["  </worldbody>", "  <custom>"]
+    for j in joints:  # the velocity-limit convention of urma_cli/onboarding/mjcf_in.py
+        lines.append(f'    <numeric name="velocity_limit/{j.name}" data="{j.velocity:g}"/>')
+    lines += ["  </custom>", "  <actuator>"]
     for j in joints:
         lines.append(f'    <motor name="{j.name}" joint="{j.name}" gear="1" ctrlrange="{fmt(-j.torque, j.torque)}"/>')
     lines += ["  </actuator>", "  <keyframe>"]

@@ -134,6 +134,28 @@ def test_robot_that_cannot_stand_gets_a_short_hold():
     assert any("can_stand: false" in n for n in res.hold.notes)
 
 
+def test_zero_action_of_a_robot_that_cannot_stand_judges_only_numerics(tmp_path):
+    """talos (can_stand: false) falls under PD alone: its zero-action test passes as long as the
+    state stays finite and stable, and the same robot marked can_stand: true fails for tilting."""
+    from urma_cli.check import check_zero_action
+    from urma_cli.registry import load_model
+    from urma_cli.yamlio import load_yaml, write_yaml
+
+    robot = _need("talos")
+    assert robot.info["can_stand"] is False
+    model = load_model(robot.model_path)
+    res = check_zero_action(robot, model, FAST)
+    assert res.passed, res.reasons
+    assert res.metrics["max_tilt"] > FAST.max_tilt  # it did fall: upright was not required
+    assert any("only NaN/instability" in n for n in res.notes)
+    folder = _copy_robot("talos", tmp_path)
+    info = load_yaml(folder / "robot.yaml")
+    info["can_stand"] = True
+    write_yaml(folder / "robot.yaml", info)
+    strict = check_zero_action(load_robot(folder), model, FAST)
+    assert not strict.passed and any("tilted" in x for x in strict.reasons)
+
+
 def test_mjx_step_runs():
     res = check_robot(_need("unitree_a1"), CheckConfig(seconds=0.2, mjx_step=True))
     assert res.compile.passed, res.compile.reasons

@@ -186,3 +186,81 @@ def test_srdf_standing_is_the_home_keyframe(name):
     pose = {j.get("name"): float(j.get("value")) for j in states[0].findall("joint")}
     assert list(pose) == [model.joint(i).name for i in range(1, model.njnt)]
     np.testing.assert_allclose(list(pose.values()), home_qpos(model)[7:], atol=1e-9)
+
+
+VELOCITY = {"silver_badger": 15.0, "hexapod": 8.0, "honey_badger": 15.0}
+MORPH = {"silver_badger": "quadruped", "hexapod": "hexapod", "honey_badger": "quadruped"}
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_onboarded_registry_robot(name):
+    """The registry folder built from the source (scripts/build_registry.sh): nominal pose from
+    the ``home`` keyframe (no --srdf, no --feet, no --morphology), velocity limits from the
+    ``velocity_limit/<joint>`` custom numerics, the paper's gains, the flags of the paper."""
+    from urma_cli.registry import load_model, load_robot
+
+    r = load_robot(name)
+    model = mujoco.MjModel.from_xml_path(str(source(name)))
+    cmd = r.info["source"]["command"]
+    assert "--feet" not in cmd and "--srdf" not in cmd and "--morphology" not in cmd
+    assert r.info["source"]["pose"] == "keyframe home"
+    np.testing.assert_allclose(r.nominal_qpos, home_qpos(model)[7:], atol=1e-6)
+    assert r.morphology == MORPH[name] and len(r.feet) == N_FEET[name]
+    assert sorted(f["name"] for f in r.feet) == sorted(model.body(i).name for i in range(model.nbody)
+                                                          if model.body(i).name.endswith("_foot"))
+    assert [j["velocity_limit"] for j in r.description["joints"]] == [VELOCITY[name]] * len(r.joints)
+    assert r.info["foot_observations"] is (name != "silver_badger")
+    assert r.info["held_out"] is (name == "honey_badger")
+    assert (r.control["kp"], r.control["kd"], r.control["sigma_a"]) == (
+        PAPER[name]["kp"], PAPER[name]["kd"], PAPER[name]["sigma_a"])
+    assert load_model(r.model_path).nu == PAPER[name]["joints"]
+
+
+def test_spine_does_not_hide_legs():
+    """silver_badger's spine joint splits the trunk (front legs hang from the front half): foot
+    detection still finds four legs, each foot the lowest leaf of its leg chain."""
+    from urma_cli.onboarding.mjcf_in import read_mjcf
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
+    from urma_cli.onboarding.structure import build
+
+    src = read_mjcf(source("silver_badger"))
+    q, pose = nominal_pose(src, AddRobotOptions(path=""), [])
+    assert pose == "keyframe home"
+    st = build(src, q, [], None, None, None)
+    assert st.morphology == "quadruped"
+    assert sorted(f.name for f in st.feet) == ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]
+
+
+def test_mjcf_velocity_limit_convention_and_bad_values(tmp_path):
+    from urma_cli.errors import UrmaError
+    from urma_cli.onboarding.mjcf_in import read_mjcf
+
+    src = read_mjcf(source("hexapod"))
+    assert {j.velocity for j in src.movable()} == {8.0}
+    text = source("hexapod").read_text()
+    bad = tmp_path / "bad.xml"
+    bad.write_text(text.replace('name="velocity_limit/LF_coxa_yaw" data="8"', 'name="velocity_limit/LF_coxa_yaw" data="-1"'))
+    with pytest.raises(UrmaError, match="one positive number"):
+        read_mjcf(bad)
+    bad.write_text(text.replace("velocity_limit/LF_coxa_yaw", "velocity_limit/no_such_joint"))
+    with pytest.raises(UrmaError, match="names no joint"):
+        read_mjcf(bad)
+
+
+def test_body_with_several_named_geoms(tmp_path):
+    """Several named collision geoms in one body (a foot with a toe and a heel) each become a
+    welded leaf link; the reader used to crash comparing numpy arrays."""
+    from urma_cli.onboarding.mjcf_in import read_mjcf
+
+    text = source("honey_badger").read_text()
+    head, tail = text.split('<geom name="FL_foot"', 1)
+    line_end = tail.index("/>") + 2
+    foot = '<geom name="FL_foot"' + tail[:line_end]
+    heel = foot.replace('name="FL_foot"', 'name="FL_heel"')
+    toe = foot.replace('name="FL_foot"', 'name="FL_toe"')
+    f = tmp_path / "two_geoms.xml"
+    f.write_text(head + foot + heel + toe + tail[line_end:])
+    src = read_mjcf(f)
+    for g in ("FL_foot", "FL_heel", "FL_toe"):
+        assert g in src.links and len(src.links[g].shapes) == 1
+    assert sum(1 for j in src.joints if j.name in ("FL_heel_weld", "FL_toe_weld")) == 2

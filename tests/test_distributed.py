@@ -71,6 +71,7 @@ def test_two_devices_match_one_device(tmp_path: Path):
     lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("RESULT ")]
     assert proc.returncode == 0 and lines, proc.stdout[-3000:] + proc.stderr[-3000:]
     res = json.loads(lines[-1][len("RESULT "):])
+    print(res)
     assert res["devices"] == [1, 2], res  # the 2-device run really shards the environments
     assert res["param_change"] > 1e-4, res  # training moved the parameters
     assert res["param_diff"] < 1e-5, res  # ... identically on 1 and 2 devices

@@ -9,6 +9,8 @@ the MJX env runs JAX on the CPU in float32. Measured on this machine over 50 pol
 * actions 0.5 sin(...): joint positions agree to ~4e-3 rad, trunk position to ~6e-4 m
   (contacts make small float32/float64 differences grow, mostly in the joint velocities).
 
+A 51st step truncates both (episodes of 51 steps) and their ``final_obs`` must agree too.
+
 The tolerances below are ~10x / ~3x those figures: 1e-3 rad / 1e-3 m with zero actions,
 1e-2 rad / 3e-3 m with the sinusoidal actions; observations of joint positions, trunk
 angular velocity, gravity and commands follow from those.
@@ -38,7 +40,8 @@ def envs():
     from urma_cli.env.mjx_backend import MjxMultiRobotEnv
 
     robot = _need(ROBOT)
-    cfg = EnvConfig.evaluation(envs_per_robot=2, command_resample_prob=0.0, threads=1)
+    # episodes of STEPS + 1 steps: the step after the compared ones truncates (final_obs check)
+    cfg = EnvConfig.evaluation(envs_per_robot=2, command_resample_prob=0.0, threads=1, episode_steps=STEPS + 1)
     cpu = MultiRobotEnv([robot], cfg, seed=0)
     mjx = MjxMultiRobotEnv([robot], cfg, seed=0)
     yield cpu, mjx
@@ -74,6 +77,15 @@ def _run(cpu, mjx, actions):
             "contact_mismatch": float(np.mean(r1.obs.foot_obs[..., 0] != r2.obs.foot_obs[..., 0])),
             "height": float(cpu.trunk_pos[:, 2].min()),
         })
+    # one more step: both truncate and return the pre-reset observation for bootstrapping
+    a = actions[-1]
+    r1, r2 = cpu.step(a), mjx.step(a)
+    assert r1.truncated.all() and r2.truncated.all()
+    f1, f2 = r1.info["final_obs"], r2.info["final_obs"]
+    rows[-1]["final_joint_pos_obs"] = np.abs(f1.joint_obs[..., 0] - f2.joint_obs[..., 0]).max()
+    rows[-1]["final_general"] = np.abs(f1.general - f2.general).max()
+    np.testing.assert_array_equal(r1.info["episode_length"], r2.info["episode_length"])
+    np.testing.assert_allclose(r1.info["episode_return"], r2.info["episode_return"], rtol=1e-2, atol=1e-3)
     return rows
 
 
@@ -87,6 +99,7 @@ def test_zero_actions_match_cpu_over_50_steps(envs):
     assert worst["joint_pos_obs"] < 1e-3, worst
     assert worst["general"] < 1e-2, worst
     assert worst["reward"] < 1e-3, worst
+    assert rows[-1]["final_joint_pos_obs"] < 1e-3 and rows[-1]["final_general"] < 1e-2, rows[-1]
     assert not any(r["terminated"] for r in rows)
     assert all(r["contact_mismatch"] == 0.0 for r in rows)
     # the robot really is standing on its feet (not a trivially frozen state)
@@ -105,6 +118,7 @@ def test_sinusoidal_actions_match_cpu_over_50_steps(envs):
     assert worst_q < 1e-2, [round(float(r["q"]), 5) for r in rows]
     assert worst_pos < 3e-3, [round(float(r["pos"]), 5) for r in rows]
     assert max(r["joint_pos_obs"] for r in rows) < 1e-2
+    assert rows[-1]["final_joint_pos_obs"] < 1e-2, rows[-1]
     assert not any(r["terminated"] for r in rows)
     assert np.mean([r["contact_mismatch"] for r in rows]) < 0.05
     # the actions moved the joints well beyond the tolerance

@@ -162,3 +162,17 @@ def test_all_archs_shapes_and_finite(arch):
     assert mean.shape == (5, 24) and log_std.shape == (5, 24) and value.shape == (5,)
     assert np.isfinite(np.asarray(mean)).all() and np.isfinite(np.asarray(value)).all()
     assert temps.shape == ((2,) if arch == "urma" else (0,))
+
+
+@pytest.mark.parametrize("arch", ["multi_head", "padding"])
+def test_baselines_sized_to_urma_budget_for_any_robot_set(arch):
+    """The baselines' first width follows the robot set (J_max, F_max, robots) so that they keep
+    URMA's parameter budget, e.g. with a 29-joint humanoid in the set."""
+    from urma_cli.learn.networks import URMA_POLICY_PARAMS, budget_config
+
+    for j_max, f_max, n in ((29, 6, 16), (12, 4, 2)):
+        obs = synthetic_observation(2, j_max, f_max, num_robots=n)
+        cfg = budget_config(NetworkConfig(arch=arch), obs, j_max, n)
+        net = ActorCritic(cfg, j_max=j_max, num_robots=n)
+        count = policy_param_count(jax.eval_shape(net.init, jax.random.key(0), obs))
+        assert abs(count - URMA_POLICY_PARAMS) <= 10_000, (j_max, count)

@@ -175,7 +175,7 @@ def hold(model_path: Path, info: dict, seconds: float = 1.0):
     mujoco.mj_forward(m, d)
     h0 = d.qpos[2]
     mujoco.mj_step(m, d, nstep=int(seconds / m.opt.timestep))
-    tilt = np.degrees(np.arccos(d.xmat[1].reshape(3, 3)[2, 2]))
+    tilt = np.degrees(np.arccos(np.clip(d.xmat[1].reshape(3, 3)[2, 2], -1.0, 1.0)))
     return h0, d.qpos[2], tilt
 
 
@@ -188,11 +188,58 @@ def test_registry_quadrupeds_stand(name):
     assert r.info["can_stand"] is True
 
 
-def test_bolt_marked_cannot_stand():
+def test_bolt_com_centred_over_its_point_feet():
+    """Bolt's SRDF pose leaves the CoM ~19 mm behind its point feet; onboarding turns the hip
+    pitch joints so that the CoM is over the support line, and then the robot holds its pose."""
+    from urma_cli.check import compute_feedforward
+    from urma_cli.onboarding.pose import read_group_state, find_srdf
+
     r = load_robot("bolt")
+    assert "CoM over the support" in r.info["source"]["pose"]
+    file, _ = _resolve("package://bolt_description/robots/bolt.urdf")
+    _, srdf = read_group_state(find_srdf(file), None)
+    for j in ("FL_HFE", "FR_HFE"):
+        assert 0.80 < r.info["nominal_pose"][j] < 0.90 and r.info["nominal_pose"][j] != srdf[j]
+    for j in ("FL_HAA", "FL_KFE", "FR_HAA", "FR_KFE"):  # only the hip pitch joints move
+        assert r.info["nominal_pose"][j] == pytest.approx(srdf[j], abs=1e-6)
+    ff = compute_feedforward(r, load_model(r.model_path))
+    assert not ff.reasons, ff.reasons  # vertical foot forces can carry the weight
     h0, h, tilt = hold(r.model_path, r.info)
-    assert not (h > 0.5 * h0 and tilt < 25)
-    assert r.info["can_stand"] is False and "point feet" in r.info["stand_note"]
+    assert h > 0.8 * h0 and tilt < 10 and r.info["can_stand"] is True
+
+
+def test_com_centring_is_generic():
+    """The centring acts on any point-foot robot whose CoM is off the support (a Solo12 leaning
+    forward), on its hip pitch joints only, and leaves a centred robot alone."""
+    from urma_cli.onboarding.balance import centre_com, hip_pitch_joints, hull_distance
+    from urma_cli.onboarding.mjcf_out import write_mjcf
+    from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
+    from urma_cli.onboarding.structure import build
+
+    assert hull_distance(np.zeros(2), np.array([[1.0, 1], [1, -1], [-1, 1], [-1, -1]])) == 0.0
+    assert hull_distance(np.array([0.0, 0.3]), np.array([[0.1, 0], [0.1, 1e-9]])) == pytest.approx(0.316, abs=1e-3)
+    src = _source("package://solo_description/robots/solo12.urdf")
+    q, _ = nominal_pose(src, AddRobotOptions(path=""), [])
+    st = build(src, q, [], None, None, None)
+    assert sorted(hip_pitch_joints(st)) == ["FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE"]
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        p.write_text(write_mjcf("solo12", st, 3.0, 0.2, Path(tmp), []))
+        assert centre_com(p, st) is None  # the standing pose is already balanced
+        # all four legs swung far back: the CoM ends up in front of the feet
+        q2 = {**q, **{j: q[j] + 0.9 for j in ("FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE")}}
+        st2 = build(src, q2, [], None, None, None)
+        p.write_text(write_mjcf("solo12", st2, 3.0, 0.2, Path(tmp), []))
+        c = centre_com(p, st2)
+    assert c is not None and set(c.joints) == {"FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE"}
+    assert c.after < c.before and c.after <= 0.002 and c.delta < 0
+
+
+def _resolve(uri):
+    from urma_cli.onboarding.pipeline import resolve_source
+
+    return resolve_source(uri)
 
 
 @pytest.fixture(scope="module")
@@ -338,6 +385,13 @@ def test_humanoid_models_stand_with_stiff_pd(name):
     can_stand is false), but their models -- soles, masses, pose -- hold with 10x stiffer PD."""
     r = load_robot(name)
     assert r.info["can_stand"] is False and "10x stiffer PD" in r.info["stand_note"]
+    # the computed reason: the ankles' gravity stiffness m g h_com against kp
+    note = r.info["stand_note"]
+    assert "inverted pendulum over the ankles" in note and f"kp is {r.control['kp']:g}" in note
+    need = float(note.split("m g h_com = ")[1].split(" = ")[1].split(" N")[0])
+    assert need / 2 > r.control["kp"]
+    m0, d0 = nominal_data(r)  # MuJoCo's own CoM height at the nominal pose
+    assert need == pytest.approx(r.mass * 9.81 * d0.subtree_com[1][2], rel=0.01)
     m = load_model(r.model_path)
     m.actuator_gainprm[:, 0] *= 10
     m.actuator_biasprm[:, 1:3] *= 10
@@ -348,7 +402,7 @@ def test_humanoid_models_stand_with_stiff_pd(name):
     mujoco.mj_forward(m, d)
     h0 = d.qpos[2]
     mujoco.mj_step(m, d, nstep=200)
-    tilt = np.degrees(np.arccos(d.xmat[1].reshape(3, 3)[2, 2]))
+    tilt = np.degrees(np.arccos(np.clip(d.xmat[1].reshape(3, 3)[2, 2], -1.0, 1.0)))
     assert d.qpos[2] > 0.9 * h0 and tilt < 15, (d.qpos[2], h0, tilt)
 
 

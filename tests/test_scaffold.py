@@ -203,3 +203,40 @@ def test_registry_robots_of_the_paper_keep_the_paper_numbers():
                            "size": r.size, "nominal_height": r.info.get("nominal_height")})
         assert res.control == {k: PAPER[n][k] for k in ("kp", "kd", "sigma_a")}
         assert res.rewards["coefficients"] == PAPER[n]["rewards"]
+
+
+def test_gravity_floor_rule():
+    assert sc.gravity_kp_floor(30.0) == pytest.approx(30.0 / sc.SAG_MAX)
+    ctl = {"kp": 50.0, "kd": 1.25, "sigma_a": 0.5}
+    raised, f = sc.apply_gravity_floor(ctl, 30.0)
+    assert raised["kp"] == pytest.approx(200.0) and f == pytest.approx(4.0)
+    assert raised["kd"] / raised["kp"] == pytest.approx(ctl["kd"] / ctl["kp"])  # time constant kept
+    assert raised["sigma_a"] == 0.5 and ctl["kp"] == 50.0  # input not modified
+    same, f1 = sc.apply_gravity_floor(ctl, 5.0)  # 5 N m / 0.15 rad = 33 < 50: unchanged
+    assert same == ctl and f1 == 1.0
+    capped, _ = sc.apply_gravity_floor(ctl, 1000.0)
+    assert capped["kp"] == sc.GRAVITY_KP_MAX and capped["kd"] <= sc.KD_BOUNDS[1]
+    with pytest.raises(ValueError):
+        sc.gravity_kp_floor(-1.0)
+
+
+@pytest.mark.parametrize("name", ["unitree_b1", "hyq", "unitree_a1", "anymal_c"])
+def test_gravity_floor_in_the_registry(name):
+    """Robots outside the paper get kp >= max|tau_ff| / SAG_MAX (static sag <= 0.15 rad, the
+    feed-forward of `urma check`); the paper's robots keep the paper's gains even where they sag
+    more (A1: about 0.33 rad)."""
+    from urma_cli.check import compute_feedforward
+    from urma_cli.registry import load_model
+
+    if name not in robot_names():
+        pytest.skip(f"{name} not in the registry")
+    r = load_robot(name)
+    ff = compute_feedforward(r, load_model(r.model_path))
+    sag = float(max(abs(ff.delta_q)))
+    if name in PAPER:
+        assert r.control == {"kp": PAPER[name]["kp"], "kd": PAPER[name]["kd"], "sigma_a": PAPER[name]["sigma_a"]}
+        assert sag > sc.SAG_MAX  # the rule would have changed them: it is really not applied
+    else:
+        assert sag <= sc.SAG_MAX + 1e-3, sag
+        assert any("kp raised" in n for n in r.info["notes"])
+        assert r.info["can_stand"] is True

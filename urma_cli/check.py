@@ -20,7 +20,11 @@ Three tests per robot, each starting from the nominal pose with the trunk at
 ``zero_action``
     PD alone (``ctrl = q_nominal``). Reports the settled height ratio (the sag a policy must
     correct). Passes when nothing is NaN or unstable and the trunk stays upright (tilt below
-    ``max_tilt``) for the first ``upright_seconds`` (1 s).
+    ``max_tilt``) for the first ``upright_seconds`` (1 s). For a robot with ``can_stand:
+    false`` (``robot.yaml: stand_note`` says why, e.g. a humanoid whose ankles are an inverted
+    pendulum the paper's uniform PD gains cannot hold) only "nothing is NaN or unstable" is
+    required: a robot that cannot stand even when held is not expected to stay upright
+    without a policy, but its model must still simulate sanely while it falls.
 
 Choices where the task is silent:
 
@@ -44,8 +48,8 @@ Choices where the task is silent:
 * "Unstable": a non-finite state, MuJoCo's bad-acceleration warning (it resets the state
   silently otherwise) or a generalised velocity above ``max_speed`` (100 rad/s or m/s).
 * ``check all`` includes held-out robots: they must be physically sane too.
-* A robot with ``can_stand: false`` gets ``unstand_seconds`` (0.5 s) of hold and the same
-  window for the zero-action upright requirement.
+* A robot with ``can_stand: false`` gets ``unstand_seconds`` (0.5 s) of hold (the same
+  pass criteria in that window) and no upright requirement in the zero-action test.
 * Pinocchio and MuJoCo are cross-checked (mass, gravity torques, foot positions); when
   Pinocchio cannot read the model, MuJoCo's own gravity and Jacobians are used and a note
   says so.
@@ -268,6 +272,19 @@ def geom_bottom(model, data, gid: int) -> float:
 
 # --------------------------------------------------------------------------- feed-forward
 
+def pinocchio_model(model_path: Path):
+    """The Pinocchio model (free flyer first) of a model.xml, read from its meshless form."""
+    import pinocchio as pin
+
+    spec = load_spec(model_path, visual=False)
+    spec.compile()
+    xml = spec.to_xml()
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        p.write_text(xml)
+        return pin.buildModelFromMJCF(str(p))
+
+
 def _pinocchio_gravity_and_jacobians(robot: Robot, model, data, points: list[np.ndarray],
                                      point_bodies: list[int]):
     """Generalised gravity g(q) and vertical point Jacobian rows, both in MuJoCo dof order,
@@ -275,13 +292,7 @@ def _pinocchio_gravity_and_jacobians(robot: Robot, model, data, points: list[np.
     import pinocchio as pin
 
     mujoco = _mj()
-    spec = load_spec(robot.model_path, visual=False)
-    spec.compile()
-    xml = spec.to_xml()
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        p.write_text(xml)
-        pmodel = pin.buildModelFromMJCF(str(p))
+    pmodel = pinocchio_model(robot.model_path)
     pdata = pmodel.createData()
     pmodel.gravity.linear = np.asarray(model.opt.gravity, dtype=float)
 
@@ -748,14 +759,14 @@ def check_zero_action(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     m = _height_metrics(trace, nominal, cfg)
     reasons = _failure_reasons(trace)
     window = min(cfg.upright_seconds, cfg.seconds)
-    if not can_stand:
-        window = min(window, cfg.unstand_seconds)
     early = trace.time <= window + 1e-9
-    if trace.tilt[early].max() > cfg.max_tilt:
+    notes = []
+    if not can_stand:  # PD alone cannot hold it even with the feed-forward: only numerics are judged
+        notes.append("can_stand: false: only NaN/instability judged (falling is expected)")
+    elif trace.tilt[early].max() > cfg.max_tilt:
         i = int(np.argmax(trace.tilt > cfg.max_tilt))
         reasons.append(f"trunk tilted over {cfg.max_tilt} rad at t={trace.time[i]:.2f} s "
                        f"(must stay upright for {window:g} s)")
-    notes = []
     if trace.trunk_contact_time is not None:
         notes.append(f"trunk touched the floor at t={trace.trunk_contact_time:.2f} s")
     if reasons:
@@ -819,6 +830,6 @@ def check_robot(robot: Robot, cfg: CheckConfig | None = None) -> RobotCheck:
     return RobotCheck(robot.name, passed, comp, hold, zero, can_stand, note, cfg.seconds)
 
 
-__all__ = ["CheckConfig", "TestResult", "RobotCheck", "Feedforward", "Trace", "check_robot",
+__all__ = ["pinocchio_model", "CheckConfig", "TestResult", "RobotCheck", "Feedforward", "Trace", "check_robot",
            "check_compile", "check_hold", "check_zero_action", "compute_feedforward", "simulate",
            "nominal_qpos"]

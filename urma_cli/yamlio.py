@@ -9,6 +9,9 @@ import yaml
 
 from .errors import UrmaError
 
+# libyaml's C loader when PyYAML was built with it (same safe subset, several times faster)
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 def load_yaml(path: str | Path) -> Any:
     path = Path(path)
@@ -19,7 +22,7 @@ def load_yaml(path: str | Path) -> Any:
     except OSError as exc:
         raise UrmaError(f"cannot read ({exc.strerror})", path=path) from None
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_SAFE_LOADER)  # noqa: S506 - a safe loader
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""

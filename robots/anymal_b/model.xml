@@ -1,6 +1,6 @@
 <mujoco model="anymal_b">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base" pos="0 0 0.488097">
@@ -31,7 +31,7 @@
             <joint name="LF_KFE" type="hinge" axis="0 1 0" range="-9.42 9.42" armature="0.01" />
             <geom type="box" size="0.04 0.035 0.065" pos="0.065 -0.015 0.01" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
             <geom type="capsule" size="0.015 0.145625" pos="0.1 -0.02 -0.160625" contype="0" conaffinity="1" group="3" />
-            <geom name="LF_FOOT" type="sphere" size="0.031" pos="0.1 -0.02 -0.298" contype="0" conaffinity="1" group="3" />
+            <geom name="LF_FOOT" type="sphere" size="0.031" pos="0.1 -0.02 -0.298" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -51,7 +51,7 @@
             <joint name="RF_KFE" type="hinge" axis="0 1 0" range="-9.42 9.42" armature="0.01" />
             <geom type="box" size="0.04 0.035 0.065" pos="0.065 0.015 0.01" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
             <geom type="capsule" size="0.015 0.145625" pos="0.1 0.02 -0.160625" contype="0" conaffinity="1" group="3" />
-            <geom name="RF_FOOT" type="sphere" size="0.031" pos="0.1 0.02 -0.298" contype="0" conaffinity="1" group="3" />
+            <geom name="RF_FOOT" type="sphere" size="0.031" pos="0.1 0.02 -0.298" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -71,7 +71,7 @@
             <joint name="LH_KFE" type="hinge" axis="0 1 0" range="-9.42 9.42" armature="0.01" />
             <geom type="box" size="0.04 0.035 0.065" pos="-0.065 -0.015 0.01" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
             <geom type="capsule" size="0.015 0.145625" pos="-0.1 -0.02 -0.160625" contype="0" conaffinity="1" group="3" />
-            <geom name="LH_FOOT" type="sphere" size="0.031" pos="-0.1 -0.02 -0.298" contype="0" conaffinity="1" group="3" />
+            <geom name="LH_FOOT" type="sphere" size="0.031" pos="-0.1 -0.02 -0.298" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -91,7 +91,7 @@
             <joint name="RH_KFE" type="hinge" axis="0 1 0" range="-9.42 9.42" armature="0.01" />
             <geom type="box" size="0.04 0.035 0.065" pos="-0.065 0.015 0.01" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
             <geom type="capsule" size="0.015 0.145625" pos="-0.1 0.02 -0.160625" contype="0" conaffinity="1" group="3" />
-            <geom name="RH_FOOT" type="sphere" size="0.031" pos="-0.1 0.02 -0.298" contype="0" conaffinity="1" group="3" />
+            <geom name="RH_FOOT" type="sphere" size="0.031" pos="-0.1 0.02 -0.298" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>

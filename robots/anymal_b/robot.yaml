@@ -21,6 +21,6 @@ nominal_height: 0.488097
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.4645 of 0.4881 m, tilt 0.04 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.4692 of 0.4881 m, tilt 0.04 deg)
 repairs: []
 notes: []

@@ -1,6 +1,6 @@
 <mujoco model="anymal_c">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base_inertia" pos="0 0 0.539104">
@@ -34,7 +34,7 @@
             <joint name="LF_KFE" type="hinge" axis="1 0 0" range="-9.42478 9.42478" armature="0.01" />
             <geom type="box" size="0.06 0.06 0.02" pos="0.02 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.057499 0.03375 0.02" pos="0.02 -0.057499 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
-            <geom name="LF_FOOT" type="sphere" size="0.03" pos="0.010055 -0.0967713 -0.316953" quat="0.707107 0 0 -0.707107" contype="0" conaffinity="1" group="3" />
+            <geom name="LF_FOOT" type="sphere" size="0.03" pos="0.010055 -0.0967713 -0.316953" quat="0.707107 0 0 -0.707107" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -53,7 +53,7 @@
             <joint name="RF_KFE" type="hinge" axis="-1 0 0" range="-9.42478 9.42478" armature="0.01" />
             <geom type="box" size="0.06 0.06 0.02" pos="0.02 0 0" quat="0.5 0.5 0.5 0.5" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.057499 0.03375 0.02" pos="0.02 0.057499 0" quat="0.5 0.5 0.5 0.5" contype="0" conaffinity="1" group="3" />
-            <geom name="RF_FOOT" type="sphere" size="0.03" pos="0.010055 0.0967713 -0.316953" quat="0.707107 0 0 0.707107" contype="0" conaffinity="1" group="3" />
+            <geom name="RF_FOOT" type="sphere" size="0.03" pos="0.010055 0.0967713 -0.316953" quat="0.707107 0 0 0.707107" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -72,7 +72,7 @@
             <joint name="LH_KFE" type="hinge" axis="1 0 0" range="-9.42478 9.42478" armature="0.01" />
             <geom type="box" size="0.06 0.06 0.02" pos="0.02 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.057499 0.03375 0.02" pos="0.02 0.057499 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
-            <geom name="LH_FOOT" type="sphere" size="0.03" pos="0.010055 0.0967713 -0.316953" quat="0.707107 0 0 -0.707107" contype="0" conaffinity="1" group="3" />
+            <geom name="LH_FOOT" type="sphere" size="0.03" pos="0.010055 0.0967713 -0.316953" quat="0.707107 0 0 -0.707107" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -91,7 +91,7 @@
             <joint name="RH_KFE" type="hinge" axis="-1 0 0" range="-9.42478 9.42478" armature="0.01" />
             <geom type="box" size="0.06 0.06 0.02" pos="0.02 0 0" quat="0.5 0.5 0.5 0.5" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.057499 0.03375 0.02" pos="0.02 -0.057499 0" quat="0.5 0.5 0.5 0.5" contype="0" conaffinity="1" group="3" />
-            <geom name="RH_FOOT" type="sphere" size="0.03" pos="0.010055 -0.0967713 -0.316953" quat="0.707107 0 0 0.707107" contype="0" conaffinity="1" group="3" />
+            <geom name="RH_FOOT" type="sphere" size="0.03" pos="0.010055 -0.0967713 -0.316953" quat="0.707107 0 0 0.707107" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>

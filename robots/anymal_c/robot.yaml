@@ -21,6 +21,6 @@ nominal_height: 0.539104
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.4936 of 0.5391 m, tilt 0.24 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.4999 of 0.5391 m, tilt 0.33 deg)
 repairs: []
 notes: []

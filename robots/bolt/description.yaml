@@ -1,8 +1,8 @@
 bbox:
-  min: [-0.172675, -0.109701, -0.348838]
-  max: [0.0905, 0.109701, 0.0757587]
+  min: [-0.182289, -0.10978, -0.348098]
+  max: [0.0905, 0.10978, 0.0757587]
 mass: 1.25388
-size: [0.263175, 0.219401, 0.424596]
+size: [0.272789, 0.21956, 0.423857]
 joints:
 - name: FL_HAA
   position: [0.0, 0.0636, 0.0]
@@ -20,7 +20,7 @@ joints:
   position: [0.0, 0.0660453, -0.041161]
   axis: [0.0, 0.955336, -0.29552]
   child_joints: 1
-  nominal: 0.785398
+  nominal: 0.856598
   torque_limit: 1000.0
   velocity_limit: 1000.0
   damping: 0.0
@@ -29,8 +29,8 @@ joints:
   friction: 0.0
   range: [-10.0, 10.0]
 - name: FL_KFE
-  position: [-0.141421, 0.059982, -0.187318]
-  axis: [1.96262e-17, 0.955336, -0.29552]
+  position: [-0.151124, 0.063061, -0.177365]
+  axis: [2.7924e-18, 0.955336, -0.29552]
   child_joints: 0
   nominal: -1.5708
   torque_limit: 1000.0
@@ -56,7 +56,7 @@ joints:
   position: [0.0, -0.0660453, -0.041161]
   axis: [0.0, 0.955336, 0.29552]
   child_joints: 1
-  nominal: 0.785398
+  nominal: 0.856598
   torque_limit: 1000.0
   velocity_limit: 1000.0
   damping: 0.0
@@ -65,8 +65,8 @@ joints:
   friction: 0.0
   range: [-10.0, 10.0]
 - name: FR_KFE
-  position: [-0.141421, -0.059982, -0.187318]
-  axis: [-1.96262e-17, 0.955336, 0.29552]
+  position: [-0.151124, -0.063061, -0.177365]
+  axis: [-2.7924e-18, 0.955336, 0.29552]
   child_joints: 0
   nominal: -1.5708
   torque_limit: 1000.0
@@ -78,6 +78,6 @@ joints:
   range: [-10.0, 10.0]
 feet:
 - name: FL_FOOT
-  position: [-4.96781e-06, 0.027028, -0.340588]
+  position: [-0.0217357, 0.0272568, -0.339848]
 - name: FR_FOOT
-  position: [-4.96781e-06, -0.027028, -0.340588]
+  position: [-0.0217357, -0.0272568, -0.339848]

@@ -1,6 +1,6 @@
 <mujoco model="bolt">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <asset>
     <mesh name="bolt_body" file="package://bolt_description/meshes/stl/bolt_body.stl" inertia="shell" />
     <mesh name="bolt_hip_fe_left_side" file="package://bolt_description/meshes/stl/bolt_hip_fe_left_side.stl" inertia="shell" />
@@ -13,7 +13,7 @@
   </asset>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
-    <body name="base_link" pos="0 0 0.348838">
+    <body name="base_link" pos="0 0 0.348098">
       <freejoint name="root" />
       <inertial pos="0 0 0" mass="0.614369" diaginertia="0.00578574 0.0193811 0.0247612" />
       <geom type="box" size="0.07725 0.0820744 0.0471294" pos="0.01325 0 0.0286294" contype="0" conaffinity="1" group="3" />
@@ -32,7 +32,7 @@
             <inertial pos="0 0.00836718 -0.115919" mass="0.0311724" diaginertia="2.16816e-06 0.00011487 0.000115592" quat="0.495794 -0.504171 -0.504171 -0.495794" />
             <joint name="FL_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.0135 0.007 0.113379" pos="0 0.007 -0.0998789" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_FOOT" type="sphere" size="0.00825" pos="-0.0104269 0.013812 -0.21042" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_FOOT" type="sphere" size="0.00825" pos="-0.0108375 0.013812 -0.210038" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="lower_leg_200mm_left_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="bolt_foot" pos="0 0.008 -0.2" contype="0" conaffinity="0" group="2" mass="0" />
           </body>
@@ -52,7 +52,7 @@
             <inertial pos="0 -0.00836718 -0.115919" mass="0.0311724" diaginertia="2.16816e-06 0.00011487 0.000115592" quat="0.504171 -0.495794 -0.495794 -0.504171" />
             <joint name="FR_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.0135 0.007 0.113379" pos="0 -0.007 -0.0998789" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_FOOT" type="sphere" size="0.00825" pos="-0.0104269 -0.013812 -0.21042" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_FOOT" type="sphere" size="0.00825" pos="-0.0108375 -0.013812 -0.210038" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="lower_leg_200mm_right_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="bolt_foot" pos="0 -0.008 -0.2" contype="0" conaffinity="0" group="2" mass="0" />
           </body>

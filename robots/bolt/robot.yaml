@@ -2,8 +2,9 @@ name: bolt
 display_name: bolt
 morphology: biped
 held_out: false
-source: {file: 'package://bolt_description/robots/bolt.urdf', format: urdf, pose: 'package://bolt_description/srdf/bolt.srdf#standing',
-  command: 'urma add-robot package://bolt_description/robots/bolt.urdf --name bolt'}
+source: {file: 'package://bolt_description/robots/bolt.urdf', format: urdf, pose: 'package://bolt_description/srdf/bolt.srdf#standing
+    + hip pitch +0.0712 rad (CoM over the support)', command: 'urma add-robot package://bolt_description/robots/bolt.urdf
+    --name bolt'}
 trunk: base_link
 joints: [FL_HAA, FL_HFE, FL_KFE, FR_HAA, FR_HFE, FR_KFE]
 feet:
@@ -12,12 +13,12 @@ feet:
 foot_observations: true
 symmetry_pairs:
 - [FL_FOOT, FR_FOOT]
-nominal_pose: {FL_HAA: -0.3, FL_HFE: 0.785398, FL_KFE: -1.5708, FR_HAA: 0.3, FR_HFE: 0.785398, FR_KFE: -1.5708}
-nominal_height: 0.348838
+nominal_pose: {FL_HAA: -0.3, FL_HFE: 0.856598, FL_KFE: -1.5708, FR_HAA: 0.3, FR_HFE: 0.856598, FR_KFE: -1.5708}
+nominal_height: 0.348098
 locked: {}
-termination: {kind: height, min_height: 0.1744}
-can_stand: false
-stand_note: falls under PD at the nominal pose within 1 s (height 0.0947 of 0.3488 m, tilt 124.17 deg);
-  point feet cannot balance statically
+termination: {kind: height, min_height: 0.174}
+can_stand: true
+stand_note: holds the nominal pose for 1 s under PD (height 0.3442 of 0.3481 m, tilt 0.75 deg)
 repairs: []
-notes: []
+notes: ['nominal pose: FL_HFE, FR_HFE turned by +0.0712 rad to put the centre of mass over the point-foot
+    support (19.0 mm outside before, 0.0 mm after)']

@@ -1,6 +1,6 @@
 <mujoco model="hyq">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base_link" pos="0 0 0.59926">
@@ -19,7 +19,7 @@
             <inertial pos="0.1254 4e-05 -9.99999e-05" mass="0.881001" diaginertia="0.000470682 0.0123311 0.0125614" quat="0.708724 0.705481 -0.00210816 -0.00146084" />
             <joint name="lf_kfe_joint" type="hinge" axis="0 0 1" range="-2.44346 -0.349066" armature="0.01" damping="0.1" />
             <geom type="capsule" size="0.02 0.153" pos="0.173 0 0" quat="0.707107 0 -0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="lf_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
+            <geom name="lf_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -35,7 +35,7 @@
             <inertial pos="0.1254 4e-05 -9.99999e-05" mass="0.881001" diaginertia="0.000470682 0.0123311 0.0125614" quat="0.708724 0.705481 -0.00210816 -0.00146084" />
             <joint name="rf_kfe_joint" type="hinge" axis="0 0 1" range="-2.44346 -0.349066" armature="0.01" damping="0.1" />
             <geom type="capsule" size="0.02 0.153" pos="0.173 0 0" quat="0.707107 0 -0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="rf_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
+            <geom name="rf_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -51,7 +51,7 @@
             <inertial pos="0.1254 -4e-05 9.99999e-05" mass="0.881001" diaginertia="0.000470705 0.0123311 0.0125613" quat="0.708706 0.705499 0.00199011 0.00146165" />
             <joint name="lh_kfe_joint" type="hinge" axis="0 0 1" range="0.349066 2.44346" armature="0.01" damping="0.1" />
             <geom type="capsule" size="0.02 0.153" pos="0.173 0 0" quat="0.707107 0 -0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="lh_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
+            <geom name="lh_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -67,24 +67,24 @@
             <inertial pos="0.1254 -4e-05 9.99999e-05" mass="0.881001" diaginertia="0.000470705 0.0123311 0.0125613" quat="0.708706 0.705499 0.00199011 0.00146165" />
             <joint name="rh_kfe_joint" type="hinge" axis="0 0 1" range="0.349066 2.44346" armature="0.01" damping="0.1" />
             <geom type="capsule" size="0.02 0.153" pos="0.173 0 0" quat="0.707107 0 -0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="rh_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" group="3" />
+            <geom name="rh_foot" type="sphere" size="0.02175" pos="0.346 0 0" quat="0.5 0.5 -0.5 -0.5" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
     </body>
   </worldbody>
   <actuator>
-    <position name="lf_haa_joint" joint="lf_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="lf_hfe_joint" joint="lf_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
-    <position name="lf_kfe_joint" joint="lf_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
-    <position name="rf_haa_joint" joint="rf_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="rf_hfe_joint" joint="rf_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
-    <position name="rf_kfe_joint" joint="rf_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
-    <position name="lh_haa_joint" joint="lh_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="lh_hfe_joint" joint="lh_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
-    <position name="lh_kfe_joint" joint="lh_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
-    <position name="rh_haa_joint" joint="rh_haa_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
-    <position name="rh_hfe_joint" joint="rh_hfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
-    <position name="rh_kfe_joint" joint="rh_kfe_joint" kp="93.199" kv="2.33" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
+    <position name="lf_haa_joint" joint="lf_haa_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="lf_hfe_joint" joint="lf_hfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
+    <position name="lf_kfe_joint" joint="lf_kfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
+    <position name="rf_haa_joint" joint="rf_haa_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="rf_hfe_joint" joint="rf_hfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-0.872665 1.22173" />
+    <position name="rf_kfe_joint" joint="rf_kfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-2.44346 -0.349066" />
+    <position name="lh_haa_joint" joint="lh_haa_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="lh_hfe_joint" joint="lh_hfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
+    <position name="lh_kfe_joint" joint="lh_kfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
+    <position name="rh_haa_joint" joint="rh_haa_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.436332" />
+    <position name="rh_hfe_joint" joint="rh_hfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="-1.22173 0.872665" />
+    <position name="rh_kfe_joint" joint="rh_kfe_joint" kp="373.248" kv="9.3313" forcerange="-150 150" ctrlrange="0.349066 2.44346" />
   </actuator>
 </mujoco>

@@ -1,6 +1,6 @@
 <mujoco model="icub">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base_link" pos="0 0 0.593888">
@@ -30,7 +30,7 @@
                 <body name="l_ankle_2" quat="0.707105 0 -0.707108 0">
                   <inertial pos="0.0190766 -0.000423192 0.0230984" mass="0.861" diaginertia="0.00151965 0.00359414 0.00456622" quat="0.388044 -0.38526 -0.596587 -0.587435" />
                   <joint name="l_ankle_roll" type="hinge" axis="1 0 0" range="-0.418879 0.418879" armature="0.01" damping="1" />
-                  <geom name="l_sole" type="box" size="0.0782352 0.0315127 0.01" pos="0.0307537 -0.000513726 0.0360356" quat="0.031688 -0.00634588 0.999477 0.000665023" contype="0" conaffinity="1" group="3" />
+                  <geom name="l_sole" type="box" size="0.0782352 0.0315127 0.01" pos="0.0307537 -0.000513726 0.0360356" quat="0.031688 -0.00634588 0.999477 0.000665023" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                 </body>
               </body>
             </body>
@@ -60,7 +60,7 @@
                 <body name="r_ankle_2" quat="9.38184e-07 -0.707108 9.38187e-07 0.707105">
                   <inertial pos="0.0190766 0.000423192 0.0230984" mass="0.861" diaginertia="0.00151965 0.00359413 0.00456622" quat="0.38526 -0.388043 -0.587436 -0.596588" />
                   <joint name="r_ankle_roll" type="hinge" axis="-1 0 0" range="-0.418879 0.418879" armature="0.01" damping="1" />
-                  <geom name="r_sole" type="box" size="0.0782352 0.031513 0.01" pos="0.0307537 0.000513579 0.0360372" quat="0.0316993 0.00634768 0.999477 -0.000661952" contype="0" conaffinity="1" group="3" />
+                  <geom name="r_sole" type="box" size="0.0782352 0.031513 0.01" pos="0.0307537 0.000513579 0.0360372" quat="0.0316993 0.00634768 0.999477 -0.000661952" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                 </body>
               </body>
             </body>

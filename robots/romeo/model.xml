@@ -1,6 +1,6 @@
 <mujoco model="romeo">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="body" pos="0 0 0.840732">
@@ -27,7 +27,7 @@
                 <body name="l_ankle">
                   <inertial pos="0.07856 -0.00603 -0.04513" mass="1.07155" diaginertia="0.00350696 0.0147353 0.0162129" quat="0.707107 0.707107 0 0" />
                   <joint name="LAnkleRoll" type="hinge" axis="1 0 0" range="-0.349066 0.349066" armature="0.01" />
-                  <geom name="l_sole" type="box" size="0.122162 0.0632583 0.01" pos="0.0332376 0.00731315 -0.0574798" quat="1 0 -5e-08 0" contype="0" conaffinity="1" group="3" />
+                  <geom name="l_sole" type="box" size="0.122162 0.0632583 0.01" pos="0.0332376 0.00731315 -0.0574798" quat="1 0 -5e-08 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                 </body>
               </body>
             </body>
@@ -54,7 +54,7 @@
                 <body name="r_ankle">
                   <inertial pos="0.07856 0.00603 -0.04513" mass="1.07155" diaginertia="0.00350696 0.0147353 0.0162129" quat="0.707107 0.707107 0 0" />
                   <joint name="RAnkleRoll" type="hinge" axis="1 0 0" range="-0.349066 0.349066" armature="0.01" />
-                  <geom name="r_sole" type="box" size="0.122162 0.0632583 0.01" pos="0.0332376 -0.00731315 -0.0574798" quat="1 0 -5e-08 0" contype="0" conaffinity="1" group="3" />
+                  <geom name="r_sole" type="box" size="0.122162 0.0632583 0.01" pos="0.0332376 -0.00731315 -0.0574798" quat="1 0 -5e-08 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                 </body>
               </body>
             </body>
@@ -137,26 +137,26 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="LHipYaw" joint="LHipYaw" kp="49.7231" kv="1.105" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="LHipRoll" joint="LHipRoll" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
-    <position name="LHipPitch" joint="LHipPitch" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="LKneePitch" joint="LKneePitch" kp="49.7231" kv="1.105" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="LAnklePitch" joint="LAnklePitch" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="LAnkleRoll" joint="LAnkleRoll" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="RHipYaw" joint="RHipYaw" kp="49.7231" kv="1.105" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="RHipRoll" joint="RHipRoll" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
-    <position name="RHipPitch" joint="RHipPitch" kp="49.7231" kv="1.105" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="RKneePitch" joint="RKneePitch" kp="49.7231" kv="1.105" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="RAnklePitch" joint="RAnklePitch" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="RAnkleRoll" joint="RAnkleRoll" kp="49.7231" kv="1.105" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="TrunkYaw" joint="TrunkYaw" kp="49.7231" kv="1.105" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
-    <position name="LShoulderPitch" joint="LShoulderPitch" kp="49.7231" kv="1.105" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="LShoulderYaw" joint="LShoulderYaw" kp="49.7231" kv="1.105" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
-    <position name="LElbowRoll" joint="LElbowRoll" kp="49.7231" kv="1.105" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="LElbowYaw" joint="LElbowYaw" kp="49.7231" kv="1.105" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
-    <position name="RShoulderPitch" joint="RShoulderPitch" kp="49.7231" kv="1.105" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="RShoulderYaw" joint="RShoulderYaw" kp="49.7231" kv="1.105" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
-    <position name="RElbowRoll" joint="RElbowRoll" kp="49.7231" kv="1.105" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="RElbowYaw" joint="RElbowYaw" kp="49.7231" kv="1.105" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
+    <position name="LHipYaw" joint="LHipYaw" kp="90.9767" kv="2.0218" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="LHipRoll" joint="LHipRoll" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
+    <position name="LHipPitch" joint="LHipPitch" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="LKneePitch" joint="LKneePitch" kp="90.9767" kv="2.0218" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="LAnklePitch" joint="LAnklePitch" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="LAnkleRoll" joint="LAnkleRoll" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="RHipYaw" joint="RHipYaw" kp="90.9767" kv="2.0218" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="RHipRoll" joint="RHipRoll" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
+    <position name="RHipPitch" joint="RHipPitch" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="RKneePitch" joint="RKneePitch" kp="90.9767" kv="2.0218" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="RAnklePitch" joint="RAnklePitch" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="RAnkleRoll" joint="RAnkleRoll" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="TrunkYaw" joint="TrunkYaw" kp="90.9767" kv="2.0218" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
+    <position name="LShoulderPitch" joint="LShoulderPitch" kp="90.9767" kv="2.0218" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="LShoulderYaw" joint="LShoulderYaw" kp="90.9767" kv="2.0218" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
+    <position name="LElbowRoll" joint="LElbowRoll" kp="90.9767" kv="2.0218" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="LElbowYaw" joint="LElbowYaw" kp="90.9767" kv="2.0218" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
+    <position name="RShoulderPitch" joint="RShoulderPitch" kp="90.9767" kv="2.0218" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="RShoulderYaw" joint="RShoulderYaw" kp="90.9767" kv="2.0218" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
+    <position name="RElbowRoll" joint="RElbowRoll" kp="90.9767" kv="2.0218" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="RElbowYaw" joint="RElbowYaw" kp="90.9767" kv="2.0218" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
   </actuator>
 </mujoco>

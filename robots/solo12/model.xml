@@ -1,6 +1,6 @@
 <mujoco model="solo12">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <asset>
     <mesh name="solo_12_base" file="package://solo_description/meshes/stl/solo12/solo_12_base.stl" inertia="shell" />
     <mesh name="solo12_hip_fe_fl" file="package://solo_description/meshes/stl/solo12/solo12_hip_fe_fl.stl" inertia="shell" />
@@ -34,7 +34,7 @@
             <inertial pos="0 0.00789921 -0.102249" mass="0.0376361" diaginertia="2.62453e-06 0.000148819 0.000149205" quat="0.505259 -0.494685 -0.494685 -0.505259" />
             <joint name="FL_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.013492 0.0135 0.0905" pos="-7.64197e-06 0.00795 -0.077" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_FOOT" type="sphere" size="0.00825" pos="-0.0101114 0.000573626 -0.170274" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_FOOT" type="sphere" size="0.00825" pos="-0.0101114 0.000573626 -0.170274" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="solo_lower_leg_left_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="solo_foot" pos="0 0.008 -0.16" contype="0" conaffinity="0" group="2" mass="0" />
           </body>
@@ -54,7 +54,7 @@
             <inertial pos="0 -0.00789921 -0.102249" mass="0.0376361" diaginertia="2.62453e-06 0.000148819 0.000149205" quat="0.494685 -0.505259 -0.505259 -0.494685" />
             <joint name="FR_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.013492 0.0135 0.0905" pos="7.64197e-06 -0.00795 -0.077" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_FOOT" type="sphere" size="0.00825" pos="-0.0101114 -0.000573626 -0.170274" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_FOOT" type="sphere" size="0.00825" pos="-0.0101114 -0.000573626 -0.170274" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="solo_lower_leg_right_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="solo_foot" pos="0 -0.008 -0.16" contype="0" conaffinity="0" group="2" mass="0" />
           </body>
@@ -74,7 +74,7 @@
             <inertial pos="0 0.00789921 -0.102249" mass="0.0376361" diaginertia="2.62453e-06 0.000148819 0.000149205" quat="0.505259 -0.494685 -0.494685 -0.505259" />
             <joint name="HL_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.013492 0.0135 0.0905" pos="-7.64197e-06 0.00795 -0.077" contype="0" conaffinity="1" group="3" />
-            <geom name="HL_FOOT" type="sphere" size="0.00825" pos="0.0101114 0.000573626 -0.170274" contype="0" conaffinity="1" group="3" />
+            <geom name="HL_FOOT" type="sphere" size="0.00825" pos="0.0101114 0.000573626 -0.170274" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="solo_lower_leg_left_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="solo_foot" pos="0 0.008 -0.16" contype="0" conaffinity="0" group="2" mass="0" />
           </body>
@@ -94,7 +94,7 @@
             <inertial pos="0 -0.00789921 -0.102249" mass="0.0376361" diaginertia="2.62453e-06 0.000148819 0.000149205" quat="0.494685 -0.505259 -0.505259 -0.494685" />
             <joint name="HR_KFE" type="hinge" axis="0 1 0" range="-10 10" armature="0.01" />
             <geom type="box" size="0.013492 0.0135 0.0905" pos="7.64197e-06 -0.00795 -0.077" contype="0" conaffinity="1" group="3" />
-            <geom name="HR_FOOT" type="sphere" size="0.00825" pos="0.0101114 -0.000573626 -0.170274" contype="0" conaffinity="1" group="3" />
+            <geom name="HR_FOOT" type="sphere" size="0.00825" pos="0.0101114 -0.000573626 -0.170274" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
             <geom type="mesh" mesh="solo_lower_leg_right_side" contype="0" conaffinity="0" group="2" mass="0" />
             <geom type="mesh" mesh="solo_foot" pos="0 -0.008 -0.16" contype="0" conaffinity="0" group="2" mass="0" />
           </body>

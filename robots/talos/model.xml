@@ -1,6 +1,6 @@
 <mujoco model="talos">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <asset>
     <mesh name="base_link" file="package://talos_data/meshes/torso/base_link.STL" inertia="shell" />
     <mesh name="torso_1" file="package://talos_data/meshes/torso/torso_1.STL" inertia="shell" />
@@ -196,7 +196,7 @@
                 <body name="leg_left_6_link">
                   <inertial pos="-0.0207399 -0.000188816 -0.0608792" mass="1.60457" diaginertia="0.00336343 0.00574376 0.00669828" quat="0.690886 0.674983 -0.185833 0.180392" />
                   <joint name="leg_left_6_joint" type="hinge" axis="1 0 0" range="-0.5236 0.5236" armature="0.01" />
-                  <geom name="left_sole_link" type="box" size="0.110415 0.0672063 0.01" pos="-0.00586522 -1.04955e-05 -0.0975125" quat="1 0.000854 0 0" contype="0" conaffinity="1" group="3" />
+                  <geom name="left_sole_link" type="box" size="0.110415 0.0672063 0.01" pos="-0.00586522 -1.04955e-05 -0.0975125" quat="1 0.000854 0 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                   <geom type="mesh" mesh="ankle_X_lo_res" contype="0" conaffinity="0" group="2" mass="0" />
                 </body>
               </body>
@@ -232,7 +232,7 @@
                 <body name="leg_right_6_link">
                   <inertial pos="-0.0207399 -0.000188816 -0.0608792" mass="1.60457" diaginertia="0.00336343 0.00574376 0.00669828" quat="0.690886 0.674983 -0.185833 0.180392" />
                   <joint name="leg_right_6_joint" type="hinge" axis="1 0 0" range="-0.5236 0.5236" armature="0.01" />
-                  <geom name="right_sole_link" type="box" size="0.110415 0.0672063 0.01" pos="-0.00586522 -1.0637e-05 -0.0975125" quat="1 0.000854 0 0" contype="0" conaffinity="1" group="3" />
+                  <geom name="right_sole_link" type="box" size="0.110415 0.0672063 0.01" pos="-0.00586522 -1.0637e-05 -0.0975125" quat="1 0.000854 0 0" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                   <geom type="mesh" mesh="ankle_X_lo_res_2" contype="0" conaffinity="0" group="2" mass="0" />
                 </body>
               </body>

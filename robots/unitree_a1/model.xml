@@ -1,6 +1,6 @@
 <mujoco model="unitree_a1">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="trunk" pos="0 0 0.265713">
@@ -21,7 +21,7 @@
             <inertial pos="0.00472659 0 -0.131975" mass="0.226" diaginertia="3.54834e-05 0.00339393 0.00340344" quat="0.512327 -0.512327 -0.487362 -0.487362" />
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.69653 -0.916298" armature="0.01" />
             <geom type="box" size="0.1 0.008 0.008" pos="0 0 -0.1" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -38,7 +38,7 @@
             <inertial pos="0.00472659 0 -0.131975" mass="0.226" diaginertia="3.54834e-05 0.00339393 0.00340344" quat="0.512327 -0.512327 -0.487362 -0.487362" />
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.69653 -0.916298" armature="0.01" />
             <geom type="box" size="0.1 0.008 0.008" pos="0 0 -0.1" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -55,7 +55,7 @@
             <inertial pos="0.00472659 0 -0.131975" mass="0.226" diaginertia="3.54834e-05 0.00339393 0.00340344" quat="0.512327 -0.512327 -0.487362 -0.487362" />
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.69653 -0.916298" armature="0.01" />
             <geom type="box" size="0.1 0.008 0.008" pos="0 0 -0.1" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RR_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" group="3" />
+            <geom name="RR_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -72,7 +72,7 @@
             <inertial pos="0.00472659 0 -0.131975" mass="0.226" diaginertia="3.54834e-05 0.00339393 0.00340344" quat="0.512327 -0.512327 -0.487362 -0.487362" />
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.69653 -0.916298" armature="0.01" />
             <geom type="box" size="0.1 0.008 0.008" pos="0 0 -0.1" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RL_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" group="3" />
+            <geom name="RL_foot" type="sphere" size="0.02" pos="0 0 -0.2" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>

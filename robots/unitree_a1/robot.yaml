@@ -23,6 +23,6 @@ nominal_height: 0.265713
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.1948 of 0.2657 m, tilt 6.44 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.197 of 0.2657 m, tilt 6.27 deg)
 repairs: []
 notes: []

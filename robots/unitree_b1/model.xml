@@ -1,6 +1,6 @@
 <mujoco model="unitree_b1">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base" pos="0 0 0.527695">
@@ -26,7 +26,7 @@
             <inertial pos="0.0049483 0 -0.210919" mass="0.907" diaginertia="0.000406131 0.0160695 0.0162164" quat="0.496487 -0.49667 -0.503291 -0.503505" />
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.6 -0.6" armature="0.01" />
             <geom type="box" size="0.175 0.02 0.025" pos="0 0 -0.175" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -44,7 +44,7 @@
             <inertial pos="0.0049483 0 -0.210919" mass="0.907" diaginertia="0.000406131 0.0160695 0.0162164" quat="0.496487 -0.49667 -0.503291 -0.503505" />
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.6 -0.6" armature="0.01" />
             <geom type="box" size="0.175 0.02 0.025" pos="0 0 -0.175" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -62,7 +62,7 @@
             <inertial pos="0.0049483 0 -0.210919" mass="0.907" diaginertia="0.000406131 0.0160695 0.0162164" quat="0.496487 -0.49667 -0.503291 -0.503505" />
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.6 -0.6" armature="0.01" />
             <geom type="box" size="0.175 0.02 0.025" pos="0 0 -0.175" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RR_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" group="3" />
+            <geom name="RR_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -80,24 +80,24 @@
             <inertial pos="0.0049483 0 -0.210919" mass="0.907" diaginertia="0.000406131 0.0160695 0.0162164" quat="0.496487 -0.49667 -0.503291 -0.503505" />
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.6 -0.6" armature="0.01" />
             <geom type="box" size="0.175 0.02 0.025" pos="0 0 -0.175" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RL_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" group="3" />
+            <geom name="RL_foot" type="sphere" size="0.04" pos="0 0 -0.35" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
     </body>
   </worldbody>
   <actuator>
-    <position name="FR_hip_joint" joint="FR_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="FR_thigh_joint" joint="FR_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="FR_calf_joint" joint="FR_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="FL_hip_joint" joint="FL_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="FL_thigh_joint" joint="FL_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="FL_calf_joint" joint="FL_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="RR_hip_joint" joint="RR_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="RR_thigh_joint" joint="RR_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="RR_calf_joint" joint="RR_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
-    <position name="RL_hip_joint" joint="RL_hip_joint" kp="76.5883" kv="1.9147" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
-    <position name="RL_thigh_joint" joint="RL_thigh_joint" kp="76.5883" kv="1.9147" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
-    <position name="RL_calf_joint" joint="RL_calf_joint" kp="76.5883" kv="1.9147" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="FR_hip_joint" joint="FR_hip_joint" kp="229.364" kv="8.7941" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="FR_thigh_joint" joint="FR_thigh_joint" kp="229.364" kv="8.7941" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="FR_calf_joint" joint="FR_calf_joint" kp="229.364" kv="8.7941" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="FL_hip_joint" joint="FL_hip_joint" kp="229.364" kv="8.7941" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="FL_thigh_joint" joint="FL_thigh_joint" kp="229.364" kv="8.7941" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="FL_calf_joint" joint="FL_calf_joint" kp="229.364" kv="8.7941" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="RR_hip_joint" joint="RR_hip_joint" kp="229.364" kv="8.7941" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="RR_thigh_joint" joint="RR_thigh_joint" kp="229.364" kv="8.7941" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="RR_calf_joint" joint="RR_calf_joint" kp="229.364" kv="8.7941" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
+    <position name="RL_hip_joint" joint="RL_hip_joint" kp="229.364" kv="8.7941" forcerange="-91.0035 91.0035" ctrlrange="-0.75 0.75" />
+    <position name="RL_thigh_joint" joint="RL_thigh_joint" kp="229.364" kv="8.7941" forcerange="-93.33 93.33" ctrlrange="-1 3.5" />
+    <position name="RL_calf_joint" joint="RL_calf_joint" kp="229.364" kv="8.7941" forcerange="-140 140" ctrlrange="-2.6 -0.6" />
   </actuator>
 </mujoco>

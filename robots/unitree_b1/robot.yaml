@@ -23,6 +23,7 @@ nominal_height: 0.527695
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.3409 of 0.5277 m, tilt 3.24 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.4678 of 0.5277 m, tilt 2.27 deg)
 repairs: []
-notes: []
+notes: ['kp raised from 200 to 229.364 (kd 7.6682 -> 8.7941): the nominal stance needs up to 34.4 N m,
+    static sag <= 0.15 rad']

@@ -1,6 +1,6 @@
 <mujoco model="unitree_g1">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <asset>
     <mesh name="pelvis" file="package://g1_description/meshes/pelvis.STL" inertia="shell" />
     <mesh name="pelvis_contour_link" file="package://g1_description/meshes/pelvis_contour_link.STL" inertia="shell" />
@@ -74,7 +74,7 @@
                 <body name="left_ankle_roll_link" pos="0 0 -0.017558">
                   <inertial pos="0.026505 0 -0.016425" mass="0.608" diaginertia="0.000217621 0.0016161 0.00167218" quat="0.999528 0.000777859 0.0307001 -9.74921e-05" />
                   <joint name="left_ankle_roll_joint" type="hinge" axis="1 0 0" range="-0.2618 0.2618" armature="0.01" />
-                  <geom name="left_ankle_roll_link" type="box" size="0.09 0.035 0.01" pos="0.035 0 -0.025" contype="0" conaffinity="1" group="3" />
+                  <geom name="left_ankle_roll_link" type="box" size="0.09 0.035 0.01" pos="0.035 0 -0.025" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                   <geom type="mesh" mesh="left_ankle_roll_link" contype="0" conaffinity="0" group="2" mass="0" />
                 </body>
               </body>
@@ -110,7 +110,7 @@
                 <body name="right_ankle_roll_link" pos="0 0 -0.017558">
                   <inertial pos="0.026505 0 -0.016425" mass="0.608" diaginertia="0.000217621 0.0016161 0.00167218" quat="0.999528 -0.000777859 0.0307001 9.74921e-05" />
                   <joint name="right_ankle_roll_joint" type="hinge" axis="1 0 0" range="-0.2618 0.2618" armature="0.01" />
-                  <geom name="right_ankle_roll_link" type="box" size="0.09 0.035 0.01" pos="0.035 0 -0.025" contype="0" conaffinity="1" group="3" />
+                  <geom name="right_ankle_roll_link" type="box" size="0.09 0.035 0.01" pos="0.035 0 -0.025" contype="0" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" group="3" />
                   <geom type="mesh" mesh="right_ankle_roll_link" contype="0" conaffinity="0" group="2" mass="0" />
                 </body>
               </body>

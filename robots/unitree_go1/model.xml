@@ -1,6 +1,6 @@
 <mujoco model="unitree_go1">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base" pos="0 0 0.273826">
@@ -34,7 +34,7 @@
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="3.58428e-05 0.00148468 0.00149767" quat="0.513478 -0.492399 -0.508422 -0.485171" />
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.818 -0.888" armature="0.01" damping="0.01" frictionloss="0.2" />
             <geom type="box" size="0.1065 0.008 0.008" pos="0 0 -0.1065" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -52,7 +52,7 @@
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="3.58428e-05 0.00148468 0.00149767" quat="0.513478 -0.492399 -0.508422 -0.485171" />
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.818 -0.888" armature="0.01" damping="0.01" frictionloss="0.2" />
             <geom type="box" size="0.1065 0.008 0.008" pos="0 0 -0.1065" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -70,7 +70,7 @@
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="3.58428e-05 0.00148468 0.00149767" quat="0.513478 -0.492399 -0.508422 -0.485171" />
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.818 -0.888" armature="0.01" damping="0.01" frictionloss="0.2" />
             <geom type="box" size="0.1065 0.008 0.008" pos="0 0 -0.1065" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RR_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" group="3" />
+            <geom name="RR_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -88,7 +88,7 @@
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="3.58428e-05 0.00148468 0.00149767" quat="0.513478 -0.492399 -0.508422 -0.485171" />
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.818 -0.888" armature="0.01" damping="0.01" frictionloss="0.2" />
             <geom type="box" size="0.1065 0.008 0.008" pos="0 0 -0.1065" quat="0.707107 0 0.707107 0" contype="0" conaffinity="1" group="3" />
-            <geom name="RL_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" group="3" />
+            <geom name="RL_foot" type="sphere" size="0.02" pos="0 0 -0.213" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>

@@ -23,6 +23,6 @@ nominal_height: 0.273826
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.1972 of 0.2738 m, tilt 4.75 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.1983 of 0.2738 m, tilt 4.55 deg)
 repairs: []
 notes: []

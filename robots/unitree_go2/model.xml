@@ -1,6 +1,6 @@
 <mujoco model="unitree_go2">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false" />
-  <option timestep="0.005" integrator="implicitfast" />
+  <option timestep="0.005" integrator="implicitfast" cone="elliptic" impratio="100" />
   <worldbody>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="0" rgba="0.8 0.8 0.8 1" />
     <body name="base" pos="0 0 0.342216">
@@ -19,7 +19,7 @@
             <joint name="FL_calf_joint" type="hinge" axis="0 1 0" range="-2.7227 -0.83776" armature="0.01" />
             <geom type="box" size="0.0162587 0.0191585 0.0861485" pos="0.0047952 0.000836933 -0.0554986" quat="0.564098 0.0652447 -0.0124249 -0.823032" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.0186937 0.0222126 0.0395644" pos="0.0165833 0.000467964 -0.175491" quat="0.167915 0.674762 -0.702603 -0.151161" contype="0" conaffinity="1" group="3" />
-            <geom name="FL_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" group="3" />
+            <geom name="FL_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -35,7 +35,7 @@
             <joint name="FR_calf_joint" type="hinge" axis="0 1 0" range="-2.7227 -0.83776" armature="0.01" />
             <geom type="box" size="0.0165698 0.0188204 0.0861361" pos="0.00489994 0.000829478 -0.0554612" quat="0.0152734 0.85754 0.51055 0.0610806" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.0187319 0.0222126 0.0395644" pos="0.0165846 -0.000506038 -0.175492" quat="0.674762 0.167915 0.151161 0.702603" contype="0" conaffinity="1" group="3" />
-            <geom name="FR_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" group="3" />
+            <geom name="FR_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -52,7 +52,7 @@
             <joint name="RL_calf_joint" type="hinge" axis="0 1 0" range="-2.7227 -0.83776" armature="0.01" />
             <geom type="box" size="0.0162587 0.0191585 0.0861485" pos="0.0047952 0.000836933 -0.0554986" quat="0.564098 0.0652447 -0.0124249 -0.823032" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.0186937 0.0222126 0.0395644" pos="0.0165833 0.000467964 -0.175491" quat="0.167915 0.674762 -0.702603 -0.151161" contype="0" conaffinity="1" group="3" />
-            <geom name="RL_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" group="3" />
+            <geom name="RL_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>
@@ -69,7 +69,7 @@
             <joint name="RR_calf_joint" type="hinge" axis="0 1 0" range="-2.7227 -0.83776" armature="0.01" />
             <geom type="box" size="0.0165698 0.0188204 0.0861361" pos="0.00489994 0.000829478 -0.0554612" quat="0.0152734 0.85754 0.51055 0.0610806" contype="0" conaffinity="1" group="3" />
             <geom type="box" size="0.0187319 0.0222126 0.0395644" pos="0.0165846 -0.000506038 -0.175492" quat="0.674762 0.167915 0.151161 0.702603" contype="0" conaffinity="1" group="3" />
-            <geom name="RR_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" group="3" />
+            <geom name="RR_foot" type="sphere" size="0.0202287" pos="-0.00664379 3.58825e-05 -0.220055" contype="0" conaffinity="1" condim="6" friction="0.8 0.02 0.01" group="3" />
           </body>
         </body>
       </body>

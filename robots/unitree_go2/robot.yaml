@@ -23,6 +23,6 @@ nominal_height: 0.342216
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.2479 of 0.3422 m, tilt 9.87 deg)
+stand_note: holds the nominal pose for 1 s under PD (height 0.2505 of 0.3422 m, tilt 8.5 deg)
 repairs: []
 notes: []

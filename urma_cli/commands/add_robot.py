@@ -42,6 +42,10 @@ def add_robot(
     kd: Optional[float] = typer.Option(None, "--kd", help="Override the scaffolded kd."),
     sigma_a: Optional[float] = typer.Option(None, "--sigma-a", help="Override the scaffolded action scale sigma_a."),
     held_out: bool = typer.Option(False, "--held-out", help="Tag the robot held out (left out of 'all' training sets)."),
+    no_foot_observations: bool = typer.Option(
+        False, "--no-foot-observations",
+        help="Write foot_observations: false (the policy gets no foot tokens; the feet stay in the "
+             "model for contacts and rewards), as for the paper's Silver Badger."),
     json_out: bool = typer.Option(False, "--json", help="Print the result as JSON."),
 ) -> None:
     """Onboard a legged robot: MJCF for MuJoCo/MJX, description data, scaffolded YAML.
@@ -56,10 +60,12 @@ def add_robot(
 
     console = Console(stderr=json_out)
     command = _command(path, name=name, like=like, morphology=morphology, feet=feet, trunk=trunk, pose=pose,
-                       srdf=srdf, fix=fix, kp=kp, kd=kd, sigma_a=sigma_a, held_out=held_out)
+                       srdf=srdf, fix=fix, kp=kp, kd=kd, sigma_a=sigma_a, held_out=held_out,
+                       no_foot_observations=no_foot_observations)
     opts = AddRobotOptions(path=path, name=name, like=like, morphology=morphology, feet=_split(feet) or None,
                            trunk=trunk, pose=pose, srdf=srdf, fix=_split(fix), out=out, force=force, kp=kp,
-                           kd=kd, sigma_a=sigma_a, held_out=held_out, command=command)
+                           kd=kd, sigma_a=sigma_a, held_out=held_out,
+                           foot_observations=not no_foot_observations, command=command)
     t0 = time.perf_counter()
     with console.status("onboarding") as status:
         res = run(opts, progress=lambda msg: status.update(msg))
@@ -70,7 +76,8 @@ def add_robot(
 
         typer.echo(json.dumps({
             "name": res.name, "path": str(res.path), "morphology": st.morphology, "trunk": st.trunk,
-            "joints": info["joints"], "feet": [f["name"] for f in info["feet"]], "mass": round(float(desc["mass"]), 4),
+            "joints": info["joints"], "feet": [f["name"] for f in info["feet"]],
+            "foot_observations": info["foot_observations"], "mass": round(float(desc["mass"]), 4),
             "size": [round(float(x), 4) for x in desc["size"]], "nominal_height": round(st.nominal_height, 4),
             "pose": res.pose_source, "locked": sorted(st.locked), "control": res.control,
             "scaffold": {"chosen": res.scaffold_chosen, "distance": res.scaffold_distance},
@@ -84,7 +91,8 @@ def add_robot(
     t.add_row("morphology", st.morphology)
     t.add_row("trunk", st.trunk)
     t.add_row("joints", f"{len(st.joints)} controlled" + (f", {len(st.locked)} locked" if st.locked else ""))
-    t.add_row("feet", ", ".join(f"{f.name} ({f.geom.kind})" for f in st.feet))
+    t.add_row("feet", ", ".join(f"{f.name} ({f.geom.kind})" for f in st.feet)
+              + ("" if info["foot_observations"] else "  [dim](no foot observations)[/]"))
     t.add_row("mass", f"{desc['mass']:.2f} kg")
     t.add_row("size L×W×H", " × ".join(f"{x:.2f}" for x in desc["size"]) + " m")
     t.add_row("nominal pose", res.pose_source)

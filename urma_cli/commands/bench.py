@@ -33,20 +33,19 @@ def bench_env_cmd(
     threads: int = typer.Option(0, "--threads", "-t", min=0, help="Physics threads (0 = all CPU cores)."),
     seed: int = typer.Option(0, "--seed", help="Seed of the environment and the random actions."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON object instead of a table."),
-    backend: str = typer.Option("cpu", "--backend",
-                                help="cpu: the table above; mjx: env steps/s of the MJX env (jitted scan of 16 "
-                                     "steps, all randomisation on; compile time reported apart)."),
+    backend: str = typer.Option("auto", "--backend",
+                                help="cpu: the measures above; mjx: env steps/s of the MJX env (jitted scan of 16 "
+                                     "steps, all randomisation on; compile time reported apart); auto: mjx when "
+                                     "JAX runs on a GPU, else cpu."),
 ) -> None:
     from ..env.bench import bench_env
+    from ..env.mjx_backend import resolve_backend
     from ..registry import resolve_robot_set
 
     robot_list = resolve_robot_set(robots)
-    if backend != "cpu":
-        from ..env.mjx_backend import resolve_backend
-
-        if resolve_backend(backend) == "mjx":
-            _bench_mjx(robot_list, envs_per_robot, seconds, seed, json_out)
-            return
+    if resolve_backend(backend) == "mjx":
+        _bench_mjx(robot_list, envs_per_robot, seconds, seed, json_out)
+        return
     err = Console(stderr=True)
     progress = None if json_out else (lambda what: err.print(f"[dim]measuring {what}, {seconds:g} s each ...[/]"))
     res = bench_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, threads=threads, seed=seed,

@@ -95,7 +95,7 @@ def register(app: typer.Typer) -> None:
 
         [b]hold[/]: PD at the nominal pose plus the Pinocchio feed-forward (gravity and the weight spread over the feet, as a target offset tau/kp) must keep the trunk within 10 % of its nominal height, upright (tilt < 0.3 rad) and off the floor, with the feed-forward inside the torque limits. Robots with [i]can_stand: false[/] hold for 0.5 s only.
 
-        [b]zero-action[/]: PD alone at the nominal pose; reports the settled height ratio (the sag a policy must correct); must stay finite, stable and upright for the first second.
+        [b]zero-action[/]: PD alone at the nominal pose; reports the settled height ratio (the sag a policy must correct); must stay finite, stable and upright for the first second. Robots with [i]can_stand: false[/] (robot.yaml stand_note says why, e.g. humanoid ankles the paper's uniform PD cannot hold) need only stay finite and stable: falling is expected without a policy.
 
         Every test starts from the nominal pose at robot.yaml nominal_height. Exits 1 when any robot fails.
         """

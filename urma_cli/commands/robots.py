@@ -31,17 +31,22 @@ def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON lis
         return
     from rich import box
 
-    t = Table(title=f"urma registry ({len(rows)} robots)", box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True)
+    console = Console()
+    wide = console.width >= 100  # at 80 columns (a pipe, a small terminal) the source column is dropped
+    t = Table(title=f"urma registry ({len(rows)} robots)", box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True,
+              caption=None if wide else "narrow output: source column left out (see --json)")
     for col, kw in (("name", {}), ("morphology", {}), ("J", {"justify": "right"}), ("feet", {"justify": "right"}),
                     ("kg", {"justify": "right"}), ("L×W×H m", {}), ("h m", {"justify": "right"}), ("held", {})):
         t.add_column(col, no_wrap=True, **kw)
-    t.add_column("source", overflow="fold", min_width=10)
+    if wide:
+        t.add_column("source", no_wrap=True, overflow="ellipsis", min_width=10)
     for r in rows:
-        t.add_row(r["name"], r["morphology"], str(r["joints"]),
-                  str(r["feet"]) + ("" if r["foot_observations"] else " (no obs)"),
-                  f"{r['mass']:.1f}", "×".join(f"{x:.2f}" for x in r["size"]), f"{r['nominal_height']:.2f}",
-                  "yes" if r["held_out"] else "", _short(r["source"]))
-    Console().print(t)
+        cells = [r["name"], r["morphology"], str(r["joints"]),
+                 str(r["feet"]) + ("" if r["foot_observations"] else " (no obs)"),
+                 f"{r['mass']:.1f}", "×".join(f"{x:.2f}" for x in r["size"]), f"{r['nominal_height']:.2f}",
+                 "yes" if r["held_out"] else ""]
+        t.add_row(*cells, *([_short(r["source"])] if wide else []))
+    console.print(t)
 
 
 def describe_data(name: str) -> dict:

@@ -43,8 +43,9 @@ Unstable environments (NaN/inf or |qpos|, |qvel| above ``EnvConfig.unstable_thre
 reset to the model's nominal state, terminated with reward 0 and counted, like on the CPU.
 MuJoCo's own divergence reset has no MJX counterpart (MJX never resets by itself).
 
-Truncated episodes: no ``final_obs`` is provided (the trainer then bootstraps with
-``V(s_t)``, as it does with the CPU env).
+Truncated episodes: like the CPU env, the observation of the final state before the
+automatic reset is returned (``StepOut.final_obs``, every row; ``info["final_obs"]`` on the
+host when a row was truncated) for value bootstrapping.
 
 Precision: JAX's default float32 (MuJoCo's C engine runs in float64); see
 tests/test_mjx_parity.py for the measured agreement.
@@ -131,6 +132,7 @@ class StepOut(NamedTuple):
     xy_error: Any
     yaw_error: Any
     unstable: Any             # [B] bool
+    final_obs: Any            # Observation of the states before the automatic reset
     reward_terms: Any         # [B, 14] weighted terms in REWARD_TERMS order
 
 
@@ -167,8 +169,6 @@ class _Robot:
     def __init__(self, index: int, robot: Robot, n: int, template, slot, cfg: EnvConfig, mjx_cfg: MjxConfig,
                  J_max: int, F_max: int):
         import jax.numpy as jnp
-        import mujoco
-
         mjx = _mjx()
         self.index, self.robot, self.n = index, robot, n
         ph, t, spec = slot.phys, slot.table, slot.spec
@@ -274,7 +274,6 @@ class _Robot:
         self.noise = spec.groups["observation_noise"] if spec.on("observation_noise") else None
         self.dropout = spec.groups["observation_dropout"] if spec.on("observation_dropout") else None
         self.random_init = K > 1
-        del mujoco
 
     # ------------------------------------------------------------------ physics
     def physics(self, data, pidx, ctrl):
@@ -430,6 +429,8 @@ class MjxMultiRobotEnv:
             "episode_return": np.asarray(out.episode_return, np.float32),
             "episode_length": np.asarray(out.episode_length, np.int64),
         }
+        if np.asarray(out.truncated).any():
+            info["final_obs"] = _to_numpy(out.final_obs)
         return StepResult(_to_numpy(self.state.obs), np.asarray(out.reward, np.float32),
                           np.asarray(out.terminated), np.asarray(out.truncated), info)
 
@@ -583,7 +584,7 @@ class MjxMultiRobotEnv:
         st = self.static
         robots = state.robots
         prm = self._params(robots)
-        k_push, k_reset, k_cmd, k_par, k_obs = jax.random.split(key, 5)
+        k_push, k_reset, k_cmd, k_par, k_obs, k_final = jax.random.split(key, 6)
         a = jnp.clip(jnp.nan_to_num(actions.astype(jnp.float32), nan=0.0, posinf=ACTION_CLIP, neginf=-ACTION_CLIP),
                      -ACTION_CLIP, ACTION_CLIP)
         a = jnp.where(st["joint_mask"], a, 0.0)
@@ -649,10 +650,14 @@ class MjxMultiRobotEnv:
         truncated = task.truncations(jnp, episode_step, cfg.episode_steps) & ~terminated
         episode_return = self._cat(rs.episode_return for rs in robots) + reward
         done = terminated | truncated
+        pre = tuple(rs._replace(last_action=a[i * n:(i + 1) * n], contact=contact[i * n:(i + 1) * n],
+                                air_time=new_air[i * n:(i + 1) * n]) for i, rs in enumerate(robots))
+        final_obs = self._observe(pre, tr, k_final)
         out = StepOut(reward=reward, terminated=terminated, truncated=truncated, done=done,
                       episode_return=jnp.where(done, episode_return, 0.0),
                       episode_length=jnp.where(done, episode_step, 0).astype(jnp.int32),
-                      xy_error=xy_err, yaw_error=yaw_err, unstable=unstable, reward_terms=weighted)
+                      xy_error=xy_err, yaw_error=yaw_err, unstable=unstable, reward_terms=weighted,
+                      final_obs=final_obs)
         # bookkeeping, pushes, resets, resampling (per robot)
         u_cmd = jax.random.uniform(k_cmd, (B,))
         new_cmd = jax.random.uniform(jax.random.fold_in(k_cmd, 1), (B, 3))

@@ -12,8 +12,9 @@ Per iteration the host sends the learning rate and the curriculum step and gets 
 metrics and the per-step episode ends (``done``, return, length; [T, B]) for the episode
 statistics; there is no host round trip per environment step.
 
-Same choices as the CPU trainer: truncated episodes are bootstrapped with ``V(s_t)`` (the env
-provides no pre-reset observation), lr annealing by environment steps per robot, the env state
+Same choices as the CPU trainer: truncated episodes are bootstrapped with ``V(final_obs)``
+(the observation before the automatic reset; the critic call sits in a ``lax.cond`` so it
+costs nothing in steps without truncation), lr annealing by environment steps per robot, the env state
 is not checkpointed (resume restarts episodes). The iteration time is reported as
 ``rollout_seconds`` with ``update_seconds = 0`` because rollout and update are one fused
 program; the first iteration includes the XLA compilation (tens of seconds to minutes on CPU).
@@ -71,7 +72,11 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
             actions = jnp.where(obs.joint_mask, mean + jnp.exp(log_std) * noise, 0.0)
             logp = ppo.gaussian_logp(mean, log_std, actions, obs.joint_mask)
             es, out = env.step_fn(es, actions, k_env, global_step)
-            reward = out.reward + gamma * jnp.where(out.truncated & ~out.terminated, value, 0.0)
+            # truncation bootstrap with V(final state); the critic runs only when a row was truncated
+            v_final = jax.lax.cond(jnp.any(out.truncated),
+                                   lambda o: net.apply(params, o, method="value").astype(value.dtype),
+                                   lambda o: value, out.final_obs)
+            reward = out.reward + gamma * jnp.where(out.truncated & ~out.terminated, v_final, 0.0)
             step = Rollout(obs=obs, actions=actions, logp=logp, values=value, rewards=reward.astype(jnp.float32),
                            dones=out.done, episode_return=out.episode_return, episode_length=out.episode_length,
                            xy_frac=jnp.exp(-out.xy_error ** 2 / TRACKING_SIGMA),
@@ -114,6 +119,7 @@ class MjxTrainer(Trainer):
         self.mesh = mesh if mesh is not None else distributed.make_mesh()
         distributed.check_divisible(cfg.envs_per_robot, self.mesh)
         hosts = jax.process_count()
+        self._hosts = hosts
 
         def factory(robots, c: TrainConfig, seed: int):
             base = env_cfg or EnvConfig()
@@ -132,6 +138,13 @@ class MjxTrainer(Trainer):
         self.env.state = None  # the host copy is not used by the fused loop
         self.state = distributed.put_replicated(self.state, self.mesh)
         self.key = distributed.put_replicated(self.key, self.mesh)
+
+    def config_record(self) -> dict[str, Any]:
+        rec = super().config_record()
+        rec["backend"] = "mjx"
+        rec["mjx"] = {"bank_size": self.env.mjx_cfg.bank_size, "devices": int(self.mesh.devices.size),
+                      "hosts": int(self._hosts)}
+        return rec
 
     @property
     def batch_per_iteration(self) -> int:

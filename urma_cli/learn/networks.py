@@ -25,8 +25,10 @@ tests/test_networks.py):
   evaluated and each row picks its group's output (jit-friendly, 3x the head FLOPs).
   ``padding`` = one MLP on the zero-padded flat observation plus a one-hot robot id over the
   training robot list. Both use a state-independent log-std vector per joint (per group for
-  multi-head), initialised to 0 (std 1.0). Their widths are chosen so that at the paper's
-  dimensions (J_max 24, F_max 6, 16 robots) the policy has 430k ± 10k parameters like URMA.
+  multi-head), initialised to 0 (std 1.0). The default widths give 430k ± 10k policy
+  parameters at the paper's dimensions (J_max 24, F_max 6, 16 robots); the trainer re-solves
+  the first width for the actual robot set (:func:`budget_config`), so the budget holds for
+  any J_max / F_max / number of robots (URMA's own count does not depend on them).
 - ``single`` = plain MLP 512 -> LN -> ELU -> 256 -> ELU -> 128 -> ELU -> J for one robot.
 """
 
@@ -267,6 +269,34 @@ class ActorCritic(nn.Module):
 
     def value(self, obs):
         return self.critic(obs)
+
+
+URMA_POLICY_PARAMS = 431_648  # URMA's actor at the SPEC §4 sizes (independent of joints and robots)
+
+
+def budget_config(cfg: NetworkConfig, sample_obs, j_max: int, num_robots: int,
+                  target: int = URMA_POLICY_PARAMS) -> NetworkConfig:
+    """The baseline's first width (multi-head per-group encoder, padding MLP first layer) chosen
+    so that its policy has ``target`` parameters for this robot set's J_max, F_max and number
+    of robots (paper: all architectures 430k ± 10k). URMA and single are returned unchanged.
+    The count is affine in that width, so two ``eval_shape`` counts solve for it."""
+    from dataclasses import replace
+
+    if cfg.arch not in ("multi_head", "padding"):
+        return cfg
+
+    def with_width(w: int) -> NetworkConfig:
+        if cfg.arch == "multi_head":
+            return replace(cfg, head_width=w)
+        return replace(cfg, padding_core=(w,) + tuple(cfg.padding_core[1:]))
+
+    def count(w: int) -> int:
+        net = ActorCritic(with_width(w), j_max=j_max, num_robots=num_robots)
+        return policy_param_count(jax.eval_shape(net.init, jax.random.key(0), sample_obs))
+
+    a, b = count(128), count(256)
+    w = max(16, int(round(128 + (target - a) * 128 / (b - a))))
+    return with_width(w)
 
 
 def make_network(arch: str, j_max: int, num_robots: int, layer_norm: bool = True) -> ActorCritic:

@@ -113,11 +113,12 @@ class Trainer:
         self.robot_index = np.asarray(self.env.robot_index)
         self.episode_steps = int(getattr(getattr(self.env, "cfg", None), "episode_steps", 1000))
 
-        self.net = networks.ActorCritic(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm),
-                                        j_max=self.j_max, num_robots=len(self.robots))
         self.obs = self.env.reset()
-        init_key, self.key = jax.random.split(self.key)
         sample = jax.tree_util.tree_map(lambda x: np.asarray(x)[:2], self.obs)
+        self.net_cfg = networks.budget_config(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm),
+                                              sample, self.j_max, len(self.robots))
+        self.net = networks.ActorCritic(self.net_cfg, j_max=self.j_max, num_robots=len(self.robots))
+        init_key, self.key = jax.random.split(self.key)
         params = _jitted_init(self.net)(init_key, sample)
         self.optimizer, self.act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo)
         self.state = ppo.TrainState(params, self.optimizer.init(params))
@@ -156,7 +157,9 @@ class Trainer:
             "robots": [{"name": r.name, "morphology": r.morphology, "joints": len(r.joints)} for r in self.robots],
             "env": env_cfg.to_dict() if hasattr(env_cfg, "to_dict") else {},
             "network": {"arch": self.cfg.arch, "j_max": self.j_max, "f_max": self.f_max,
-                        "num_robots": len(self.robots)},
+                        "num_robots": len(self.robots), "policy_params": self.policy_params,
+                        "head_width": self.net_cfg.head_width, "padding_core": list(self.net_cfg.padding_core),
+                        "layer_norm": self.net_cfg.layer_norm},
         }
 
     def save(self) -> Path:

@@ -5,8 +5,10 @@ bodies, joints, inertials and collision geoms. Choices made here: a body becomes
 frame is the body frame moved to the joint anchor (URDF convention: the joint sits at the
 link origin); a body without joint is welded (a fixed joint); the world body's own geoms
 (floors) and the source's actuators, sensors and visual-only geoms are dropped. Effort
-limits come from the actuator force range (or the joint's ``actuatorfrcrange``); the
-source's velocity limits are unknown (default). Several joints in one body and ball joints
+limits come from the actuator force range (or the joint's ``actuatorfrcrange``). MJCF has no
+joint velocity limit; this project's convention is ``<custom><numeric
+name="velocity_limit/<joint>" data="v"/></custom>`` (one positive number, rad/s or m/s), else
+the default of :mod:`.structure`. Several joints in one body and ball joints
 are refused. A named collision geom becomes a leaf link welded to its body (so a named foot
 geom is a foot). Nominal pose: the keyframe named by ``--pose``, else one named home /
 standing / stand, else the first keyframe, else the heuristic of :mod:`.pose`.
@@ -21,6 +23,30 @@ import numpy as np
 from ..errors import UrmaError
 from .geometry import quat_to_mat, transform
 from .source import Inertial, Joint, Link, Shape, SourceRobot
+
+
+VELOCITY_PREFIX = "velocity_limit/"
+
+
+def read_velocity_limits(m, path: Path) -> dict[str, float]:
+    """Joint velocity limits from ``<custom><numeric name="velocity_limit/<joint>" data="v"/>``
+    (rad/s for hinges, m/s for slides; this project's convention, MJCF has no such field)."""
+    import mujoco
+
+    out: dict[str, float] = {}
+    for i in range(m.nnumeric):
+        name = m.numeric(i).name
+        if not name.startswith(VELOCITY_PREFIX):
+            continue
+        joint = name[len(VELOCITY_PREFIX):]
+        if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, joint) < 0:
+            raise UrmaError(f"custom numeric '{name}' names no joint of the model", path=path)
+        adr, size = int(m.numeric_adr[i]), int(m.numeric_size[i])
+        v = float(m.numeric_data[adr]) if size >= 1 else float("nan")
+        if size != 1 or not (np.isfinite(v) and v > 0):
+            raise UrmaError(f"custom numeric '{name}' must be one positive number", path=path)
+        out[joint] = v
+    return out
 
 
 def read_mjcf(path: Path) -> SourceRobot:
@@ -59,6 +85,7 @@ def read_mjcf(path: Path) -> SourceRobot:
     def body_T(b: int) -> np.ndarray:
         return transform(m.body_pos[b], quat_to_mat(m.body_quat[b]))
 
+    velocity_limits = read_velocity_limits(m, path)
     links: dict[str, Link] = {}
     joints: list[Joint] = []
     for b in range(1, m.nbody):
@@ -94,7 +121,7 @@ def read_mjcf(path: Path) -> SourceRobot:
         for sh, g in zip(list(link.shapes), shape_geoms):
             gname = m.geom(g).name
             if gname and gname not in names and gname not in links:
-                link.shapes.remove(sh)
+                link.shapes[:] = [x for x in link.shapes if x is not sh]  # identity, not ==
                 links[gname] = Link(name=gname, shapes=[Shape(sh.kind, np.eye(4), sh.size, points=sh.points, uri=sh.uri)])
                 joints.append(Joint(name=f"{gname}_weld", kind="fixed", parent=names[b], child=gname,
                                     origin=sh.pose, axis=np.array([1.0, 0, 0])))
@@ -120,8 +147,9 @@ def read_mjcf(path: Path) -> SourceRobot:
         if effort == 0.0 and m.jnt_actfrclimited[j]:
             effort = float(np.abs(m.jnt_actfrcrange[j]).max())
         limited = bool(m.jnt_limited[j])
+        jname = m.joint(j).name or f"{names[b]}_joint"
         joints.append(Joint(
-            name=m.joint(j).name or f"{names[b]}_joint",
+            name=jname, velocity=velocity_limits.get(jname, 0.0),
             kind="hinge" if int(m.jnt_type[j]) == int(J.mjJNT_HINGE) else "slide",
             parent=names[parent], child=names[b], origin=origin, axis=m.jnt_axis[j] / np.linalg.norm(m.jnt_axis[j]),
             lower=float(m.jnt_range[j, 0]) if limited else None, upper=float(m.jnt_range[j, 1]) if limited else None,

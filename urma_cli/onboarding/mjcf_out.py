@@ -6,7 +6,18 @@ floor (feet for contact observations, other geoms for the T12 collision penalty 
 trunk-contact termination). Collision geoms are in group 3, visual meshes in group 2 with
 ``contype=conaffinity=0`` and no mass. Numbers are written with 6 significant digits so the
 file is byte-for-byte reproducible.
+
+Friction (chosen here, measured with ``urma check``'s 10 s hold): elliptic friction cones with
+``impratio=100`` (stiff friction relative to the normal force: no contact creep) and point
+(sphere) feet with ``condim=6``, ``friction="0.8 0.02 0.01"`` (sliding, torsional, rolling:
+without rolling friction a sphere foot rolls away under load). Box soles keep ``condim=3``
+(a flat face does not roll) with sliding friction 0.8. Measured on the same machine: Go2 hold
+68.6 % -> 99.5 % of nominal height (condim 3 with the elliptic cone alone: 70.9 %, the feet
+still roll 214 mm), A1 93.5 % -> 99.5 % (slip 14.7 -> 0.08 mm); the cost in raw physics
+speed: see ``urma bench env`` (raw physics steps/s before and after are in the onboarding
+report of this change).
 """
+
 
 from __future__ import annotations
 
@@ -20,6 +31,10 @@ from .geometry import mat_to_quat
 from .structure import Structure, principal_inertia
 
 TIMESTEP = 0.005
+CONE = "elliptic"
+IMPRATIO = 100
+POINT_FOOT = {"condim": "6", "friction": "0.8 0.02 0.01"}
+SOLE_FOOT = {"condim": "3", "friction": "0.8 0.005 0.0001"}
 
 
 def _f(x: float) -> str:
@@ -47,7 +62,9 @@ def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, r
     """MJCF text. ``dest_dir`` (the final robot folder) is where relative mesh paths start."""
     root = Element("mujoco", model=name)
     SubElement(root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false")
-    SubElement(root, "option", timestep=_f(TIMESTEP), integrator="implicitfast")
+    SubElement(root, "option", timestep=_f(TIMESTEP), integrator="implicitfast", cone=CONE,
+               impratio=_f(IMPRATIO))
+    foot_geoms = {id(f.geom) for f in st.feet}
     asset = SubElement(root, "asset")
     meshes: dict[tuple[str, tuple], str] = {}
     world = SubElement(root, "worldbody")
@@ -107,6 +124,9 @@ def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, r
             _pose(gel, g.pose)
             gel.set("contype", "0")
             gel.set("conaffinity", "1")
+            if id(g) in foot_geoms:
+                for k, v in (POINT_FOOT if g.kind == "sphere" else SOLE_FOOT).items():
+                    gel.set(k, v)
             gel.set("group", "3")
         for v, T in b.visuals:
             gel = SubElement(el, "geom", type="mesh", mesh=mesh_name(v.uri, v.file, v.scale))

@@ -53,6 +53,7 @@ class AddRobotOptions:
     kd: float | None = None
     sigma_a: float | None = None
     held_out: bool = False
+    foot_observations: bool = True
     command: str = ""
     check_mjx: bool = True
 
@@ -227,6 +228,14 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     notes: list[str] = []
     nominal, pose_source = nominal_pose(src, opts, notes)
     st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+    centring = _centre_com(name, st, dest)
+    if centring is not None:
+        nominal = {**nominal, **centring.joints}
+        st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+        pose_source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
+        notes.append(f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put the "
+                     f"centre of mass over the point-foot support ({centring.before * 1000:.1f} mm outside "
+                     f"before, {centring.after * 1000:.1f} mm after)")
     notes = st.notes + notes
     if not st.total_mass > 0:
         raise UrmaError("the robot has no mass", path=file)
@@ -290,7 +299,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         "trunk": st.trunk,
         "joints": [j.name for j in st.joints],
         "feet": feet_info,
-        "foot_observations": True,
+        "foot_observations": bool(opts.foot_observations),
         "symmetry_pairs": _symmetry_pairs(description["feet"]),
         "nominal_pose": {j.name: j.nominal for j in st.joints},
         "nominal_height": float(st.nominal_height),
@@ -304,6 +313,21 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
     try:
         (tmp / "model.xml").write_text(xml)
+        floor_applies = scaf is not None and not scaf.exact and opts.kp is None
+        if floor_applies:  # gravity floor on kp (scaffold module docstring)
+            say("gravity floor on kp (Pinocchio feed-forward)")
+            from .scaffold import SAG_MAX, apply_gravity_floor
+
+            tau_max = _max_feedforward_torque(tmp, info, description, control, scaf)
+            raised, factor = apply_gravity_floor(control, tau_max)
+            if factor > 1.0:
+                notes.append(f"kp raised from {control['kp']:g} to {raised['kp']:g} (kd {control['kd']:g} -> "
+                             f"{raised['kd']:g}): the nominal stance needs up to {tau_max:.3g} N m, "
+                             f"static sag <= {SAG_MAX:g} rad")
+                control = raised
+                kp, kd = float(control["kp"]), float(control["kd"])
+                xml = write_mjcf(name, st, kp, kd, dest, list(repairs))
+                (tmp / "model.xml").write_text(xml)
         say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
         _compile_checks(tmp / "model.xml", opts.check_mjx)
         stand = stand_test(tmp / "model.xml", info["joints"], [j.nominal for j in st.joints])
@@ -315,7 +339,8 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
             f"{stand['start_height']} m, tilt {stand['tilt_deg']} deg)"
             + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
                else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
-               if stand.get("stood_stiff") else "; falls even with 10x stiffer PD"))
+               if stand.get("stood_stiff") else "; falls even with 10x stiffer PD")
+            + _pendulum_note(st, kp))
         info["repairs"] = repairs
         info["notes"] = notes
         (tmp / "robot.yaml").write_text(dump_yaml(info))
@@ -339,6 +364,51 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         name=name, path=dest, structure=st, description=description, control=control or None,
         scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
         pose_source=pose_source, stand=stand, info=info, notes=notes)
+
+
+def _pendulum_note(st: Structure, kp: float) -> str:
+    """Why PD alone cannot hold a two-legged robot on its soles: over its ankles it is an
+    inverted pendulum whose gravity stiffness ``m g h_com`` (N m/rad, ``h_com`` the CoM height
+    above the floor) the ankle pitch PD of the stance legs (``n_legs * kp``) must exceed."""
+    if len(st.feet) != 2 or any(f.geom.kind == "sphere" for f in st.feet):
+        return ""
+    m = sum(b.mass for b in st.bodies)
+    com = sum(b.mass * (W[:3, :3] @ b.com + W[:3, 3]) for b, W in zip(st.bodies, st.world)) / m
+    h = float(com[2] + st.nominal_height)
+    need = m * 9.81 * h
+    return (f"; inverted pendulum over the ankles: holding it needs an ankle stiffness of "
+            f"m g h_com = {m:.3g} kg x 9.81 x {h:.3g} m = {need:.0f} N m/rad ({need / 2:.0f} per ankle) "
+            f"but kp is {kp:g} (the paper's uniform gains; the policy must balance)"
+            if need / 2 > kp else "")
+
+
+def _centre_com(name: str, st: Structure, dest: Path):
+    """:func:`.balance.centre_com` on a scratch meshless model.xml of ``st``."""
+    from .balance import centre_com
+    from .mjcf_out import write_mjcf
+
+    if not st.feet or any(f.geom.kind != "sphere" for f in st.feet):
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
+        return centre_com(p, st)
+
+
+def _max_feedforward_torque(folder: Path, info: dict, description: dict, control: dict, scaf) -> float:
+    """Largest |joint torque| holding the nominal stance (``urma check``'s feed-forward) of the
+    robot folder being written (files written provisionally; the caller rewrites them)."""
+    from ..check import compute_feedforward
+    from ..registry import load_model, load_robot
+
+    (folder / "robot.yaml").write_text(dump_yaml({**info, "can_stand": True}))
+    (folder / "description.yaml").write_text(dump_yaml(description))
+    (folder / "control.yaml").write_text(dump_yaml(control))
+    (folder / "rewards.yaml").write_text(dump_yaml(scaf.rewards))
+    (folder / "randomization.yaml").write_text(dump_yaml(scaf.randomization))
+    robot = load_robot(folder)
+    ff = compute_feedforward(robot, load_model(robot.model_path, visual=False))
+    return float(np.max(np.abs(ff.tau))) if len(ff.tau) else 0.0
 
 
 def _compile_checks(model_path: Path, mjx: bool) -> None:

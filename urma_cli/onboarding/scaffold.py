@@ -43,6 +43,19 @@ Scaling (when the robot is not the chosen one itself)
       (the paper keeps T9 constant over quadrupeds of 0.2 to 45 kg, so no more than a decade).
     - Every other coefficient and the curriculum length T are copied.
 
+Gravity floor on kp (robots that are not in ``paper_robots.yaml``; applied by add-robot)
+    The scaled kp above is a similarity guess; it can be too soft for a heavy robot (Unitree
+    B1 and HyQ scaled to kp 77 and 94 could not hold their stance). After the model is
+    written, add-robot computes the feed-forward joint torques that hold the nominal pose with
+    the weight spread over the feet (``urma_cli.check.compute_feedforward``: Pinocchio gravity
+    torques minus the foot-force Jacobian terms, the same function ``urma check`` uses) and
+    raises kp to ``kp >= max_j |tau_j| / SAG_MAX`` with ``SAG_MAX = 0.15 rad``: under PD alone
+    no joint sags more than 0.15 rad from its nominal angle at the nominal stance
+    (:func:`gravity_kp_floor`). kd is multiplied by the same factor (kd/kp, the PD time
+    constant, is kept). The floor is capped at ``GRAVITY_KP_MAX = 500`` and kd at its bound.
+    Robots whose name is in the table (the paper's robots, and honey_badger's chosen entry)
+    keep the table's gains exactly, and ``--kp`` overrides everything.
+
 Randomisation, termination and foot settings come from ``templates/<morphology>.yaml``; a
 height termination ``{kind: height, min_height_ratio: k}`` becomes ``{kind: height,
 min_height: k * nominal_height}`` (``nominal_height`` falls back to H when not given). No known
@@ -74,6 +87,8 @@ GAIN_FACTOR_BOUNDS = (0.5, 2.0)
 KP_BOUNDS = (5.0, 200.0)
 KD_BOUNDS = (0.1, 10.0)
 TORQUE_FACTOR_BOUNDS = (0.1, 10.0)
+SAG_MAX = 0.15  # rad: largest static joint sag under PD at the nominal stance (gravity floor)
+GRAVITY_KP_MAX = 500.0
 
 
 @dataclass
@@ -86,6 +101,7 @@ class ScaffoldResult:
     distance: float
     scaled: dict  # what was scaled and by which factor (for printing)
     feet: dict = field(default_factory=dict)  # default foot settings of the morphology template
+    exact: bool = False  # the robot's own table entry (paper gains kept exactly, no gravity floor)
 
     def files(self) -> dict[str, dict]:
         """The three YAML files of a robot folder this result fills."""
@@ -310,7 +326,8 @@ def scaffold(features: dict, like: str | None = None) -> ScaffoldResult:
         best, distance = rank(f, candidates)[0]
         chosen = candidates[best]
 
-    if chosen.name == f["name"] and chosen.name in paper:
+    exact = chosen.name == f["name"] and chosen.name in paper
+    if exact:
         control = {"kp": chosen.kp, "kd": chosen.kd, "sigma_a": chosen.sigma_a}
         coef, scaled = dict(chosen.coefficients), {}
     else:
@@ -330,4 +347,26 @@ def scaffold(features: dict, like: str | None = None) -> ScaffoldResult:
         distance=round(float(distance), 6),
         scaled=scaled,
         feet=copy.deepcopy(template.get("feet", {})),
+        exact=exact,
     )
+
+
+def gravity_kp_floor(max_torque: float, sag: float = SAG_MAX) -> float:
+    """Smallest kp that keeps the static sag ``max_torque / kp`` below ``sag`` (rad)."""
+    if not (max_torque >= 0 and sag > 0):
+        raise ValueError("need max_torque >= 0 and sag > 0")
+    return max_torque / sag
+
+
+def apply_gravity_floor(control: dict, max_torque: float) -> tuple[dict, float]:
+    """(control with kp raised to the gravity floor and kd scaled alike, factor applied).
+    Factor 1 (control unchanged) when the scaffolded kp already meets the floor."""
+    kp = float(control["kp"])
+    need = min(gravity_kp_floor(max_torque), GRAVITY_KP_MAX)
+    if not kp > 0 or need <= kp:
+        return dict(control), 1.0
+    factor = need / kp
+    out = dict(control)
+    out["kp"] = round(need, 4)
+    out["kd"] = round(min(float(control["kd"]) * factor, KD_BOUNDS[1]), 4)
+    return out, round(factor, 4)

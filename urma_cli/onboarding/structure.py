@@ -10,6 +10,9 @@ Choices made here (SPEC is silent):
   mesh a capsule from the link to its child joints.
 * Feet: for every branch leaving the trunk, its lowest leaf link in the nominal pose; a branch
   is a leg when that leaf is within ``max(0.03 m, 15 % of the leg length)`` of the lowest one.
+  A branch that is itself part of the trunk (a spine or waist joint: a body in the upper half
+  of the stance height with two or more floor-reaching child chains) is split into those
+  chains, so the legs it carries are found one by one (silver_badger's front legs).
   Foot geometry: for two-legged robots a box sole (2 cm thick, bottom at the foot's lowest
   point) covering the footprint of the bottom slab of the foot link's collision, when that
   footprint is at least 3 cm wide (a sphere cannot stand); otherwise a sphere whose radius is
@@ -265,18 +268,31 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
                 raise UrmaError(f"--feet names an unknown link '{f}'", path=src.path)
         foot_leaves = list(feet_override)
     else:
-        lows = []
-        for c in branches:
+        def lowest_leaf(c: int) -> str | None:
             leaves = [l for i in subtree(c) for l in bodies[i].link_T if l not in has_child]
-            if not leaves:
-                continue
-            low = min(leaves, key=lambda l: (leaf_low(l), l))
-            lows.append((low, leaf_low(low), c))
+            return min(leaves, key=lambda l: (leaf_low(l), l)) if leaves else None
+
+        branch_low = {c: lowest_leaf(c) for c in branches}
+        lows = [(l, leaf_low(l), c) for c, l in branch_low.items() if l is not None]
         if not lows:
             raise UrmaError("no floating base: nothing hangs below the base (a fixed-base robot?)", path=src.path)
         floor = min(z for _, z, _ in lows)
         tol = max(0.03, 0.15 * -floor)
-        foot_leaves = [l for l, z, _ in lows if z <= floor + tol]
+
+        def reaches(c: int) -> bool:
+            leaf = lowest_leaf(c)
+            return leaf is not None and leaf_low(leaf) <= floor + tol
+
+        def leg_feet(c: int) -> list[str]:
+            """Feet of a branch that reaches the floor: its lowest leaf, unless the branch is a
+            part of the trunk carrying several legs (a spine joint, a waist): a body in the upper
+            half of the stance height with two or more floor-reaching child chains."""
+            kids = [k for k in bodies[c].children if reaches(k)]
+            if len(kids) >= 2 and world[c][2, 3] > floor / 2:
+                return [f for k in kids for f in leg_feet(k)]
+            return [branch_low[c] if c in branch_low else lowest_leaf(c)]
+
+        foot_leaves = [f for c in branches if reaches(c) for f in leg_feet(c)]
         if floor > -0.05 or len(foot_leaves) < 2:
             raise UrmaError(
                 f"no floating base with legs: found {len(foot_leaves)} leg(s) reaching "
