@@ -106,10 +106,11 @@ def test_weak_gains_fail_the_hold_test(tmp_path):
 
 
 def test_soft_gains_are_diagnosed(tmp_path):
-    """Half the gains: the stance becomes unstable and the check names the kp that fixes it."""
+    """A third of the gains: the stance becomes unstable and the check names the kp that fixes it
+    (at half the gains the elliptic-cone contacts still hold A1 for several seconds)."""
     folder = _copy_robot("unitree_a1", tmp_path)
     kp = float(load_robot(folder).control["kp"])
-    _edit_model(folder, lambda root: _set_kp(root, kp / 2))
+    _edit_model(folder, lambda root: _set_kp(root, kp / 3))
     res = check_robot(load_robot(folder), CheckConfig(seconds=4.0, mjx_step=False))
     assert not res.hold.passed
     assert res.hold.metrics["stance_growth_per_s"] > 0.05

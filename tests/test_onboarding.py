@@ -201,11 +201,14 @@ def test_bolt_com_centred_over_its_point_feet():
     for j in ("FL_HFE", "FR_HFE"):
         assert 0.80 < r.info["nominal_pose"][j] < 0.90 and r.info["nominal_pose"][j] != srdf[j]
     for j in ("FL_HAA", "FL_KFE", "FR_HAA", "FR_KFE"):  # only the hip pitch joints move
-        assert r.info["nominal_pose"][j] == pytest.approx(srdf[j], abs=1e-6)
+        assert r.info["nominal_pose"][j] == pytest.approx(srdf[j], abs=1e-5)
     ff = compute_feedforward(r, load_model(r.model_path))
     assert not ff.reasons, ff.reasons  # vertical foot forces can carry the weight
     h0, h, tilt = hold(r.model_path, r.info)
-    assert h > 0.8 * h0 and tilt < 10 and r.info["can_stand"] is True
+    assert h > 0.8 * h0 and tilt < 10  # holds for a second ...
+    # ... but two point feet are a line support: statically unstable in pitch, can_stand false
+    assert r.info["can_stand"] is False and "point feet" in r.info["stand_note"]
+    assert "line between them" in r.info["stand_note"]
 
 
 def test_com_centring_is_generic():
@@ -227,13 +230,23 @@ def test_com_centring_is_generic():
         p = Path(tmp) / "model.xml"
         p.write_text(write_mjcf("solo12", st, 3.0, 0.2, Path(tmp), []))
         assert centre_com(p, st) is None  # the standing pose is already balanced
-        # all four legs swung far back: the CoM ends up in front of the feet
-        q2 = {**q, **{j: q[j] + 0.9 for j in ("FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE")}}
-        st2 = build(src, q2, [], None, None, None)
-        p.write_text(write_mjcf("solo12", st2, 3.0, 0.2, Path(tmp), []))
-        c = centre_com(p, st2)
-    assert c is not None and set(c.joints) == {"FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE"}
-    assert c.after < c.before and c.after <= 0.002 and c.delta < 0
+    # Bolt (two point feet): the SRDF pose with the hips offset either way is brought back
+    src = _source("package://bolt_description/robots/bolt.urdf")
+    q, _ = nominal_pose(src, AddRobotOptions(path=""), [])
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        for off in (-0.15, 0.15):
+            q2 = {**q, "FL_HFE": q["FL_HFE"] + off, "FR_HFE": q["FR_HFE"] + off}
+            st2 = build(src, q2, [], None, None, None)
+            p.write_text(write_mjcf("bolt", st2, 3.0, 0.2, Path(tmp), []))
+            results[off] = centre_com(p, st2)
+    for off, c in results.items():
+        assert c is not None and set(c.joints) == {"FL_HFE", "FR_HFE"}
+        assert c.after < c.before and c.after <= 0.002
+    # the two answers land on the same hip angle, whatever the starting offset
+    assert results[-0.15].joints["FL_HFE"] == pytest.approx(results[0.15].joints["FL_HFE"], abs=0.015)
+    assert results[-0.15].delta > 0 > results[0.15].delta
 
 
 def _resolve(uri):

@@ -17,8 +17,10 @@ nominal_pose: {FL_HAA: -0.3, FL_HFE: 0.856598, FL_KFE: -1.5708, FR_HAA: 0.3, FR_
 nominal_height: 0.348098
 locked: {}
 termination: {kind: height, min_height: 0.174}
-can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.3442 of 0.3481 m, tilt 0.75 deg)
+can_stand: false
+stand_note: 'point feet: the support is the line between them, statically unstable in pitch (held 1 s
+  under PD (height 0.3442 of 0.3481 m, tilt 0.75 deg), but a line support tips over within seconds; balancing
+  needs the policy)'
 repairs: []
 notes: ['nominal pose: FL_HFE, FR_HFE turned by +0.0712 rad to put the centre of mass over the point-foot
     support (19.0 mm outside before, 0.0 mm after)']

@@ -13,7 +13,9 @@ batch per robot inside one jitted function). The MJX model is compiled from the 
 without the contact/force sensors the CPU backend adds (MJX cannot run body contact sensors):
 contacts are read from ``mjx.Data``'s contact list instead (a geom touches the floor when a
 contact between the two has ``dist < includemargin``), actuator forces from
-``actuator_force``. Both are collected after each substep, i.e. for the states 0..3 of the
+``actuator_force``. Semantics as on the CPU: foot contact per foot geom; a collision body
+(a body with a non-foot collision geom, the trunk first) touches when one of its non-foot
+geoms does; the trunk's touch terminates, T12 counts the touching bodies. Both are collected after each substep, i.e. for the states 0..3 of the
 policy step, like the CPU sensors (OR over substeps for contacts, mean of tau^2). The
 constraint solver's warm start is zeroed at every policy step, like the CPU backend.
 
@@ -228,9 +230,13 @@ class _Robot:
         self.act_ids = np.asarray(ph.act_ids)
         self.free_qadr, self.free_dadr = int(ph.free_qadr), int(ph.free_dadr)
         self.floor = int(ph.floor_geom)
-        trunk_geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == ph.trunk_body]
+        # collision bodies as the CPU backend defines them: bodies with a non-foot collision
+        # geom, the trunk first; a body "touches" when one of its non-foot geoms does
+        coll = np.asarray(ph.collision_geoms, np.int64)
+        tb = int(ph.trunk_body)
+        bodies = [tb] + sorted({int(model.geom_bodyid[g]) for g in coll} - {tb})
+        self.geom_to_body = (model.geom_bodyid[coll][:, None] == np.asarray(bodies)[None]).astype(np.float32)
         self.foot_geoms = np.asarray(ph.foot_geoms, np.int64)
-        self.trunk_geoms = np.asarray(trunk_geoms, np.int64)
         self.collision_geoms = np.asarray(ph.collision_geoms, np.int64)
         # --- per-environment bank (rows of the template env, padded to J_max / F_max)
         rows = slot.rows
@@ -284,7 +290,8 @@ class _Robot:
         mjx = _mjx()
         mx = self.mx
         substeps = self._substeps
-        foot, trunk, coll, floor = self.foot_geoms, self.trunk_geoms, self.collision_geoms, self.floor
+        foot, coll, floor = self.foot_geoms, self.collision_geoms, self.floor
+        g2b = jnp.asarray(self.geom_to_body)
         act = self.act_ids
 
         def touching(d, geoms):
@@ -303,18 +310,18 @@ class _Robot:
             d = d.replace(ctrl=u, qacc_warmstart=jnp.zeros_like(d.qacc_warmstart))
 
             def sub(carry, _):
-                d, cf, ct, cc, tau = carry
+                d, cf, cc, tau = carry
                 d = mjx.step(m, d)
                 cf = cf | touching(d, foot)
-                ct = ct | jnp.any(touching(d, trunk))
                 cc = cc | touching(d, coll)
                 tau = tau + d.actuator_force[act] ** 2
-                return (d, cf, ct, cc, tau), None
+                return (d, cf, cc, tau), None
 
-            init = (d, jnp.zeros(len(foot), bool), jnp.zeros((), bool), jnp.zeros(len(coll), bool),
+            init = (d, jnp.zeros(len(foot), bool), jnp.zeros(len(coll), bool),
                     jnp.zeros(len(act), d.qpos.dtype))
-            (d, cf, ct, cc, tau), _ = jax.lax.scan(sub, init, None, length=substeps)
-            return d, cf, ct, cc, tau / substeps
+            (d, cf, cc, tau), _ = jax.lax.scan(sub, init, None, length=substeps)
+            bodies = (cc.astype(jnp.float32) @ g2b) > 0.5 if len(coll) else jnp.zeros(g2b.shape[1], bool)
+            return d, cf, bodies[0], jnp.sum(bodies).astype(jnp.float32), tau / substeps
 
         fields = {k: v[pidx] for k, v in self.field_bank.items()}
         return jax.vmap(one_env)(fields, data, ctrl)
@@ -609,7 +616,7 @@ class MjxMultiRobotEnv:
             new_data.append(d)
             unstable.append(bad)
             trunk_contact.append(ct & ~bad)
-            n_col.append(jnp.sum(cc, axis=1).astype(jnp.float32) if cc.shape[1] else jnp.zeros(n))
+            n_col.append(jnp.where(bad, 0.0, cc))
             tau_sq.append(jnp.pad(jnp.where(bad[:, None], 0.0, tau), ((0, 0), (0, J - p.J))))
             contact.append(jnp.pad(cf & ~bad[:, None], ((0, 0), (0, F - cf.shape[1]))))
         unstable = self._cat(unstable)

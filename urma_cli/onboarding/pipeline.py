@@ -331,16 +331,12 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
         _compile_checks(tmp / "model.xml", opts.check_mjx)
         stand = stand_test(tmp / "model.xml", info["joints"], [j.nominal for j in st.joints])
+        point_biped = len(st.feet) < 3 and all(f.geom.kind == "sphere" for f in st.feet)
+        if point_biped and stand["stood"]:  # a line support: statically unstable in pitch
+            stand["stood"] = False
+            stand["line_support"] = True
         info["can_stand"] = bool(stand["stood"])
-        info["stand_note"] = (
-            f"holds the nominal pose for {stand['seconds']:g} s under PD (height {stand['height']} of "
-            f"{stand['start_height']} m, tilt {stand['tilt_deg']} deg)" if stand["stood"] else
-            f"falls under PD at the nominal pose within {stand['seconds']:g} s (height {stand['height']} of "
-            f"{stand['start_height']} m, tilt {stand['tilt_deg']} deg)"
-            + ("; point feet cannot balance statically" if all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
-               else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
-               if stand.get("stood_stiff") else "; falls even with 10x stiffer PD")
-            + _pendulum_note(st, kp))
+        info["stand_note"] = _stand_note(stand, st, kp)
         info["repairs"] = repairs
         info["notes"] = notes
         (tmp / "robot.yaml").write_text(dump_yaml(info))
@@ -364,6 +360,22 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         name=name, path=dest, structure=st, description=description, control=control or None,
         scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
         pose_source=pose_source, stand=stand, info=info, notes=notes)
+
+
+def _stand_note(stand: dict, st: Structure, kp: float) -> str:
+    """robot.yaml ``stand_note``: the 1 s PD hold and, when the robot cannot stand, why."""
+    held = (f"{stand['seconds']:g} s under PD (height {stand['height']} of {stand['start_height']} m, "
+            f"tilt {stand['tilt_deg']} deg)")
+    if stand["stood"]:
+        return f"holds the nominal pose for {held}"
+    if stand.get("line_support"):
+        return (f"point feet: the support is the line between them, statically unstable in pitch (held {held}, "
+                "but a line support tips over within seconds; balancing needs the policy)")
+    point = all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
+    why = ("; point feet cannot balance statically" if point
+           else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
+           if stand.get("stood_stiff") else "; falls even with 10x stiffer PD")
+    return f"falls under PD at the nominal pose within {held}{why}{_pendulum_note(st, kp)}"
 
 
 def _pendulum_note(st: Structure, kp: float) -> str:
