@@ -8,8 +8,8 @@ Sizes:
 - ``paper``: 16 robots, J_max 24 (Talos), F_max 6 (hexapod), minibatch 32,640 samples; the
   epoch has 16 minibatches (522,240 samples). Without ``--full`` only ``--paper-minibatches``
   of them are run (the per-sample cost is the same, memory and time are not).
-- ``cpu``: the cpu preset for one quadruped (J 12, F 4): 32 envs x 64 steps = 2,048 samples
-  in 4 minibatches.
+- ``cpu``: the cpu preset for one quadruped (J 12, F 4): 64 envs x 64 steps = 4,096 samples
+  in 4 minibatches (read from urma_cli.learn.config, so it follows the preset).
 
 The first call (compilation) is not timed; the figure is the median of ``--repeats`` timed
 epochs. Synthetic observations of the documented shapes are used (no environment).
@@ -26,6 +26,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from urma_cli.learn import ppo
+from urma_cli.learn.config import CPU_ENVS_PER_ROBOT, CPU_MINIBATCHES, CPU_ROLLOUT_STEPS
 from urma_cli.learn.networks import make_network, policy_param_count
 from urma_cli.learn.synthetic import synthetic_observation
 
@@ -75,7 +76,8 @@ def main() -> None:
     a = ap.parse_args()
     results = []
     if a.size in ("both", "cpu"):
-        results.append(dict(size="cpu", **bench(a.arch, 2048, 4, 12, 4, 1, a.repeats)))
+        results.append(dict(size="cpu", **bench(a.arch, CPU_ENVS_PER_ROBOT * CPU_ROLLOUT_STEPS, CPU_MINIBATCHES, 12, 4, 1,
+                                                   a.repeats)))
     if a.size in ("both", "paper"):
         n_mb = 16 if a.full else a.paper_minibatches
         results.append(dict(size="paper", **bench(a.arch, 32_640 * n_mb, n_mb, 24, 6, 16, a.repeats)))

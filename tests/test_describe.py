@@ -96,3 +96,17 @@ def test_robots_table(monkeypatch, capsys):
     code, out, err = run_cli(["robots"], monkeypatch, capsys)
     assert code == 0, err
     assert "unitree_a1" in out and "humanoid" in out and "a1.urdf" in out and "talos_reduced.urdf" in out
+
+
+def test_robots_table_at_80_columns(monkeypatch, capsys):
+    """Non-TTY output at 80 columns: one line per robot, nothing wrapped, source column dropped."""
+    monkeypatch.setenv("COLUMNS", "80")
+    code, out, err = run_cli(["robots"], monkeypatch, capsys)
+    assert code == 0, err
+    lines = out.splitlines()
+    assert max(len(x) for x in lines) <= 80
+    for name in robot_names():
+        assert sum(1 for x in lines if x.split() and x.split()[0] == name) == 1, name
+    assert "a1.urdf" not in out and "source column left out" in out
+    sb = next(x for x in lines if x.startswith("silver_badger"))
+    assert "(no obs)" in sb

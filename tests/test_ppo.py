@@ -133,3 +133,32 @@ def test_ppo_improves_toy_return():
     assert np.mean(returns[-3:]) > np.mean(returns[:2]) + 0.15, returns
     assert set(metrics) >= {"policy_loss", "value_loss", "approx_kl", "clip_fraction", "entropy",
                             "explained_variance", "action_std", "learning_rate", "grad_norm"}
+
+
+def test_first_update_is_small_with_warmup(tmp_path):
+    """Regression for the iteration-1 blow-up (approx KL ~195): Adam's first steps are
+    ``lr * sign(g)`` per parameter, which at lr 4e-4 moves URMA's mean by O(1) per step on real
+    Go2 data. The cpu preset's step-size warm-up keeps the first steps small; without it one
+    gradient step already gives a KL far above PPO's usual ~0.01."""
+    from dataclasses import replace
+
+    from urma_cli.learn.config import preset_config, with_overrides
+    from urma_cli.learn.trainer import Trainer
+
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=8, rollout_steps=32)
+    assert cfg.ppo.warmup_updates > 0
+    tr = Trainer(cfg, tmp_path / "run")
+    batch, _ = tr.collect()
+    tr.close()
+    params = tr.state.params
+    kls = {}
+    for warmup in (0, cfg.ppo.warmup_updates):
+        pc = replace(cfg.ppo, epochs=1, minibatches=1, warmup_updates=warmup)
+        opt = ppo.make_optimizer(pc)
+        update = ppo.make_update_fn(tr.net, opt, pc)
+        state, _ = update(ppo.TrainState(params, opt.init(params)), batch, pc.learning_rate, jax.random.key(0))
+        mean, log_std, _, _ = tr.net.apply(state.params, batch.obs)
+        logratio = ppo.gaussian_logp(mean, log_std, batch.actions, batch.obs.joint_mask) - batch.logp
+        kls[warmup] = float(jnp.mean(jnp.exp(logratio) - 1.0 - logratio))
+    assert kls[0] > 0.3, kls
+    assert kls[cfg.ppo.warmup_updates] < 0.01, kls

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Optional
 
@@ -16,7 +17,7 @@ err = Console(stderr=True)
 
 HELP = """Evaluate a trained run: per robot mean return, episode length, fall rate, xy/yaw tracking errors and mean |action|.
 
-Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
+Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. The reward's penalty curriculum stands where the run's training left it (the same for --compare; --final-penalties for the final coefficients). Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
 
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
 
@@ -86,6 +87,9 @@ def register(app: typer.Typer) -> None:
         plot: Optional[Path] = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
         as_json: bool = typer.Option(False, "--json", help="print a JSON list, one object per robot (and run)"),
         threads: int = typer.Option(0, "--threads", help="physics threads [default: all cores]"),
+        final_penalties: bool = typer.Option(False, "--final-penalties",
+                                             help="score with the final penalty coefficients instead of the "
+                                                  "curriculum where the (first) run's training left it"),
     ) -> None:
         from ..evaluate.evaluation import EvalConfig, evaluate
         from ..evaluate.policy import Policy
@@ -103,13 +107,15 @@ def register(app: typer.Typer) -> None:
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, transform=tcfg,
                          threads=threads)
         cfg.validate()
+        policies = [Policy(r) for r in runs]
+        if not final_penalties:  # every run is scored with the reward of the first run's curriculum
+            cfg = replace(cfg, curriculum_steps=policies[0].curriculum_steps)
         robot_set = resolve_robot_set(robots, exclude) if robots else resolve_robot_set(",".join(run.robots), exclude)
         labels = [r.label for r in runs]
         if len(set(labels)) < len(labels):
             labels = [f"{r.label}[{k}]" for k, r in enumerate(runs)]
         summaries: list[dict] = []
-        for r, label in zip(runs, labels):
-            policy = Policy(r)
+        for r, label, policy in zip(runs, labels, policies):
             unseen = [x.name for x in robot_set if x.name not in policy.train_robots]
             if not as_json:
                 console.print(f"[bold]urma eval[/] {label} ({policy.arch}, {policy.steps_per_robot} steps/robot) on "
@@ -139,7 +145,9 @@ def register(app: typer.Typer) -> None:
                 console.print("  ".join(f"{_label(k)} = {lab}" for k, lab in enumerate(labels)),
                               highlight=False)
             console.print(results_table(summaries, labels))
-            console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}"
+            reward = ("final penalty coefficients" if cfg.curriculum_steps is None
+                      else f"penalty curriculum at {cfg.curriculum_steps} steps/robot")
+            console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {reward}"
                           + "".join(f", {e}" for e in extra if e), highlight=False)
         if plot is not None:
             from ..evaluate.plotting import plot_eval

@@ -4,8 +4,15 @@ experiments as observation transformations (:mod:`.transforms`).
 Protocol (choices where SPEC is silent):
 
 - Actions are the policy mean (no sampling); randomisation, observation noise and dropout are
-  off and the reward uses the final penalty coefficients (``EnvConfig.evaluation()``), unless
-  ``randomize=True`` (then the robots' randomisation files apply, curriculum still off).
+  off (``EnvConfig.evaluation()``), unless ``randomize=True`` (then the robots' randomisation
+  files apply).
+- Reward: the penalty curriculum stands where the (first) evaluated run's training left it
+  (``curriculum_steps``: its steps per robot, plus the parent's for a fine-tuning run), so the
+  return is the one the run was optimising; every compared run is scored with that same
+  reward. A run past the curriculum length T (12M steps for most robots) gets the final
+  coefficients, as does ``curriculum_steps=None`` (``--final-penalties``). Without this a short
+  CPU run scores 0 everywhere: the sum of rewards is clipped at 0 per step and the final
+  penalties outweigh the tracking terms of an early policy.
 - ``episodes`` environments per robot each run exactly one episode of at most
   ``seconds * 50`` policy steps (default 20 s = 1000 steps, the training episode length);
   rows that end early (a fall) are reset by the env and ignored from then on.
@@ -46,6 +53,7 @@ class EvalConfig:
     transform: TransformConfig = field(default_factory=TransformConfig)
     threads: int = 0
     command_resample_prob: float = 0.002
+    curriculum_steps: int | None = None   # None: final penalty coefficients
 
     @property
     def max_steps(self) -> int:
@@ -117,8 +125,12 @@ def make_env(robots, cfg: EvalConfig):
 
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0)
-    env_cfg = EnvConfig(curriculum=False, **kw) if cfg.randomize else EnvConfig.evaluation(**kw)
-    return MultiRobotEnv(list(robots), env_cfg, seed=cfg.seed)
+    ramp = cfg.curriculum_steps is not None
+    env_cfg = EnvConfig(curriculum=ramp, **kw) if cfg.randomize else EnvConfig.evaluation(curriculum=ramp, **kw)
+    env = MultiRobotEnv(list(robots), env_cfg, seed=cfg.seed)
+    if ramp:
+        env.set_global_step(int(cfg.curriculum_steps))
+    return env
 
 
 def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int, int], None] | None = None
@@ -177,7 +189,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         ret[active] = env.episode_return[active]
         length[active] = steps[active]
     steps = np.maximum(steps, 1)
-    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize, **cfg.transform.describe()}
+    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
+                "curriculum_steps": cfg.curriculum_steps, **cfg.transform.describe()}
     out = []
     for r_i, name in enumerate(names):
         rows = env.robot_index == r_i

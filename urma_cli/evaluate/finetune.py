@@ -155,9 +155,7 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path):
     try:
         state, _ = load_checkpoint(parent.checkpoint, trainer.state)
         trainer.state = ppo.TrainState(state.params, trainer.optimizer.init(state.params))
-        conf = load_yaml(run_dir / "config.yaml")
-        conf["finetune"] = record
-        write_yaml(run_dir / "config.yaml", conf)
+        _record(run_dir, record)
     except BaseException:
         trainer.close()
         raise
@@ -177,4 +175,12 @@ def resume_finetune(run_dir: Path):
     # config.yaml rounds floats to 6 digits; the exact lr is the parent's divided by 3
     lr = float(rec["parent_learning_rate"]) / float(rec.get("learning_rate_divisor", LR_DIVISOR))
     cfg = replace(cfg, ppo=replace(cfg.ppo, learning_rate=lr))
-    return Trainer(cfg, run_dir, resume=True, env_factory=_env_factory(conf["finetune"]))
+    trainer = Trainer(cfg, run_dir, resume=True, env_factory=_env_factory(rec))
+    _record(run_dir, rec)  # the trainer rewrites config.yaml on resume
+    return trainer
+
+
+def _record(run_dir: Path, record: dict[str, Any]) -> None:
+    conf = load_yaml(Path(run_dir) / "config.yaml")
+    conf["finetune"] = record
+    write_yaml(Path(run_dir) / "config.yaml", conf)

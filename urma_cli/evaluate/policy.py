@@ -115,9 +115,19 @@ class Policy:
         self.f_max = int(meta.get("f_max", net_rec.get("f_max", 1)))
         self.train_robots = list(meta.get("robots", self.cfg.robots))
         self.steps_per_robot = int(meta.get("steps_per_robot", 0))
+        ft = run.config.get("finetune") or {}
+        # where the run's reward curriculum stands (a fine-tuning run continues its parent's)
+        self.curriculum_steps = self.steps_per_robot + int(ft.get("curriculum_offset", 0))
         if self.j_max <= 0:
             raise UrmaError("checkpoint does not record j_max", path=run.checkpoint)
-        self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=self.cfg.layer_norm),
+        # the baselines' widths are sized per robot set at training time (config.yaml: network)
+        widths = {}
+        if net_rec.get("head_width"):
+            widths["head_width"] = int(net_rec["head_width"])
+        if net_rec.get("padding_core"):
+            widths["padding_core"] = tuple(int(w) for w in net_rec["padding_core"])
+        layer_norm = bool(net_rec.get("layer_norm", self.cfg.layer_norm))
+        self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=layer_norm, **widths),
                                         j_max=self.j_max, num_robots=len(self.train_robots))
         self.params = load_params(run.checkpoint, meta)
         try:  # shapes and structure must fit the network the run describes

@@ -27,6 +27,11 @@ from .networks import ARCHS
 from .ppo import PPOConfig
 
 PRESETS = ("paper", "cpu")
+CPU_ENVS_PER_ROBOT = 64
+CPU_ROLLOUT_STEPS = 64
+CPU_EPOCHS = 2
+CPU_MINIBATCHES = 4
+CPU_WARMUP_UPDATES = 80
 
 
 @dataclass(frozen=True)
@@ -88,8 +93,9 @@ def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = 
         return TrainConfig(robots=robots, arch=arch, preset=preset, steps=100_000_000, envs_per_robot=3,
                            rollout_steps=10_880, checkpoint_every=5_000_000,
                            ppo=PPOConfig(epochs=10, minibatches=16))
-    return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=32,
-                       rollout_steps=64, checkpoint_every=250_000, ppo=PPOConfig(epochs=4, minibatches=4))
+    return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=CPU_ENVS_PER_ROBOT,
+                       rollout_steps=CPU_ROLLOUT_STEPS, checkpoint_every=250_000,
+                       ppo=PPOConfig(epochs=CPU_EPOCHS, minibatches=CPU_MINIBATCHES, warmup_updates=CPU_WARMUP_UPDATES))
 
 
 def default_preset() -> str:

@@ -105,6 +105,28 @@ class AttentionEncoder(nn.Module):
         return z.reshape(z.shape[0], -1), emb, tau
 
 
+class ConcatDense(nn.Module):
+    """``Dense(concat([broadcast(core), emb_j, g_j]))`` per joint, computed without the concatenation.
+
+    The parameters are exactly ``nn.Dense``'s (``kernel`` [C + E + G, width], ``bias``), but the
+    core latent, which is the same for every joint of a sample, is multiplied once per sample
+    instead of once per joint: ``core @ K_c`` [B, width] is broadcast and added to
+    ``emb_j @ K_e + g_j @ K_g`` [B, J, width]. Same values (up to float rounding), ~180k fewer
+    multiply-adds per sample for 12 joints (the per-joint decoder is the largest cost of the
+    update on the CPU).
+    """
+
+    features: int
+
+    @nn.compact
+    def __call__(self, core, emb, g):
+        c, e = core.shape[-1], emb.shape[-1]
+        kernel = self.param("kernel", nn.initializers.lecun_normal(), (c + e + g.shape[-1], self.features))
+        bias = self.param("bias", nn.initializers.zeros, (self.features,))
+        per_sample = core @ kernel[:c] + bias
+        return per_sample[:, None, :] + emb @ kernel[c:c + e] + g @ kernel[c + e:]
+
+
 class URMAActor(nn.Module):
     cfg: NetworkConfig
 
@@ -128,10 +150,7 @@ class URMAActor(nn.Module):
         g = nn.Dense(c.decoder, name="dec_desc_in")(obs.joint_desc)
         g = nn.elu(_norm(g, c.layer_norm, "dec_desc_ln"))
         g = nn.Dense(c.decoder, name="dec_desc_out")(g)  # [B, J, 128]
-        J = obs.joint_desc.shape[1]
-        core = jnp.broadcast_to(x[:, None, :], (x.shape[0], J, x.shape[-1]))
-        h = jnp.concatenate([core, jax.lax.stop_gradient(emb_j), g], axis=-1)
-        h = nn.Dense(c.decoder, name="mean_in")(h)
+        h = ConcatDense(c.decoder, name="mean_in")(x, jax.lax.stop_gradient(emb_j), g)
         h = nn.elu(_norm(h, c.layer_norm, "mean_ln"))
         mean = jnp.clip(nn.Dense(1, name="mean_out")(h)[..., 0], -MEAN_CLIP, MEAN_CLIP)
         log_std = nn.Dense(1, kernel_init=nn.initializers.zeros, bias_init=nn.initializers.zeros,

@@ -9,6 +9,18 @@ Choices where SPEC and paper are silent:
 - Value loss ``0.5 * (V - R)^2`` without value clipping, times the critic coefficient 1.0.
 - Advantages normalised per minibatch (mean 0, std 1), as the brief asks.
 - Adam with ``eps = 1e-5``; gradients clipped to a global norm of 5.0 before Adam.
+- Optional linear warm-up of the step size over the first ``warmup_updates`` gradient steps
+  (a factor ``min(1, (k + 1) / warmup_updates)`` on Adam's update, counted in the optimizer
+  state so that it survives resuming; the logged ``learning_rate`` is the annealed base rate).
+  Why: Adam's bias-corrected first steps are ``lr * sign(g)`` for every one of the ~860k
+  parameters, whatever the gradient's size, and in a wide network these coherent moves add up:
+  measured on Unitree Go2 (cpu preset batch, /tmp experiment in the learner's report) one
+  step at lr 4e-4 moved the policy mean by 0.76 (std 1.0) on average and gave approx KL 4.2;
+  16 such steps gave the KL ~195 of iteration 1. At lr 1e-4 the first step gave KL 0.29, i.e.
+  KL grows with lr^2 — it is the step size, not a scale problem of observations
+  (all within ~[-2, 2]), advantages (normalised per minibatch) or the value loss (actor and
+  critic are separate networks; value_coef 0 gave the same first-step KL). ``warmup_updates``
+  is 0 (off) for the paper preset, whose numbers are SPEC §5's; the cpu preset uses it.
 - The learning rate is an explicit input of every update (``optax.inject_hyperparams``), so
   the linear annealing follows environment steps (4e-4 -> 0 over the step budget), survives
   resuming unchanged and is logged exactly.
@@ -45,6 +57,7 @@ class PPOConfig:
     epochs: int = 10
     minibatches: int = 16
     adam_eps: float = 1e-5
+    warmup_updates: int = 0  # gradient steps of linear step-size warm-up (0 = none)
 
 
 class TrainState(NamedTuple):
@@ -65,7 +78,11 @@ class Batch(NamedTuple):
 
 def make_optimizer(cfg: PPOConfig) -> optax.GradientTransformation:
     def build(learning_rate):
-        return optax.chain(optax.clip_by_global_norm(cfg.max_grad_norm), optax.adam(learning_rate, eps=cfg.adam_eps))
+        parts = [optax.clip_by_global_norm(cfg.max_grad_norm), optax.adam(learning_rate, eps=cfg.adam_eps)]
+        if cfg.warmup_updates > 0:
+            w = float(cfg.warmup_updates)
+            parts.append(optax.scale_by_schedule(lambda k: jnp.minimum(1.0, (k + 1.0) / w)))
+        return optax.chain(*parts)
 
     return optax.inject_hyperparams(build)(learning_rate=cfg.learning_rate)
 

@@ -11,7 +11,17 @@ Besides the fields of the registry docstring, robot.yaml records ``locked`` (joi
 ``--fix`` and their value), ``repairs`` (inertias/masses changed so MuJoCo accepts them) and
 ``notes`` (defaults used, meshes replaced, ...). ``can_stand`` comes from a one-second hold of
 the nominal pose under the position actuators (zero action); when it fails, the same hold with
-10x stiffer PD says whether the model or the gains are the reason (``stand_note``).
+10x stiffer PD says whether the model or the gains are the reason (``stand_note``; for a
+two-legged robot on soles also the inverted-pendulum numbers ``m g h_com`` against kp). A
+robot on two point feet is ``can_stand: false`` even when it survives that second: its support
+is a line, statically unstable in pitch (Bolt tips over after about 4 s).
+
+Order of the steps (chosen here): nominal pose (SRDF / keyframe) → structure → for point-foot
+robots whose CoM is outside the support, the hip-pitch centring of :mod:`.balance` and the
+structure again → description (Pinocchio) → scaffold (:mod:`.scaffold`) → model.xml → for
+robots not in the paper's table (and without ``--kp``) the gravity floor on kp (scaffold
+module docstring; the model is written again with the raised gains) → MuJoCo/MJX compile →
+stand test → robot.yaml.
 """
 
 from __future__ import annotations
