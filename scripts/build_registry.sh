@@ -24,8 +24,9 @@ urma add-robot package://romeo_description/urdf/romeo.urdf --name romeo --fix 'N
 urma add-robot package://icub_description/robots/icub.urdf --name icub --fix 'neck_*,*_wrist_*' "${OPTS[@]}"
 # Simple humanoid (example-robot-data): the 5th humanoid. Its SRDF half_sitting lies outside the URDF's
 # joint ranges, so sources/simple_humanoid.srdf gives an upright pose; the waist pitch (30 N m cannot
-# hold the upper body) and the wrists are locked (22 joints left)
-urma add-robot package://simple_humanoid_description/urdf/simple_humanoid.urdf --name simple_humanoid --srdf sources/simple_humanoid.srdf --fix 'WAIST_P,*_WRIST_*' "${OPTS[@]}"
+# hold the upper body) and the wrists are locked (22 joints left); the pelvis link BODY carries a 1 m
+# test cylinder and box (for a Pinocchio collision test), dropped with --no-collision
+urma add-robot package://simple_humanoid_description/urdf/simple_humanoid.urdf --name simple_humanoid --srdf sources/simple_humanoid.srdf --fix 'WAIST_P,*_WRIST_*' --no-collision BODY "${OPTS[@]}"
 # The paper's robots no package ships (sources/README.md); MJCF keyframe "home" = nominal pose
 urma add-robot sources/silver_badger.xml --name silver_badger --no-foot-observations "${OPTS[@]}"
 urma add-robot sources/hexapod.xml --name hexapod "${OPTS[@]}"

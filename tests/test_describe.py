@@ -108,5 +108,5 @@ def test_robots_table_at_80_columns(monkeypatch, capsys):
     for name in robot_names():
         assert sum(1 for x in lines if x.split() and x.split()[0] == name) == 1, name
     assert "a1.urdf" not in out and "source column left out" in out
-    sb = next(x for x in lines if x.startswith("silver_badger"))
+    sb = next(x for x in lines if x.split() and x.split()[0] == "silver_badger")
     assert "(no obs)" in sb

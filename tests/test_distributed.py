@@ -3,7 +3,7 @@ single-device one up to floating-point tolerance.
 
 Runs in a subprocess with ``XLA_FLAGS=--xla_force_host_platform_device_count=2`` (the flag must
 be set before JAX starts, and must not leak into the other tests). In that process the same
-training (unitree_a1, every randomisation on, 2 envs, 2 iterations of 4 steps, one PPO
+training (unitree_a1, the ``single`` MLP policy to keep the compile short, every randomisation on, 2 envs, 2 iterations of 4 steps, one PPO
 gradient step per iteration) runs once on a 1-device mesh and once on a 2-device mesh with
 the environments sharded over both; parameters, metrics and the environment state are
 compared.
@@ -31,8 +31,11 @@ from urma_cli.learn.jax_trainer import MjxTrainer
 from urma_cli.env.mjx_backend import MjxConfig
 
 assert len(jax.devices()) == 2, jax.devices()
-cfg = with_overrides(preset_config("cpu", ["unitree_a1"], "urma"), envs_per_robot=2, rollout_steps=4,
+cfg = with_overrides(preset_config("cpu", ["unitree_a1"], "single"), envs_per_robot=2, rollout_steps=4,
                      epochs=1, minibatches=1, steps=16, seed=3)
+import dataclasses
+if hasattr(cfg.ppo, "warmup_updates"):  # full-size Adam steps, so that training visibly moves the weights
+    cfg = dataclasses.replace(cfg, ppo=dataclasses.replace(cfg.ppo, warmup_updates=0))
 out = {}
 for ndev in (1, 2):
     with tempfile.TemporaryDirectory() as d:
@@ -64,10 +67,7 @@ def test_two_devices_match_one_device(tmp_path: Path):
     if "unitree_a1" not in robot_names():
         pytest.skip("robot 'unitree_a1' is not in the registry")
     env = dict(os.environ)
-    # two host devices; cheaper XLA optimisation (compile time dominates this tiny run, and both
-    # runs being compared use the same flags)
-    env["XLA_FLAGS"] = (env.get("XLA_FLAGS", "") + " --xla_force_host_platform_device_count=2"
-                        " --xla_backend_optimization_level=0 --xla_llvm_disable_expensive_passes=true").strip()
+    env["XLA_FLAGS"] = (env.get("XLA_FLAGS", "") + " --xla_force_host_platform_device_count=2").strip()
     env["JAX_PLATFORMS"] = "cpu"
     proc = subprocess.run([sys.executable, "-c", SCRIPT], env=env, cwd=tmp_path, capture_output=True, text=True,
                           timeout=900)

@@ -430,3 +430,33 @@ def test_stored_command_reproduces_registry_robot(tmp_path, monkeypatch, capsys)
     assert code == 0, err
     for f in sorted(p.name for p in r.path.iterdir()):
         assert (tmp_path / "unitree_a1" / f).read_bytes() == (r.path / f).read_bytes(), f
+
+
+def test_registry_mix_and_fifth_humanoid():
+    """The paper's mix: 9 quadrupeds, 1 biped, 5 humanoids, 1 hexapod (+ held-out honey_badger);
+    simple_humanoid has legs and arms, an upright pose from sources/, its pelvis test geometry
+    dropped (--no-collision) and a size from its joint anchors."""
+    robots = [load_robot(n) for n in robot_names()]
+    train = [r for r in robots if not r.info.get("held_out")]
+    count = {m: sum(r.morphology == m for r in train) for m in ("quadruped", "biped", "humanoid", "hexapod")}
+    assert count == {"quadruped": 9, "biped": 1, "humanoid": 5, "hexapod": 1} and len(train) == 16
+    assert [r.name for r in robots if r.info.get("held_out")] == ["honey_badger"]
+    h = load_robot("simple_humanoid")
+    assert h.morphology == "humanoid" and len(h.joints) == 22
+    assert any("ARM" in j for j in h.joints) and sum("LEG" in j for j in h.joints) == 12
+    assert h.info["source"]["pose"].startswith("simple_humanoid.srdf#standing")
+    assert any("--no-collision" in n for n in h.info["notes"])
+    assert 1.0 < h.size[2] < 1.4 and h.size[1] < 0.6  # not the 2 m test box
+    m = load_model(h.model_path)
+    assert all(m.geom_bodyid[g] != m.body("BODY").id for g in range(m.ngeom) if m.geom_contype[g] == 0
+               and m.geom_conaffinity[g] == 1)
+
+
+def test_no_collision_pattern_must_match(tmp_path):
+    from urma_cli.errors import UrmaError
+    from urma_cli.onboarding.pipeline import AddRobotOptions, add_robot
+
+    with pytest.raises(UrmaError, match="--no-collision pattern 'nothing_\\*' matches no link"):
+        add_robot(AddRobotOptions(path="package://solo_description/robots/solo.urdf", name="x",
+                                  no_collision=["nothing_*"], out=str(tmp_path)))
+    assert not list(tmp_path.iterdir())

@@ -139,7 +139,7 @@ def test_first_update_is_small_with_warmup(tmp_path):
     """Regression for the iteration-1 blow-up (approx KL ~195): Adam's first steps are
     ``lr * sign(g)`` per parameter, which at lr 4e-4 moves URMA's mean by O(1) per step on real
     Go2 data. The cpu preset's step-size warm-up keeps the first steps small; without it one
-    gradient step already gives a KL far above PPO's usual ~0.01."""
+    gradient step at the paper's lr 4e-4 already gives a KL far above PPO's usual ~0.01."""
     from dataclasses import replace
 
     from urma_cli.learn.config import preset_config, with_overrides
@@ -153,7 +153,7 @@ def test_first_update_is_small_with_warmup(tmp_path):
     params = tr.state.params
     kls = {}
     for warmup in (0, cfg.ppo.warmup_updates):
-        pc = replace(cfg.ppo, epochs=1, minibatches=1, warmup_updates=warmup)
+        pc = replace(cfg.ppo, epochs=1, minibatches=1, warmup_updates=warmup, learning_rate=4e-4)
         opt = ppo.make_optimizer(pc)
         update = ppo.make_update_fn(tr.net, opt, pc)
         state, _ = update(ppo.TrainState(params, opt.init(params)), batch, pc.learning_rate, jax.random.key(0))
@@ -162,3 +162,13 @@ def test_first_update_is_small_with_warmup(tmp_path):
         kls[warmup] = float(jnp.mean(jnp.exp(logratio) - 1.0 - logratio))
     assert kls[0] > 0.3, kls
     assert kls[cfg.ppo.warmup_updates] < 0.01, kls
+
+    # KL early stop: the first step (KL 0 before it) is taken, the second sees KL > target and
+    # it and the two steps after it are skipped (Adam's step count stays at 1)
+    pc = replace(cfg.ppo, epochs=2, minibatches=2, warmup_updates=0, learning_rate=4e-4, target_kl=1e-3)
+    opt = ppo.make_optimizer(pc)
+    state, m = ppo.make_update_fn(tr.net, opt, pc)(ppo.TrainState(params, opt.init(params)), batch, 4e-4,
+                                                   jax.random.key(0))
+    assert float(m["kl_stop_fraction"]) == 0.75
+    counts = [int(x) for x in jax.tree_util.tree_leaves(state.opt_state) if getattr(x, "dtype", None) == jnp.int32]
+    assert counts and all(c == 1 for c in counts), counts

@@ -4,7 +4,8 @@ morphology: humanoid
 held_out: false
 source: {file: 'package://simple_humanoid_description/urdf/simple_humanoid.urdf', format: urdf, pose: simple_humanoid.srdf#standing
     + hip pitch -0.0641 rad (CoM over the support), command: 'urma add-robot package://simple_humanoid_description/urdf/simple_humanoid.urdf
-    --name simple_humanoid --srdf sources/simple_humanoid.srdf --fix ''WAIST_P,*_WRIST_*'''}
+    --name simple_humanoid --srdf sources/simple_humanoid.srdf --fix ''WAIST_P,*_WRIST_*'' --no-collision
+    BODY'}
 trunk: BODY
 joints: [RLEG_HIP_R, RLEG_HIP_P, RLEG_HIP_Y, RLEG_KNEE, RLEG_ANKLE_P, RLEG_ANKLE_R, LLEG_HIP_R, LLEG_HIP_P,
   LLEG_HIP_Y, LLEG_KNEE, LLEG_ANKLE_P, LLEG_ANKLE_R, WAIST_R, CHEST, RARM_SHOULDER_P, RARM_SHOULDER_R,
@@ -25,9 +26,11 @@ locked: {RARM_WRIST_Y: 0.0, RARM_WRIST_P: 0.0, RARM_WRIST_R: 0.0, LARM_WRIST_Y: 
 termination: {kind: height, min_height: 0.3391}
 can_stand: false
 stand_note: 'point feet: the support is the line between them, statically unstable in pitch (held 1 s
-  under PD (height 0.6358 of 0.6782 m, tilt 7.52 deg), but a line support tips over within seconds; balancing
+  under PD (height 0.6384 of 0.6782 m, tilt 11.92 deg), but a line support tips over within seconds; balancing
   needs the policy)'
 repairs: []
-notes: ['nominal pose: RLEG_HIP_P, LLEG_HIP_P turned by -0.0641 rad to put the centre of mass over the
-    point-foot support (32.1 mm outside before, 0.0 mm after)', 'kp raised from 81.7818 to 137.32 (kd
-    2.0445 -> 3.4329): the nominal stance needs up to 20.6 N m, static sag <= 0.15 rad']
+notes: ['the source has no collision geometry: capsules along the links (skeleton) used', 'link ''BODY'':
+    2 collision shape(s) dropped (--no-collision)', 'nominal pose: RLEG_HIP_P, LLEG_HIP_P turned by -0.0641
+    rad to put the centre of mass over the point-foot support (32.1 mm outside before, 0.0 mm after)',
+  'kp raised from 64.286 to 137.32 (kd 1.4286 -> 3.0516): the nominal stance needs up to 20.6 N m, static
+    sag <= 0.15 rad']

@@ -36,6 +36,10 @@ def add_robot(
     pose: Optional[str] = typer.Option(None, "--pose", help="Nominal pose: SRDF group_state (URDF) or keyframe (MJCF); default standing / half_sitting / home / ..."),
     srdf: Optional[str] = typer.Option(None, "--srdf", help="SRDF file (default: ../srdf/<name>.srdf beside the model)."),
     fix: Optional[str] = typer.Option(None, "--fix", help="Comma-separated joint globs to lock at their nominal value (hands, head, ...)."),
+    no_collision: Optional[str] = typer.Option(
+        None, "--no-collision",
+        help="Comma-separated link globs whose collision shapes are dropped (mass and visuals stay), for "
+             "test or placeholder geometry in a source file."),
     out: Optional[str] = typer.Option(None, "--out", help="Folder to write <name>/ into (default: the registry robots/)."),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing robot of that name."),
     kp: Optional[float] = typer.Option(None, "--kp", help="Override the scaffolded kp."),
@@ -60,10 +64,11 @@ def add_robot(
 
     console = Console(stderr=json_out)
     command = _command(path, name=name, like=like, morphology=morphology, feet=feet, trunk=trunk, pose=pose,
-                       srdf=srdf, fix=fix, kp=kp, kd=kd, sigma_a=sigma_a, held_out=held_out,
+                       srdf=srdf, fix=fix, no_collision=no_collision, kp=kp, kd=kd, sigma_a=sigma_a, held_out=held_out,
                        no_foot_observations=no_foot_observations)
     opts = AddRobotOptions(path=path, name=name, like=like, morphology=morphology, feet=_split(feet) or None,
-                           trunk=trunk, pose=pose, srdf=srdf, fix=_split(fix), out=out, force=force, kp=kp,
+                           trunk=trunk, pose=pose, srdf=srdf, fix=_split(fix),
+                           no_collision=_split(no_collision), out=out, force=force, kp=kp,
                            kd=kd, sigma_a=sigma_a, held_out=held_out,
                            foot_observations=not no_foot_observations, command=command)
     t0 = time.perf_counter()

@@ -24,7 +24,7 @@ With no options besides --robots it picks the preset for the hardware (paper on 
 
 [bold]--preset paper[/]: paper table 4 exactly: 3 envs/robot x 10,880-step rollouts (522,240 samples for 16 robots), minibatch 2,040 samples/robot (16 minibatches), 10 epochs, lr 4e-4 -> 0 over 100M steps/robot, checkpoint every 5M steps/robot.
 
-[bold]--preset cpu[/]: sized by measurement on this project's 2-core machine: one epoch of the URMA update ran at ~6.9k samples/s (idle machine, ~1.9k when loaded), env + policy inference for 32 Go2 envs at ~2.6-3.7k steps/s, so the learner is the bottleneck: 32 envs/robot x 64-step rollouts, 4 epochs x 4 minibatches, 20M steps/robot, checkpoint every 250k steps/robot.
+[bold]--preset cpu[/]: sized by measurement on this project's loaded 2-core machine (see urma_cli/learn/config.py): the update is the bottleneck, so 64 envs/robot x 64-step rollouts (4,096 samples/robot), 2 epochs x 4 minibatches, lr 1e-4 -> 0 over 20M steps/robot with a linear warm-up over the first 80 gradient steps, checkpoint every 250k steps/robot. Why: Adam's first steps at the paper's lr 4e-4 moved the policy by approx KL ~195 in iteration 1 (warm-up: 0.003), and with 1,024-sample minibatches lr 4e-4 kept KL at 0.04-0.15 with clip fractions 0.5-0.7 and the gait collapsed; lr 1e-4 keeps KL near 0.01. Measured ~360-720 steps/s under load for Unitree Go2.
 
 Explicit options override the preset. The run folder holds config.yaml, metrics.csv, tensorboard/, checkpoints/ and curves.png. Ctrl-C (or SIGTERM) saves a checkpoint and exits; --resume continues from the newest one.
 """
@@ -102,6 +102,8 @@ def register(app: typer.Typer) -> None:
         rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration"),
         epochs: Optional[int] = typer.Option(None, "--epochs", help="PPO epochs per iteration"),
         minibatches: Optional[int] = typer.Option(None, "--minibatches", help="PPO minibatches per epoch"),
+        learning_rate: Optional[float] = typer.Option(None, "--learning-rate",
+                                                      help="initial learning rate (annealed linearly to 0 over --steps)"),
         seed: Optional[int] = typer.Option(None, "--seed", help="random seed [default: 0]"),
         run_dir: Optional[Path] = typer.Option(None, "--run-dir",
                                                help="run folder [default: runs/<YYYYmmdd-HHMMSS>-<arch>]"),
@@ -129,7 +131,7 @@ def register(app: typer.Typer) -> None:
 
         overrides = dict(steps=steps, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, seed=seed,
                          checkpoint_every=checkpoint_every, epochs=epochs, minibatches=minibatches,
-                         env_threads=threads)
+                         learning_rate=learning_rate, env_threads=threads)
         if resume:
             if run_dir is None:
                 run_dir = newest_run_dir()

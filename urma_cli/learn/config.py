@@ -8,13 +8,27 @@ samples is ``steps * len(robots)``.
 (522,240 samples with 16 robots), minibatch 2,040 samples per robot (32,640 with 16 robots,
 i.e. 16 minibatches), 10 epochs, 100M steps per robot.
 
-``cpu`` was sized by measurement on this project's 2-core CPU machine
-(benchmarks/bench_learner.py; ``rollout_seconds``/``update_seconds`` in metrics.csv): one epoch
-of the URMA update ran at ~6.9k samples/s (J=12, idle machine; ~1.9k samples/s while colleagues
-loaded the cores), env + policy inference for 32 Unitree Go2 envs at ~2.6-3.7k policy steps/s.
-The learner is the bottleneck, so 32 envs per robot x 64 steps (2,048 samples per robot),
-4 epochs of 4 minibatches: one iteration is ~1.5 s idle (~4.5 s loaded) for one robot. The
-budget, 20M steps per robot, is far more than an hour on this machine; the lr anneals over it.
+``cpu`` was sized by measurement on this project's 2-core CPU machine, shared with other jobs
+(load average 6-9 during the measurements; benchmarks/bench_learner.py and the
+``rollout_seconds``/``update_seconds``/``approx_kl``/``clip_fraction`` columns of metrics.csv
+of short Unitree Go2 runs):
+
+- Throughput. The update is the bottleneck: the earlier 32 envs x 64 steps with 4 epochs x 4
+  minibatches spent ~0.6 s in the rollout and 3.5-4.5 s in the update (~450 steps/s). No jit
+  recompiles happen after the first iteration (update_seconds is flat), the cost is the
+  per-joint decoder (computed per sample and joint); its first layer no longer multiplies the
+  shared core latent once per joint (networks.ConcatDense). Now 64 envs x 64 steps = 4,096
+  samples, 2 epochs x 4 minibatches of 1,024: the same 8k sample-gradients per iteration for
+  twice the samples; measured 2.3-4.6 s rollout + 3.2-8.5 s update per iteration under load,
+  ~360-720 steps/s (vs ~450 before with the machine less loaded).
+- Step size. Adam's first steps are ``lr * sign(g)`` per parameter; at 4e-4 one step moved
+  the policy mean by 0.76 (approx KL 4.2) and iteration 1 reached KL ~195. A linear warm-up
+  over the first 80 gradient steps (10 iterations) gives KL 0.003 in iteration 1. After the
+  warm-up, lr 4e-4 with 1,024-sample minibatches still gave KL 0.04-0.15 and clip fractions
+  0.5-0.7 per iteration (the paper's minibatches are 32x larger, their gradients far less
+  noisy), and the episode length collapsed (265 -> 31); KL scales with lr^2 (first-step KL
+  4.2 at 4e-4, 0.29 at 1e-4), so lr 1e-4 (KL ~0.01) is the cpu preset's rate.
+- Budget 20M steps per robot (far more than an hour here); the lr anneals over it.
 """
 
 from __future__ import annotations
@@ -32,6 +46,9 @@ CPU_ROLLOUT_STEPS = 64
 CPU_EPOCHS = 2
 CPU_MINIBATCHES = 4
 CPU_WARMUP_UPDATES = 80
+CPU_LEARNING_RATE = 4e-4
+CPU_ADAPTIVE_KL = 0.01
+CPU_TARGET_KL = 0.02
 
 
 @dataclass(frozen=True)
@@ -95,7 +112,9 @@ def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = 
                            ppo=PPOConfig(epochs=10, minibatches=16))
     return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=CPU_ENVS_PER_ROBOT,
                        rollout_steps=CPU_ROLLOUT_STEPS, checkpoint_every=250_000,
-                       ppo=PPOConfig(epochs=CPU_EPOCHS, minibatches=CPU_MINIBATCHES, warmup_updates=CPU_WARMUP_UPDATES))
+                       ppo=PPOConfig(epochs=CPU_EPOCHS, minibatches=CPU_MINIBATCHES, warmup_updates=CPU_WARMUP_UPDATES,
+                                     learning_rate=CPU_LEARNING_RATE, target_kl=CPU_TARGET_KL,
+                                     adaptive_kl=CPU_ADAPTIVE_KL))
 
 
 def default_preset() -> str:
@@ -122,6 +141,8 @@ def validate(cfg: TrainConfig) -> None:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:
         raise UrmaError("epochs and minibatches must be positive")
+    if not cfg.ppo.learning_rate >= 0:
+        raise UrmaError(f"--learning-rate must be >= 0 (got {cfg.ppo.learning_rate})")
     if cfg.batch_size < cfg.ppo.minibatches:
         raise UrmaError(f"batch of {cfg.batch_size} samples is smaller than {cfg.ppo.minibatches} minibatches")
     if cfg.arch == "single" and len(cfg.robots) != 1:

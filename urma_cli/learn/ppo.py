@@ -21,6 +21,16 @@ Choices where SPEC and paper are silent:
   (all within ~[-2, 2]), advantages (normalised per minibatch) or the value loss (actor and
   critic are separate networks; value_coef 0 gave the same first-step KL). ``warmup_updates``
   is 0 (off) for the paper preset, whose numbers are SPEC §5's; the cpu preset uses it.
+- Optional KL early stop (``target_kl`` > 0): each minibatch's approx KL is measured at the
+  parameters before its gradient step (the forward pass of the loss); once it exceeds
+  ``target_kl`` that step and all later steps of the iteration are skipped (parameters and
+  Adam state unchanged; jit-friendly, no data-dependent control flow). ``kl_stop_fraction``
+  is the fraction of skipped steps. 0 (off) for the paper preset.
+- Optional KL-adaptive step size (``adaptive_kl`` > 0, applied by the trainer between
+  iterations, :func:`urma_cli.learn.trainer.adapt_lr_scale`): a factor <= 1 on the annealed
+  rate, /1.5 when an iteration's KL exceeds 2 x ``adaptive_kl``, x1.5 (up to 1) below half of
+  it; saved in checkpoints; the logged ``learning_rate`` is the rate actually used and
+  ``lr_scale`` the factor. 0 (off) for the paper preset.
 - The learning rate is an explicit input of every update (``optax.inject_hyperparams``), so
   the linear annealing follows environment steps (4e-4 -> 0 over the step budget), survives
   resuming unchanged and is logged exactly.
@@ -58,6 +68,8 @@ class PPOConfig:
     minibatches: int = 16
     adam_eps: float = 1e-5
     warmup_updates: int = 0  # gradient steps of linear step-size warm-up (0 = none)
+    target_kl: float = 0.0  # skip the iteration's remaining gradient steps above this KL (0 = never)
+    adaptive_kl: float = 0.0  # trainer scales the lr down/up (<= 1x) towards this iteration KL (0 = off)
 
 
 class TrainState(NamedTuple):
@@ -177,18 +189,24 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig)
         opt_state.hyperparams["learning_rate"] = jnp.asarray(lr, jnp.float32)
         state = TrainState(state.params, opt_state)
 
-        def minibatch_step(st: TrainState, idx):
+        def minibatch_step(carry, idx):
+            st, stopped = carry
             mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), batch)
             (_, stats), grads = grad_fn(st.params, mb)
             updates, opt_state = optimizer.update(grads, st.opt_state, st.params)
+            new = TrainState(optax.apply_updates(st.params, updates), opt_state)
+            if cfg.target_kl > 0:
+                stopped = stopped | (stats["approx_kl"] > cfg.target_kl)
+                new = jax.tree_util.tree_map(lambda a, b: jnp.where(stopped, a, b), st, new)
             stats["grad_norm"] = optax.tree.norm(grads)
-            return TrainState(optax.apply_updates(st.params, updates), opt_state), stats
+            stats["kl_stop_fraction"] = stopped.astype(jnp.float32)
+            return (new, stopped), stats
 
-        def epoch_step(st: TrainState, k):
+        def epoch_step(carry, k):
             perm = jax.random.permutation(k, n)[: mb_size * cfg.minibatches]
-            return jax.lax.scan(minibatch_step, st, perm.reshape(cfg.minibatches, mb_size))
+            return jax.lax.scan(minibatch_step, carry, perm.reshape(cfg.minibatches, mb_size))
 
-        state, stats = jax.lax.scan(epoch_step, state, jax.random.split(key, cfg.epochs))
+        (state, _), stats = jax.lax.scan(epoch_step, (state, jnp.asarray(False)), jax.random.split(key, cfg.epochs))
         metrics = jax.tree_util.tree_map(jnp.mean, stats)
         var_r = jnp.var(batch.returns)
         metrics["explained_variance"] = jnp.where(var_r > 0, 1.0 - jnp.var(batch.returns - batch.values) / var_r,

@@ -91,6 +91,7 @@ class Trainer:
         self.global_step = 0
         self.wall_time = 0.0
         self.key = jax.random.key(cfg.seed)
+        self.lr_scale = 1.0  # KL-adaptive factor on the annealed lr (ppo.adaptive_kl)
         self.np_rng = np.random.default_rng(cfg.seed)
 
         meta = None
@@ -128,6 +129,7 @@ class Trainer:
             self.global_step = int(meta["global_step"])
             self.wall_time = float(meta.get("wall_time", 0.0))
             self.key = key_from_json(meta["jax_key"])
+            self.lr_scale = float(meta.get("lr_scale", 1.0))
         self.policy_params = networks.policy_param_count(self.state.params)
         self.stats = {n: RobotStats() for n in self.robot_names}
         self.last_checkpoint_step = self.steps_per_robot
@@ -170,6 +172,7 @@ class Trainer:
             "steps_per_robot": self.steps_per_robot,
             "wall_time": self.wall_time,
             "jax_key": key_to_json(self.key),
+            "lr_scale": self.lr_scale,
             "numpy_rng": self.np_rng.bit_generator.state,
             "config": self.cfg.to_dict(),
             "j_max": self.j_max,
@@ -263,10 +266,12 @@ class Trainer:
         t0 = time.perf_counter()
         batch, roll = self.collect()
         t1 = time.perf_counter()
-        lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps)
+        lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * self.lr_scale
         self.key, k = jax.random.split(self.key)
         state, m = self.update(self.state, batch, lr, k)
         m = {name: float(v) for name, v in jax.device_get(m).items()}
+        self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
+        m["lr_scale"] = self.lr_scale
         self.state = state
         t2 = time.perf_counter()
         self.iteration += 1
@@ -348,6 +353,22 @@ class Trainer:
         close = getattr(self.env, "close", None)
         if close is not None:
             close()
+
+
+LR_SCALE_MIN = 1e-2
+
+
+def adapt_lr_scale(scale: float, kl: float, target: float) -> float:
+    """KL-adaptive step size (as rsl_rl's "adaptive" schedule, but as a factor <= 1 on the annealed
+    rate): divide by 1.5 when the iteration's approx KL exceeded 2 x ``target``, multiply by 1.5
+    (up to 1) when it stayed below ``target`` / 2. ``target`` <= 0 keeps the factor at 1."""
+    if target <= 0 or not math.isfinite(kl):
+        return scale if target > 0 else 1.0
+    if kl > 2.0 * target:
+        return max(scale / 1.5, LR_SCALE_MIN)
+    if kl < 0.5 * target:
+        return min(scale * 1.5, 1.0)
+    return scale
 
 
 @functools.lru_cache(maxsize=8)

@@ -57,6 +57,7 @@ class AddRobotOptions:
     pose: str | None = None
     srdf: str | None = None
     fix: list[str] = field(default_factory=list)
+    no_collision: list[str] = field(default_factory=list)  # link globs whose collision shapes are dropped
     out: str | None = None
     force: bool = False
     kp: float | None = None
@@ -133,7 +134,11 @@ def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str
 
 
 def _bbox(st: Structure) -> tuple[np.ndarray, np.ndarray]:
+    """Nominal-pose bounding box of the collision geometry and the joint anchors (the anchors
+    lie inside the geometry of every real robot; they give a size to a model whose links carry
+    no collision shapes, e.g. simple_humanoid)."""
     pts = [shape_points(g.kind, st.world[i] @ g.pose, g.size) for i, b in enumerate(st.bodies) for g in b.geoms]
+    pts.append(np.array([st.world[i][:3, 3] for i, b in enumerate(st.bodies) if b.joint is not None]).reshape(-1, 3))
     pts = np.concatenate(pts)
     return pts.min(0), pts.max(0)
 
@@ -236,6 +241,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
 
         src = read_mjcf(file)
     notes: list[str] = []
+    _drop_collisions(src, opts.no_collision, notes)
     nominal, pose_source = nominal_pose(src, opts, notes)
     st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
     centring = _centre_com(name, st, dest)
@@ -370,6 +376,21 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         name=name, path=dest, structure=st, description=description, control=control or None,
         scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
         pose_source=pose_source, stand=stand, info=info, notes=notes)
+
+
+def _drop_collisions(src, patterns: list[str], notes: list[str]) -> None:
+    """``--no-collision``: links matching a glob lose their collision shapes (mass, inertia and
+    visuals stay), e.g. the 2 m test cylinder and box on simple_humanoid's pelvis."""
+    import fnmatch
+
+    for p in patterns:
+        hits = [n for n in src.links if fnmatch.fnmatchcase(n, p)]
+        if not hits:
+            raise UrmaError(f"--no-collision pattern '{p}' matches no link", path=src.path)
+        for n in hits:
+            if src.links[n].shapes:
+                notes.append(f"link '{n}': {len(src.links[n].shapes)} collision shape(s) dropped (--no-collision)")
+            src.links[n].shapes = []
 
 
 def _stand_note(stand: dict, st: Structure, kp: float) -> str:

@@ -18,7 +18,9 @@ Choices made here (SPEC is silent):
   footprint is at least 3 cm wide (a sphere cannot stand); otherwise a sphere whose radius is
   the foot collision's smallest half extent, at its centre (at its lowest point when the
   geometry is elongated). Without geometry: a sphere of 4 % of the leg length, clipped to
-  [1, 4] cm, at the leaf. The foot is named after the leaf, or after a link of the foot's
+  [1, 4] cm, at the leaf. A source without any collision geometry (a dynamics-only model such
+  as simple_humanoid once its test shapes are dropped) gets a capsule along every link to each
+  of its child joints (radius 15 % of the length, clipped to [1, 5] cm). The foot is named after the leaf, or after a link of the foot's
   rigid cluster called *sole* / *foot* when the leaf is not (``left_sole_link``, ``l_sole``).
 * Morphology: 4 feet quadruped, 6 hexapod, 2 humanoid when the other branches carry at
   least 3 controlled joints (arms), else biped; anything else "other".
@@ -233,6 +235,19 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
         return out
 
     link_geoms = {l: primitives(l) for l in src.links}
+    if not any(src.links[l].shapes for l in src.links):  # a skeleton-only model: bones as capsules
+        notes.append("the source has no collision geometry: capsules along the links (skeleton) used")
+        for l in src.links:
+            for tip in child_origins.get(l, []):
+                length = float(np.linalg.norm(tip))
+                if length < 0.02:
+                    continue
+                z = tip / length
+                x = np.cross(z, [1.0, 0, 0]) if abs(z[0]) < 0.9 else np.cross(z, [0, 1.0, 0])
+                x /= np.linalg.norm(x)
+                R = np.stack([x, np.cross(z, x), z], 1)
+                r = float(np.clip(0.15 * length, 0.01, 0.05))
+                link_geoms[l].append(Geom("capsule", transform(tip / 2, R), (r, max(length / 2 - r, 1e-3)), l))
 
     # ---- feet --------------------------------------------------------------------------------
     def subtree(i: int) -> list[int]:
