@@ -447,9 +447,10 @@ def test_registry_mix_and_fifth_humanoid():
     assert h.info["source"]["pose"].startswith("simple_humanoid.srdf#standing")
     assert any("--no-collision" in n for n in h.info["notes"])
     assert 1.0 < h.size[2] < 1.4 and h.size[1] < 0.6  # not the 2 m test box
+    assert any("skeleton" in n for n in h.info["notes"])  # capsules along the links instead
     m = load_model(h.model_path)
-    assert all(m.geom_bodyid[g] != m.body("BODY").id for g in range(m.ngeom) if m.geom_contype[g] == 0
-               and m.geom_conaffinity[g] == 1)
+    body = [g for g in range(m.ngeom) if m.geom_bodyid[g] == m.body("BODY").id]
+    assert body and all(m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE and m.geom_rbound[g] < 0.3 for g in body)
 
 
 def test_no_collision_pattern_must_match(tmp_path):
