@@ -280,6 +280,7 @@ class _Robot:
         self.noise = spec.groups["observation_noise"] if spec.on("observation_noise") else None
         self.dropout = spec.groups["observation_dropout"] if spec.on("observation_dropout") else None
         self.random_init = K > 1
+        self._substeps = int(cfg.substeps)
 
     # ------------------------------------------------------------------ physics
     def physics(self, data, pidx, ctrl):
@@ -366,8 +367,6 @@ class MjxMultiRobotEnv:
                           for i, (r, s) in enumerate(zip(self.robots, template.slots))]
         finally:
             template.close()
-        for p in self.parts:
-            p._substeps = cfg.substeps
         self.robot_index = np.repeat(np.arange(len(self.robots)), n).astype(np.int32)
         rep = lambda key: np.repeat(np.stack([np.asarray(p.static[key]) for p in self.parts]), n, axis=0)  # noqa: E731
         st = {k: rep(k) for k in self.parts[0].static}
@@ -534,7 +533,7 @@ class MjxMultiRobotEnv:
             out["ang"].append(qv[:, d + 3:d + 6])
         return {k: self._cat(v) for k, v in out.items()}
 
-    def _per_robot(self, values: list, key: str | None = None):
+    def _per_robot(self, values: list):
         import jax.numpy as jnp
 
         n = self.cfg.envs_per_robot

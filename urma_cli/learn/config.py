@@ -24,10 +24,14 @@ of short Unitree Go2 runs):
 - Step size. Adam's first steps are ``lr * sign(g)`` per parameter; at 4e-4 one step moved
   the policy mean by 0.76 (approx KL 4.2) and iteration 1 reached KL ~195. A linear warm-up
   over the first 80 gradient steps (10 iterations) gives KL 0.003 in iteration 1. After the
-  warm-up, lr 4e-4 with 1,024-sample minibatches still gave KL 0.04-0.15 and clip fractions
-  0.5-0.7 per iteration (the paper's minibatches are 32x larger, their gradients far less
-  noisy), and the episode length collapsed (265 -> 31); KL scales with lr^2 (first-step KL
-  4.2 at 4e-4, 0.29 at 1e-4), so lr 1e-4 (KL ~0.01) is the cpu preset's rate.
+  warm-up, a fixed lr of 4e-4 with 1,024-sample minibatches still gave KL 0.04-0.15 and clip
+  fractions 0.5-0.7 per iteration (the paper's minibatches are 32x larger) and the episode
+  length collapsed (265 -> 31); a fixed 1e-4 still had iterations where one gradient step
+  gave KL > 0.1 (KL grows ~lr^2: first-step KL 4.2 at 4e-4, 0.29 at 1e-4). So the cpu preset
+  keeps the paper's 4e-4 as the *maximum* rate and lets the trainer scale it by a factor <= 1
+  towards an iteration KL of 0.01 (``adaptive_kl``; it settled at x0.09-0.3 on Go2), and
+  skips an iteration's remaining gradient steps once a minibatch's KL exceeds 0.02
+  (``target_kl``). With this the Go2 episode length reached 917/1000 within ~200k steps.
 - Budget 20M steps per robot (far more than an hour here); the lr anneals over it.
 """
 
