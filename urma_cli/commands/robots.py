@@ -102,7 +102,9 @@ def describe(
     if json_out:
         typer.echo(json.dumps(data, indent=2))
         return
-    console = Console()
+    probe = Console()
+    # the table needs ~170 columns; a pipe or file gets that width instead of rich's 80
+    console = probe if probe.is_terminal else Console(width=170)
     g = data["general"]
     shared = ("gains", "mass", "size")  # the same for every joint and foot: shown once
     n_joint = sum(n for c, n in JOINT_COLUMNS if c not in shared)
