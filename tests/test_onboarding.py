@@ -461,3 +461,35 @@ def test_no_collision_pattern_must_match(tmp_path):
         add_robot(AddRobotOptions(path="package://solo_description/robots/solo.urdf", name="x",
                                   no_collision=["nothing_*"], out=str(tmp_path)))
     assert not list(tmp_path.iterdir())
+
+
+def test_heuristic_leg_stance_laikago_passes_check(tmp_path):
+    """laikago has no SRDF: the IK stance (urma_cli.onboarding.pose.leg_stance) bends the knees
+    into their ranges so that the hold and zero-action checks pass (zero clipped into range
+    left the calves at their limit and the robot fell)."""
+    from urma_cli.check import CheckConfig, check_compile, check_hold, check_zero_action
+    from urma_cli.onboarding.pipeline import AddRobotOptions, add_robot
+    from urma_cli.onboarding.pose import RANGE_BAND, band
+
+    res = add_robot(AddRobotOptions(path="package://laikago_description/urdf/laikago.urdf", name="laikago",
+                                    out=str(tmp_path), check_mjx=False))
+    r = load_robot(res.path)
+    assert r.info["source"]["pose"].startswith("heuristic: legs by IK"), r.info["source"]["pose"]
+    assert r.info["can_stand"] is True
+    desc = load_yaml(res.path / "description.yaml")
+    for j in desc["joints"]:  # every joint inside the band of its range, the knees bent
+        lo, hi = band(*j["range"], RANGE_BAND + 1e-6)
+        assert lo <= j["nominal"] <= hi, j["name"]
+        if "calf" in j["name"]:
+            assert j["nominal"] < -1.0, (j["name"], j["nominal"])
+    for f in desc["feet"]:  # feet below the hips (the legs' first joints), about 0.82 of the stretch
+        hip = next(j for j in desc["joints"] if j["name"] == f["name"].replace("foot", "hip_joint"))
+        assert abs(f["position"][0] - hip["position"][0]) < 0.01, f["name"]
+    assert 0.35 < r.info["nominal_height"] < 0.45, r.info["nominal_height"]
+    cfg = CheckConfig(seconds=2.0)
+    comp, model = check_compile(r, cfg)
+    assert comp.passed, comp.reasons
+    hold = check_hold(r, model, cfg)
+    assert hold.passed, hold.reasons
+    zero = check_zero_action(r, model, cfg)
+    assert zero.passed, zero.reasons

@@ -16,7 +16,9 @@ two-legged robot on soles also the inverted-pendulum numbers ``m g h_com`` again
 robot on two point feet is ``can_stand: false`` even when it survives that second: its support
 is a line, statically unstable in pitch (Bolt tips over after about 4 s).
 
-Order of the steps (chosen here): nominal pose (SRDF / keyframe) → structure → for point-foot
+Order of the steps (chosen here): nominal pose (SRDF / keyframe) → structure → without SRDF or
+keyframe, for robots with 4+ feet, the IK leg stance of :func:`.pose.leg_stance` and the
+structure again → for point-foot
 robots whose CoM is outside the support, the hip-pitch centring of :mod:`.balance` and the
 structure again → description (Pinocchio) → scaffold (:mod:`.scaffold`) → model.xml → for
 robots not in the paper's table (and without ``--kp``) the gravity floor on kp (scaffold
@@ -244,6 +246,16 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     _drop_collisions(src, opts.no_collision, notes)
     nominal, pose_source = nominal_pose(src, opts, notes)
     st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+    if pose_source.startswith("heuristic"):  # no SRDF/keyframe: crouched IK stance for 4+ legs
+        stance = _leg_stance(name, st, dest)
+        if stance is not None:
+            nominal = {**nominal, **stance.joints}
+            st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+            pose_source = (f"heuristic: legs by IK, feet below the hips at {stance.fraction:g} of the "
+                           f"stretched depth")
+            notes.append(f"nominal pose: {len(stance.depth)} legs solved by IK (feet below the hips at "
+                         f"{stance.fraction:g} of the stretched depth, largest foot error "
+                         f"{stance.residual * 1000:.1f} mm)")
     centring = _centre_com(name, st, dest)
     if centring is not None:
         nominal = {**nominal, **centring.joints}
@@ -423,6 +435,19 @@ def _pendulum_note(st: Structure, kp: float) -> str:
             f"m g h_com = {m:.3g} kg x 9.81 x {h:.3g} m = {need:.0f} N m/rad ({need / 2:.0f} per ankle) "
             f"but kp is {kp:g} (the paper's uniform gains; the policy must balance)"
             if need / 2 > kp else "")
+
+
+def _leg_stance(name: str, st: Structure, dest: Path):
+    """:func:`.pose.leg_stance` on a scratch meshless model.xml of ``st``."""
+    from .mjcf_out import write_mjcf
+    from .pose import MIN_LEGS, leg_stance
+
+    if len(st.feet) < MIN_LEGS:
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
+        return leg_stance(p, st)
 
 
 def _centre_com(name: str, st: Structure, dest: Path):
