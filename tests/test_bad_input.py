@@ -4,24 +4,17 @@ no traceback, nothing written. Runs the real CLI entry point (urma_cli.main.main
 from __future__ import annotations
 
 import re
-import sys
 from pathlib import Path
 
 import pytest
 
-from urma_cli.main import main
+from clitools import run_cli
 from urma_cli.paths import registry_dir, resolve_uri
 
 A1 = resolve_uri("package://a1_description/urdf/a1.urdf")
 GO2 = resolve_uri("package://go2_description/urdf/go2.urdf")
 
 
-def run_cli(args: list[str], monkeypatch, capsys) -> tuple[int, str, str]:
-    monkeypatch.setattr(sys, "argv", ["urma", *args])
-    with pytest.raises(SystemExit) as exc:
-        main()
-    out, err = capsys.readouterr()
-    return exc.value.code, out, err
 
 
 def registry_snapshot() -> list[str]:

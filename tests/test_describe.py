@@ -4,24 +4,14 @@ against the SPEC §3 formulas written out here independently."""
 from __future__ import annotations
 
 import json
-import sys
 
 import numpy as np
 import pytest
 
-from urma_cli.main import main
+from clitools import run_cli
 from urma_cli.registry import load_robot, robot_names
 
 
-def run_cli(args, monkeypatch, capsys):
-    monkeypatch.setattr(sys, "argv", ["urma", *args])
-    code = 0
-    try:
-        main()
-    except SystemExit as exc:
-        code = exc.code or 0
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 @pytest.mark.parametrize("name", ["unitree_a1", "talos", "bolt"])

@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from clitools import run_cli
 from urma_cli.main import main
 from urma_cli.registry import load_model, load_robot, robot_names
 from urma_cli.yamlio import load_yaml
@@ -30,15 +31,6 @@ EXPECTED = {
 KINEMATICS_ROBOTS = ["unitree_a1", "anymal_c", "solo12", "talos", "unitree_g1", "bolt"]
 
 
-def run_cli(args, monkeypatch, capsys):
-    monkeypatch.setattr(sys, "argv", ["urma", *args])
-    code = 0
-    try:
-        main()
-    except SystemExit as exc:
-        code = exc.code or 0
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def nominal_data(robot):

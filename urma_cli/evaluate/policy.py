@@ -73,20 +73,12 @@ def pad_observation(obs, j_max: int, f_max: int, robot_id: np.ndarray | None = N
 def load_params(checkpoint, meta: dict | None = None) -> dict:
     """The network parameters of a checkpoint (msgpack, SHA-256 checked), without building
     an optimiser or initialising a network (initialisers compile one by one on CPU)."""
-    import hashlib
-
     import flax.serialization
 
-    from ..learn.checkpoint import read_meta
+    from ..learn.checkpoint import read_meta, read_weights
 
     meta = meta if meta is not None else read_meta(checkpoint)
-    pack = checkpoint.with_name(meta.get("weights", checkpoint.with_suffix(".msgpack").name))
-    try:
-        blob = pack.read_bytes()
-    except OSError:
-        raise UrmaError("checkpoint weights file is missing", path=pack) from None
-    if meta.get("sha256") and hashlib.sha256(blob).hexdigest() != meta["sha256"]:
-        raise UrmaError("checkpoint weights do not match their checksum (corrupt file)", path=pack)
+    pack, blob = read_weights(checkpoint, meta)
     try:
         state = flax.serialization.msgpack_restore(blob)
     except Exception as exc:

@@ -75,9 +75,9 @@ def read_meta(path: Path) -> dict[str, Any]:
         raise UrmaError(f"unreadable checkpoint side file ({exc})", path=path) from None
 
 
-def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[str, Any]]:
-    """Restore a checkpoint into the structure of ``template`` (a freshly initialised state)."""
-    meta = read_meta(path)
+def read_weights(path: Path, meta: dict[str, Any]) -> tuple[Path, bytes]:
+    """The msgpack file of the checkpoint whose side file is ``path``: (its path, its bytes),
+    the SHA-256 recorded in ``meta`` checked."""
     pack = path.with_name(meta.get("weights", path.with_suffix(".msgpack").name))
     try:
         blob = pack.read_bytes()
@@ -85,6 +85,13 @@ def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[
         raise UrmaError("checkpoint weights file is missing", path=pack) from None
     if meta.get("sha256") and hashlib.sha256(blob).hexdigest() != meta["sha256"]:
         raise UrmaError("checkpoint weights do not match their checksum (corrupt file)", path=pack)
+    return pack, blob
+
+
+def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[str, Any]]:
+    """Restore a checkpoint into the structure of ``template`` (a freshly initialised state)."""
+    meta = read_meta(path)
+    pack, blob = read_weights(path, meta)
     target = {"params": template.params, "opt_state": template.opt_state}
     try:
         restored = flax.serialization.from_bytes(target, blob)
