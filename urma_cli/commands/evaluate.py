@@ -19,6 +19,8 @@ HELP = """Evaluate a trained run: per robot mean return, episode length, fall ra
 
 Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. The reward's penalty curriculum stands where the run's training left it (the same for --compare; --final-penalties for the final coefficients). Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
 
+--backend cpu runs MuJoCo's C engine (float64), --backend mjx the MJX env (float32, jitted; compiles once per run evaluated, 30-120 s on a CPU, and draws --randomize parameters from its sampled bank); the default is mjx when JAX sees a GPU. The two agree up to float32 drift (measured on unitree_a1, 2 episodes x 1 s: returns within 2e-5).
+
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
 
 Without --from the newest run under runs/ is used."""
@@ -90,14 +92,19 @@ def register(app: typer.Typer) -> None:
         final_penalties: bool = typer.Option(False, "--final-penalties",
                                              help="score with the final penalty coefficients instead of the "
                                                   "curriculum where the (first) run's training left it"),
+        backend: str = typer.Option("auto", "--backend",
+                                    help="cpu (MuJoCo C engine) | mjx (MJX, jitted; the first step compiles, "
+                                         "30-120 s on a CPU) | auto (mjx when JAX sees a GPU, else cpu)"),
     ) -> None:
         from ..evaluate.evaluation import EvalConfig, evaluate
         from ..evaluate.policy import Policy
         from ..evaluate.runs import resolve_run
         from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
+        from ..env.mjx_backend import resolve_backend
         from ..registry import resolve_robot_set
 
         note = err if as_json else console
+        backend = resolve_backend(backend)
         run = resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))
         runs = [run]
         if compare is not None:
@@ -105,7 +112,7 @@ def register(app: typer.Typer) -> None:
         tcfg = TransformConfig(drop=parse_drop(drop), perturb=parse_perturb(perturb), shuffle_descriptions=shuffle,
                                seed=seed)
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, transform=tcfg,
-                         threads=threads)
+                         threads=threads, backend=backend)
         cfg.validate()
         policies = [Policy(r) for r in runs]
         if not final_penalties:  # every run is scored with the reward of the first run's curriculum
@@ -147,7 +154,7 @@ def register(app: typer.Typer) -> None:
             console.print(results_table(summaries, labels))
             reward = ("final penalty coefficients" if cfg.curriculum_steps is None
                       else f"penalty curriculum at {cfg.curriculum_steps} steps/robot")
-            console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {reward}"
+            console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {backend} backend, {reward}"
                           + "".join(f", {e}" for e in extra if e), highlight=False)
         if plot is not None:
             from ..evaluate.plotting import plot_eval

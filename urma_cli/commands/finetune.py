@@ -18,6 +18,8 @@ Default budget: 20M steps per robot for the paper preset (as in the paper), 1M s
 
 Targets outside the training set: URMA just works (zero-shot start). multi_head and single runs are fine-tuned with observations padded to the parent's joint/foot counts; the padding baseline is refused unless the targets are exactly its training robots (its one-hot robot id has no entry for a new robot).
 
+--backend cpu trains with the MuJoCo C engine, --backend mjx with the fully jitted MJX trainer (as `urma train --backend`); the default is the source run's backend (the fine-tuning run's own with --resume). On mjx a multi_head/single parent needs targets with exactly its joint and foot counts (observations cannot be padded inside the jitted step).
+
 Without --from the newest run under runs/ is used."""
 
 
@@ -37,6 +39,9 @@ def register(app: typer.Typer) -> None:
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
+        backend: Optional[str] = typer.Option(None, "--backend",
+                                              help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted) | "
+                                                   "auto (mjx on a GPU); default: the source run's backend"),
     ) -> None:
         from ..commands.train import run_training
         from ..errors import UrmaError
@@ -44,10 +49,14 @@ def register(app: typer.Typer) -> None:
         from ..evaluate.runs import resolve_run
         from ..registry import resolve_robot_set
 
+        if backend is not None:
+            from ..env.mjx_backend import resolve_backend
+
+            resolve_backend(backend)  # an unknown name fails before anything is built
         if resume:
             if run_dir is None:
                 raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
-            trainer = resume_finetune(run_dir)
+            trainer = resume_finetune(run_dir, backend=backend)
             console.print(f"resuming fine-tuning run {run_dir} at {trainer.steps_per_robot} steps/robot",
                           highlight=False)
         else:
@@ -68,8 +77,9 @@ def register(app: typer.Typer) -> None:
                                                                  if unseen else ""), highlight=False)
             console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
                           f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
-            trainer = start_finetune(parent, cfg, record, run_dir)
-            console.print(f"run folder: {run_dir}", highlight=False)
+            trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
+            console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
+                          highlight=False)
         try:
             status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
         finally:

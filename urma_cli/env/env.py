@@ -315,6 +315,11 @@ class MultiRobotEnv:
         self._obs = self._observe()
         return StepResult(self._obs, reward.astype(np.float32), terminated, truncated, info)
 
+    def set_commands(self, command) -> None:
+        """Overwrite the commands [B, 3] (or [3] for all rows) used from the next step on (the
+        interface shared with the MJX backend; the current observation is not recomputed)."""
+        self.command[:] = np.asarray(command, dtype=np.float64)
+
     def set_physics_state(self, row: int, qpos=None, qvel=None) -> None:
         """Overwrite the MuJoCo qpos / qvel of one environment row (tests, scripted evaluation).
         The change takes effect at the next ``step``; observations are not recomputed."""

@@ -449,6 +449,28 @@ class MjxMultiRobotEnv:
         parts = tuple(rs._replace(command=c[i * n:(i + 1) * n]) for i, rs in enumerate(self.state.robots))
         self.state = self._refresh_obs(self.state._replace(robots=parts))
 
+    @property
+    def joint_mask(self) -> np.ndarray:
+        """[B, J_max] real joints (numpy; the CPU env's attribute of the same name)."""
+        return np.asarray(self.static["joint_mask"])
+
+    @property
+    def command(self) -> np.ndarray:
+        """[B, 3] commands of the current state: a read-only copy (write them with
+        :meth:`set_commands`; an in-place write raises instead of being lost)."""
+        c = np.concatenate([np.asarray(rs.command) for rs in self.state.robots]) if self.state is not None \
+            else np.zeros((self.num_envs, 3), np.float32)
+        c.flags.writeable = False
+        return c
+
+    @property
+    def episode_return(self) -> np.ndarray:
+        """[B] return so far of every environment's current episode (read-only copy)."""
+        r = np.concatenate([np.asarray(rs.episode_return) for rs in self.state.robots]) \
+            if self.state is not None else np.zeros(self.num_envs, np.float32)
+        r.flags.writeable = False
+        return r
+
     def set_physics_state(self, qpos_per_robot, qvel_per_robot) -> None:
         """Overwrite qpos/qvel ([n, nq] / [n, nv] per robot) of the current state (tests)."""
         import jax.numpy as jnp

@@ -21,6 +21,13 @@ Protocol (choices where SPEC is silent):
   [-1, 1]^3, resampled with probability 0.002 per step (SPEC §1). The schedule is written
   into the env before each step and into the observation, so two runs (or two robots) are
   compared on exactly the same commands.
+- Backend (``EvalConfig.backend``): ``cpu`` (MuJoCo's C engine, float64) or ``mjx``
+  (:class:`~urma_cli.env.mjx_backend.MjxMultiRobotEnv`, float32, one jitted step; the first
+  step compiles, 30-120 s on a CPU); ``auto``: mjx when JAX sees a GPU. The library default is
+  ``cpu`` (``urma eval``'s is ``auto``). The loop is the same for both: commands are written
+  with the envs' shared ``set_commands`` and the episode statistics come from the step info.
+  With randomisation on, the MJX env draws from its bank of sampled parameter sets (see
+  mjx_backend), so ``--randomize`` numbers are comparable within one backend only.
 - Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
   episode length (steps), fall rate (fraction of episodes that terminated before the cap),
   xy and yaw tracking errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env,
@@ -54,6 +61,7 @@ class EvalConfig:
     threads: int = 0
     command_resample_prob: float = 0.002
     curriculum_steps: int | None = None   # None: final penalty coefficients
+    backend: str = "cpu"                  # cpu | mjx | auto (mjx when JAX sees a GPU)
 
     @property
     def max_steps(self) -> int:
@@ -64,6 +72,9 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
+        from ..env.mjx_backend import resolve_backend
+
+        resolve_backend(self.backend)  # an unknown name is the user's error
 
 
 def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float = 0.002) -> np.ndarray:
@@ -121,13 +132,15 @@ class RobotResult:
 
 
 def make_env(robots, cfg: EvalConfig):
-    from ..env import EnvConfig, MultiRobotEnv
+    """The evaluation env of ``cfg.backend`` (CPU ``MultiRobotEnv`` or ``MjxMultiRobotEnv``)."""
+    from ..env import EnvConfig
+    from ..env.mjx_backend import make_env as make_backend_env
 
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0)
     ramp = cfg.curriculum_steps is not None
     env_cfg = EnvConfig(curriculum=ramp, **kw) if cfg.randomize else EnvConfig.evaluation(curriculum=ramp, **kw)
-    env = MultiRobotEnv(list(robots), env_cfg, seed=cfg.seed)
+    env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)
     if ramp:
         env.set_global_step(int(cfg.curriculum_steps))
     return env
@@ -145,6 +158,8 @@ def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int,
 
 
 def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
+    from ..env.mjx_backend import resolve_backend
+
     names = [r.name for r in robots]
     policy.bind(names, env.J_max, env.F_max)
     transform = ObservationTransform(robots, env.robot_index, env.J_max, env.F_max, cfg.transform)
@@ -162,7 +177,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     act_abs = np.zeros(B)
     steps = np.zeros(B)
     obs = env.reset()
-    env.command[:] = sched[:, 0]
+    env.set_commands(sched[:, 0])
     obs = with_command(obs, sched[:, 0])
     for t in range(T):
         a = policy(transform(obs))
@@ -183,14 +198,15 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         if not active.any():
             break
         nxt = sched[:, min(t + 1, T - 1)]
-        env.command[:] = nxt
+        env.set_commands(nxt)
         obs = with_command(res.obs, nxt)
     if active.any():  # cannot happen with truncation at T; kept for safety
         ret[active] = env.episode_return[active]
         length[active] = steps[active]
     steps = np.maximum(steps, 1)
     settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
-                "curriculum_steps": cfg.curriculum_steps, **cfg.transform.describe()}
+                "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
+                **cfg.transform.describe()}
     out = []
     for r_i, name in enumerate(names):
         rows = env.robot_index == r_i

@@ -18,6 +18,15 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   zero-padded to the parent's ``J_max``/``F_max`` (a target with more joints or feet is
   refused). ``padding``'s one-hot id is defined over the parent's robots, so it is refused
   unless the target set is exactly the parent's set (then it is a plain lr/3 continuation).
+- Backend (``--backend``): ``cpu`` uses the CPU :class:`~urma_cli.learn.trainer.Trainer` with
+  :class:`FinetuneEnv`; ``mjx`` the :class:`~urma_cli.learn.jax_trainer.MjxTrainer` (the whole
+  iteration jitted), whose env gets the same curriculum offset through :class:`FinetuneEnv`
+  (set after the trainer is built: the jitted iteration reads the wrapped env's
+  ``global_step``). The MJX backend cannot pad observations inside the jitted step, so a
+  ``multi_head``/``single`` parent is fine-tuned on mjx only when the targets have exactly its
+  joint and foot counts (else: use ``--backend cpu``). Default: the parent run's backend
+  (config.yaml ``backend``; runs without it were trained on the CPU); a resumed fine-tuning
+  run keeps its own.
 """
 
 from __future__ import annotations
@@ -142,19 +151,50 @@ def _env_factory(record: dict[str, Any]):
     return factory
 
 
-def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path):
-    """A ``Trainer`` for the new run, initialised with the parent's parameters."""
+def run_backend(config: dict[str, Any] | None) -> str:
+    """The backend a run was trained with (config.yaml ``backend``; absent: ``cpu``)."""
+    b = (config or {}).get("backend", "cpu") if isinstance(config, dict) else "cpu"
+    return str(b or "cpu")
+
+
+def _make_trainer(cfg, run_dir: Path, record: dict[str, Any], resume: bool, backend: str):
+    """The trainer of ``backend`` whose env continues the parent's curriculum (and pads, on cpu)."""
+    from ..env.mjx_backend import resolve_backend
+    from ..learn.trainer import Trainer
+
+    if resolve_backend(backend) == "cpu":
+        return Trainer(cfg, run_dir, resume=resume, env_factory=_env_factory(record))
+    from ..learn.jax_trainer import MjxTrainer
+
+    trainer = MjxTrainer(cfg, run_dir, resume=resume)
+    env = trainer.env
+    if record["arch"] != "urma" and (env.J_max != record["j_max"] or env.F_max != record["f_max"]):
+        trainer.close()
+        raise UrmaError(f"the {record['arch']} parent was built for {record['j_max']} joints and {record['f_max']} "
+                        f"feet; the targets have {env.J_max} and {env.F_max}, and the mjx backend cannot pad "
+                        "observations (use --backend cpu)")
+    trainer.env = FinetuneEnv(env, 0, 0, record["curriculum_offset"])
+    trainer.env.set_global_step(trainer.steps_per_robot)
+    return trainer
+
+
+def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, backend: str | None = None):
+    """A trainer for the new run (``backend``: cpu | mjx | auto; None: the parent's),
+    initialised with the parent's parameters."""
     from ..learn import ppo
     from ..learn.checkpoint import load_checkpoint
-    from ..learn.trainer import Trainer
 
     run_dir = Path(run_dir)
     if run_dir.exists() and any(run_dir.iterdir()):
         raise UrmaError("run folder exists; choose another --run-dir (or --resume it)", path=run_dir)
-    trainer = Trainer(cfg, run_dir, resume=False, env_factory=_env_factory(record))
+    trainer = _make_trainer(cfg, run_dir, record, False, backend or run_backend(parent.config))
     try:
         state, _ = load_checkpoint(parent.checkpoint, trainer.state)
         trainer.state = ppo.TrainState(state.params, trainer.optimizer.init(state.params))
+        if getattr(trainer, "mesh", None) is not None:  # MjxTrainer: parameters replicated over its devices
+            from ..learn import distributed
+
+            trainer.state = distributed.put_replicated(trainer.state, trainer.mesh)
         _record(run_dir, record)
     except BaseException:
         trainer.close()
@@ -162,9 +202,10 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path):
     return trainer
 
 
-def resume_finetune(run_dir: Path):
-    """A ``Trainer`` continuing an interrupted fine-tuning run (its own newest checkpoint)."""
-    from ..learn.trainer import Trainer, load_run_config
+def resume_finetune(run_dir: Path, backend: str | None = None):
+    """A trainer continuing an interrupted fine-tuning run (its own newest checkpoint) on
+    ``backend`` (None: the run's own)."""
+    from ..learn.trainer import load_run_config
 
     run_dir = Path(run_dir)
     conf = load_yaml(run_dir / "config.yaml")
@@ -175,7 +216,7 @@ def resume_finetune(run_dir: Path):
     # config.yaml rounds floats to 6 digits; the exact lr is the parent's divided by 3
     lr = float(rec["parent_learning_rate"]) / float(rec.get("learning_rate_divisor", LR_DIVISOR))
     cfg = replace(cfg, ppo=replace(cfg.ppo, learning_rate=lr))
-    trainer = Trainer(cfg, run_dir, resume=True, env_factory=_env_factory(rec))
+    trainer = _make_trainer(cfg, run_dir, rec, True, backend or run_backend(conf))
     _record(run_dir, rec)  # the trainer rewrites config.yaml on resume
     return trainer
 
