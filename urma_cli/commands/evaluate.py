@@ -74,9 +74,9 @@ def _label(k: int) -> str:
 def register(app: typer.Typer) -> None:
     @app.command("eval", help=HELP)
     def eval_(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
         robots: Optional[str] = typer.Option(None, "--robots", "-r",
-                                             help="robots to evaluate: all | group | NAME,NAME [default: the run's]"),
+                                             help="robots to evaluate: all | group | NAME,NAME (default: the run's)"),
         exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
         drop: Optional[str] = typer.Option(None, "--drop", help="feet | joints | joint/foot names or patterns, comma-separated"),
         perturb: Optional[str] = typer.Option(None, "--perturb", help="ATTR=FACTOR,... e.g. gains=3 or armature=0.333"),
@@ -88,7 +88,7 @@ def register(app: typer.Typer) -> None:
         compare: Optional[Path] = typer.Option(None, "--compare", help="a second run evaluated the same way, side by side"),
         plot: Optional[Path] = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
         as_json: bool = typer.Option(False, "--json", help="print a JSON list, one object per robot (and run)"),
-        threads: int = typer.Option(0, "--threads", help="physics threads [default: all cores]"),
+        threads: int = typer.Option(0, "--threads", help="physics threads (default: all cores)"),
         final_penalties: bool = typer.Option(False, "--final-penalties",
                                              help="score with the final penalty coefficients instead of the "
                                                   "curriculum where the (first) run's training left it"),

@@ -22,9 +22,9 @@ URMA runs only. --robot defaults to the run's first training robot; any registry
 def register(app: typer.Typer) -> None:
     @app.command("export", help=HELP)
     def export(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
         out: Path = typer.Option(Path("policy.onnx"), "--out", "-o", help="ONNX file to write (manifest: same name .yaml)"),
-        robot: Optional[str] = typer.Option(None, "--robot", help="robot to export for [default: the run's first]"),
+        robot: Optional[str] = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
         no_verify: bool = typer.Option(False, "--no-verify", help="skip the onnxruntime check"),
     ) -> None:
         from ..errors import UrmaError

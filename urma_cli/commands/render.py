@@ -21,11 +21,11 @@ Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on 
 def register(app: typer.Typer) -> None:
     @app.command("render", help=HELP)
     def render(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder [default: newest under runs/]"),
-        robot: Optional[str] = typer.Option(None, "--robot", help="robot to render [default: the run's first]"),
+        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
+        robot: Optional[str] = typer.Option(None, "--robot", help="robot to render (default: the run's first)"),
         out: Path = typer.Option(Path("policy.mp4"), "--out", "-o", help="video file (.mp4 or .gif)"),
         seconds: float = typer.Option(5.0, "--seconds", help="video length in seconds"),
-        command: Optional[str] = typer.Option(None, "--command", help="VX,VY,YAW (m/s, m/s, rad/s) [default: 0.5,0,0]"),
+        command: Optional[str] = typer.Option(None, "--command", help="VX,VY,YAW (m/s, m/s, rad/s) (default: 0.5,0,0)"),
         fps: int = typer.Option(25, "--fps", help="frames per second (at most 50, the control rate)"),
         width: int = typer.Option(640, "--width", help="frame width in pixels"),
         height: int = typer.Option(480, "--height", help="frame height in pixels"),
