@@ -4,7 +4,6 @@ descriptions, fixed command schedules, the JSON schema, zero-shot robots, --comp
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import numpy as np

@@ -36,7 +36,6 @@ Protocol (choices where SPEC is silent):
 
 from __future__ import annotations
 
-import math
 
 from dataclasses import dataclass, field
 from typing import Callable, Sequence

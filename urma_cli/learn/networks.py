@@ -127,18 +127,26 @@ class ConcatDense(nn.Module):
         return per_sample[:, None, :] + emb @ kernel[c:c + e] + g @ kernel[c + e:]
 
 
+def _encoders(c: "NetworkConfig", obs):
+    """The joint and foot attention encoders of an URMA actor or critic (called inside its
+    compact ``__call__``, so the submodules are that module's ``joint_encoder`` and
+    ``foot_encoder``): ((z_joints, f_psi(o_j), tau_j), (z_feet, f_psi(o_f), tau_f))."""
+    joints = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                              c.min_temperature, name="joint_encoder")(
+        obs.joint_obs, obs.joint_desc, obs.joint_mask)
+    feet = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
+                            c.min_temperature, name="foot_encoder")(
+        obs.foot_obs, obs.foot_desc, obs.foot_mask)
+    return joints, feet
+
+
 class URMAActor(nn.Module):
     cfg: NetworkConfig
 
     @nn.compact
     def __call__(self, obs):
         c = self.cfg
-        zj, emb_j, tau_j = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                                            c.min_temperature, name="joint_encoder")(
-            obs.joint_obs, obs.joint_desc, obs.joint_mask)
-        zf, _, tau_f = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                                        c.min_temperature, name="foot_encoder")(
-            obs.foot_obs, obs.foot_desc, obs.foot_mask)
+        (zj, emb_j, tau_j), (zf, _, tau_f) = _encoders(c, obs)
         x = jnp.concatenate([obs.general, zj, zf], axis=-1)
         for i, w in enumerate(c.core):
             x = nn.Dense(w, name=f"core_{i}")(x)
@@ -164,13 +172,8 @@ class URMACritic(nn.Module):
 
     @nn.compact
     def __call__(self, obs):
+        (zj, _, _), (zf, _, _) = _encoders(self.cfg, obs)
         c = self.cfg
-        zj, _, _ = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                                    c.min_temperature, name="joint_encoder")(
-            obs.joint_obs, obs.joint_desc, obs.joint_mask)
-        zf, _, _ = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                                    c.min_temperature, name="foot_encoder")(
-            obs.foot_obs, obs.foot_desc, obs.foot_mask)
         x = jnp.concatenate([obs.critic_general, zj, zf], axis=-1)
         return _mlp(x, c.core, c.layer_norm, 1, "core")[..., 0]
 

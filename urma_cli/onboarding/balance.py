@@ -73,17 +73,9 @@ def hull_distance(p: np.ndarray, pts: np.ndarray) -> float:
 
 def hip_pitch_joints(st: Structure) -> dict[str, float]:
     """{joint name: sign of its axis along trunk y} of the hip pitch joint of every leg."""
-    by_body = {j.body: j for j in st.joints}
     out: dict[str, float] = {}
     for f in st.feet:
-        chain, i = [], f.body
-        while st.bodies[i].parent is not None:
-            if i in by_body:
-                chain.append(by_body[i])
-            i = st.bodies[i].parent
-        for cj in reversed(chain):  # from the trunk down
-            if cj.kind != "hinge":
-                continue
+        for cj in st.hinge_chain(f):  # from the trunk down
             a = st.world[cj.body][:3, :3] @ (np.asarray(cj.axis, float) / np.linalg.norm(cj.axis))
             if abs(a[1]) >= PITCH_AXIS_COS:
                 out[cj.name] = float(np.sign(a[1]))

@@ -108,15 +108,7 @@ def zero_in_band(lower: float, upper: float) -> float:
 def _leg_chains(st) -> list[tuple]:
     """(foot, [controlled hinge joints from the trunk down to the foot]) for every foot; a joint
     on the chains of several feet (a spine or waist) belongs to no leg."""
-    by_body = {j.body: j for j in st.joints}
-    chains = []
-    for f in st.feet:
-        chain, i = [], f.body
-        while st.bodies[i].parent is not None:
-            if i in by_body:
-                chain.append(by_body[i])
-            i = st.bodies[i].parent
-        chains.append((f, [cj for cj in reversed(chain) if cj.kind == "hinge"]))
+    chains = [(f, st.hinge_chain(f)) for f in st.feet]
     count: dict[str, int] = {}
     for _, chain in chains:
         for cj in chain:

@@ -112,6 +112,16 @@ class Structure:
     repairs: list[str]
     notes: list[str]
 
+    def hinge_chain(self, foot: "Foot") -> list[ControlledJoint]:
+        """The controlled hinge joints on the path from the trunk down to ``foot``."""
+        by_body = {j.body: j for j in self.joints}
+        chain, i = [], foot.body
+        while self.bodies[i].parent is not None:
+            if i in by_body:
+                chain.append(by_body[i])
+            i = self.bodies[i].parent
+        return [cj for cj in reversed(chain) if cj.kind == "hinge"]
+
 
 def _glob_any(name: str, patterns: list[str]) -> bool:
     return any(fnmatch.fnmatchcase(name, p) for p in patterns)
@@ -396,7 +406,7 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
 
     # ---- inertials -------------------------------------------------------------------------------
     for b in bodies:
-        m_tot, first, second = 0.0, np.zeros(3), np.zeros((3, 3))
+        m_tot = 0.0
         parts = []
         for l, T in b.link_T.items():
             ine = src.links[l].inertial
