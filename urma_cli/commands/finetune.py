@@ -43,7 +43,7 @@ def register(app: typer.Typer) -> None:
                                               help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted) | "
                                                    "auto (mjx on a GPU); default: the source run's backend"),
     ) -> None:
-        from ..commands.train import run_training
+        from ..commands.train import finish, run_training
         from ..errors import UrmaError
         from ..evaluate.finetune import default_finetune_dir, plan_finetune, resume_finetune, start_finetune
         from ..evaluate.runs import resolve_run
@@ -84,8 +84,4 @@ def register(app: typer.Typer) -> None:
             status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
         finally:
             trainer.close()
-        console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
-                      f"checkpoint in {Path(run_dir) / 'checkpoints'}", highlight=False)
-        if status == "interrupted":
-            console.print(f"resume with: urma finetune --resume --run-dir {run_dir}", highlight=False)
-            raise typer.Exit(130)
+        finish(console, trainer, status, run_dir, "urma finetune")

@@ -89,6 +89,16 @@ def run_training(trainer, quiet: bool = False, max_iterations: int | None = None
     return trainer.train(on_line, max_iterations=max_iterations)
 
 
+def finish(console: Console, trainer, status: str, run_dir: Path, resume_command: str) -> None:
+    """Close the trainer's run: say where it stopped and, after Ctrl-C/SIGTERM, how to resume
+    (then exit 130)."""
+    console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
+                  f"checkpoint in {Path(run_dir) / 'checkpoints'}", highlight=False)
+    if status == "interrupted":
+        console.print(f"resume with: {resume_command} --resume --run-dir {run_dir}", highlight=False)
+        raise typer.Exit(130)
+
+
 def register(app: typer.Typer) -> None:
     @app.command("train", help=HELP)
     def train(
@@ -170,8 +180,4 @@ def register(app: typer.Typer) -> None:
             status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
         finally:
             trainer.close()
-        console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
-                      f"checkpoint in {run_dir / 'checkpoints'}", highlight=False)
-        if status == "interrupted":
-            console.print(f"resume with: urma train --resume --run-dir {run_dir}", highlight=False)
-            raise typer.Exit(130)
+        finish(console, trainer, status, run_dir, "urma train")
