@@ -188,6 +188,16 @@ def _mlp(x, widths, layer_norm: bool, out: int, prefix: str, out_init: Callable 
     return nn.Dense(out, name=f"{prefix}_out", **kw)(x)
 
 
+def _mlp_policy_or_value(module: nn.Module, x, widths, layer_norm: bool, j_max: int, critic: bool):
+    """The flat-MLP baselines' output (called inside ``module``'s compact ``__call__``): the value
+    [B] for a critic, else (mean clipped ±10, a state-independent log-std per joint, no temperatures)."""
+    if critic:
+        return _mlp(x, widths, layer_norm, 1, "mlp")[..., 0]
+    mean = _mlp(x, widths, layer_norm, j_max, "mlp")
+    log_std = jnp.broadcast_to(module.param("log_std", nn.initializers.zeros, (j_max,)), mean.shape)
+    return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+
+
 class MultiHeadNet(nn.Module):
     """Per-morphology encoder and decoder heads around a shared core (actor or critic)."""
 
@@ -230,11 +240,7 @@ class PaddingNet(nn.Module):
         c = self.cfg
         onehot = jax.nn.one_hot(obs.robot_id, self.num_robots)
         x = jnp.concatenate([flat_obs(obs, self.critic), onehot], axis=-1)
-        if self.critic:
-            return _mlp(x, c.padding_core, c.layer_norm, 1, "mlp")[..., 0]
-        mean = _mlp(x, c.padding_core, c.layer_norm, self.j_max, "mlp")
-        log_std = jnp.broadcast_to(self.param("log_std", nn.initializers.zeros, (self.j_max,)), mean.shape)
-        return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+        return _mlp_policy_or_value(self, x, c.padding_core, c.layer_norm, self.j_max, self.critic)
 
 
 class SingleNet(nn.Module):
@@ -247,12 +253,8 @@ class SingleNet(nn.Module):
     @nn.compact
     def __call__(self, obs):
         c = self.cfg
-        x = flat_obs(obs, self.critic)
-        if self.critic:
-            return _mlp(x, c.single_core, c.layer_norm, 1, "mlp")[..., 0]
-        mean = _mlp(x, c.single_core, c.layer_norm, self.j_max, "mlp")
-        log_std = jnp.broadcast_to(self.param("log_std", nn.initializers.zeros, (self.j_max,)), mean.shape)
-        return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
+        return _mlp_policy_or_value(self, flat_obs(obs, self.critic), c.single_core, c.layer_norm, self.j_max,
+                                    self.critic)
 
 
 class ActorCritic(nn.Module):
