@@ -271,6 +271,16 @@ def test_curriculum_scales_penalties(a1):
     assert (out[1.0]["torque"] < 0).all()
 
 
+def test_curriculum_scale_shortens_the_ramp(a1):
+    """EnvConfig.curriculum_scale (the cpu preset's 0.2) multiplies every robot's ramp length T."""
+    T = float(a1.rewards["curriculum_steps"])
+    with MultiRobotEnv([a1], EnvConfig(envs_per_robot=2, curriculum_scale=0.2), seed=9) as env:
+        env.set_global_step(0.1 * T)
+        np.testing.assert_allclose(env.curriculum(), 0.5)
+        env.set_global_step(0.2 * T)
+        np.testing.assert_allclose(env.curriculum(), 1.0)
+
+
 def test_rewards_match_coefficients(a1):
     """With the final coefficients, the reward is max(sum of weighted terms, 0) and terms are
     non-positive penalties / non-negative tracking values as the robot's file says."""

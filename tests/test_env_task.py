@@ -44,10 +44,7 @@ def test_terms_at_rest_are_perfect_tracking_and_no_penalty():
     assert t["xy_velocity"] == pytest.approx(1.0)
     assert t["yaw_rate"] == pytest.approx(1.0)
     for name in REWARD_TERMS[2:]:
-        if name != "air_time":
-            assert t[name] == pytest.approx(0.0), name
-    # four feet standing (air time 0 before this step): -sum(0 - 0.5) = +2.0 (paper's sign)
-    assert t["air_time"] == pytest.approx(2.0)
+        assert t[name] == pytest.approx(0.0), name    # standing feet earn no air-time reward
 
 
 def test_tracking_terms():
@@ -92,10 +89,13 @@ def test_collisions_air_time_symmetry():
               contact=np.array([[True, False, False, False]]),
               air_time_prev=np.array([[0.8, 0.3, 0.1, 0.0]]))
     assert t["collisions"] == -3.0
-    # only foot 0 is in contact: -(0.8 - 0.5)
+    # only foot 0 touches down (after 0.8 s in the air): -(0.8 - 0.5)
     assert t["air_time"] == pytest.approx(-0.3)
     # pair (0, 1): 0 touches -> no violation; pair (2, 3): both up -> one
     assert t["symmetry"] == -1.0
+    # touchdowns after short swings earn reward; a foot that stayed down (air time 0) adds 0
+    t = terms(contact=np.array([[True, True, True, False]]), air_time_prev=np.array([[0.2, 0.0, 0.4, 0.3]]))
+    assert t["air_time"] == pytest.approx(0.3 + 0.1)
 
 
 def test_padding_feet_and_pairs_do_not_count():

@@ -18,7 +18,7 @@ from urma_cli.learn.checkpoint import list_checkpoints, save_checkpoint
 from urma_cli.learn.config import preset_config, with_overrides
 from urma_cli.learn.trainer import Trainer
 from urma_cli.main import app
-from urma_cli.registry import robot_names
+from urma_cli.registry import load_robot, robot_names
 
 ROBOTS = "unitree_go2,bolt"
 SMALL = ["--envs-per-robot", "4", "--rollout-steps", "32", "--epochs", "2", "--minibatches", "2",
@@ -76,6 +76,10 @@ def test_train_checkpoint_and_resume(tmp_path):
                          rollout_steps=32, epochs=2, minibatches=2, checkpoint_every=128)
     tr = Trainer(cfg, run, resume=True)
     assert (tr.iteration, tr.global_step, tr.steps_per_robot) == (2, 512, 256)
+    # the cpu preset's shortened penalty ramp reaches the env (go2 and bolt: their T x 0.2)
+    T = [float(load_robot(n).rewards["curriculum_steps"]) for n in ("unitree_go2", "bolt")]
+    assert cfg.curriculum_scale == 0.2
+    np.testing.assert_allclose(sorted(set(tr.env.curriculum_steps)), sorted(0.2 * t for t in set(T)))
     restored = flax.serialization.to_state_dict(tr.state.params)
     jax.tree_util.tree_map(np.testing.assert_array_equal, restored, first)
     # PPO sanity on real env data: with lr 0 the first minibatch ratio is exactly 1
@@ -109,6 +113,34 @@ def test_interrupt_saves_checkpoint(tmp_path):
     tr.close()
     ckpts = list_checkpoints(tmp_path / "run" / "checkpoints")
     assert len(ckpts) == 1 and json.loads(ckpts[0].read_text())["steps_per_robot"] == 128
+
+
+def test_randomization_starts_after_randomize_after(tmp_path):
+    """The cpu preset trains its first steps unrandomised; the env is rebuilt with every
+    randomisation group on once ``randomize_after`` steps per robot are done, and a resumed run
+    past that point starts randomised."""
+    from urma_cli.env.config import GROUPS
+
+    assert preset_config("cpu", ["unitree_go2"]).randomize_after == 3_000_000
+    assert preset_config("paper", ["unitree_go2"]).randomize_after == 0
+    # same robots and sizes as above, so the compiled learner functions are reused
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2", "bolt"]), steps=384, envs_per_robot=4,
+                         rollout_steps=32, epochs=2, minibatches=2, checkpoint_every=128, randomize_after=256)
+    tr = Trainer(cfg, tmp_path / "run")
+    assert not tr.randomized and not any(tr.env.cfg.group_on(g) for g in GROUPS)
+    tr.train(max_iterations=1)
+    assert tr.steps_per_robot == 128 and not tr.randomized
+    tr.train(max_iterations=1)
+    assert tr.steps_per_robot == 256 and tr.randomized and all(tr.env.cfg.group_on(g) for g in GROUPS)
+    tr.train(max_iterations=1)
+    tr.close()
+    # each row says whether its iteration's data was randomised
+    assert [r["randomized"] for r in _rows(tmp_path / "run")] == ["0", "0", "1"]
+    tr = Trainer(cfg, tmp_path / "run", resume=True)
+    assert tr.randomized and all(tr.env.cfg.group_on(g) for g in GROUPS)
+    tr.close()
+    with pytest.raises(UrmaError, match="randomize-after"):
+        with_overrides(cfg, randomize_after=-1)
 
 
 def test_user_errors(tmp_path):

@@ -116,7 +116,8 @@ def register(app: typer.Typer) -> None:
         cfg.validate()
         policies = [Policy(r) for r in runs]
         if not final_penalties:  # every run is scored with the reward of the first run's curriculum
-            cfg = replace(cfg, curriculum_steps=policies[0].curriculum_steps)
+            cfg = replace(cfg, curriculum_steps=policies[0].curriculum_steps,
+                      curriculum_scale=policies[0].cfg.curriculum_scale)
         robot_set = resolve_robot_set(robots, exclude) if robots else resolve_robot_set(",".join(run.robots), exclude)
         labels = [r.label for r in runs]
         if len(set(labels)) < len(labels):

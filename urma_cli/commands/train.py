@@ -24,7 +24,7 @@ With no options besides --robots it picks the preset for the hardware (paper on 
 
 [bold]--preset paper[/]: paper table 4 exactly: 3 envs/robot x 10,880-step rollouts (522,240 samples for 16 robots), minibatch 2,040 samples/robot (16 minibatches), 10 epochs, lr 4e-4 -> 0 over 100M steps/robot, checkpoint every 5M steps/robot.
 
-[bold]--preset cpu[/]: sized by measurement on this project's loaded 2-core machine (see urma_cli/learn/config.py): the update is the bottleneck, so 64 envs/robot x 64-step rollouts (4,096 samples/robot), 2 epochs x 4 minibatches, lr at most 4e-4 -> 0 over 20M steps/robot with a linear warm-up over the first 80 gradient steps, a KL-adaptive factor (<= 1) towards an iteration KL of 0.01 and a KL early stop at 0.02, checkpoint every 250k steps/robot. Why: Adam's first steps at 4e-4 moved the policy by approx KL ~195 in iteration 1 (with the warm-up: 0.003); with 1,024-sample minibatches a fixed 4e-4 kept KL at 0.04-0.15 (clip fraction 0.5-0.7) and the gait collapsed, a fixed 1e-4 still had single steps with KL > 0.1. Measured ~320-720 steps/s under load for Unitree Go2 (metrics.csv: steps_per_second, rollout_seconds, update_seconds, lr_scale, kl_stop_fraction).
+[bold]--preset cpu[/]: sized by measurement on this project's loaded 2-core machine (see urma_cli/learn/config.py): the update is the bottleneck, so 64 envs/robot x 64-step rollouts (4,096 samples/robot), 2 epochs x 4 minibatches, lr at most 4e-4 -> 0 over 20M steps/robot with a linear warm-up over the first 80 gradient steps, a KL-adaptive factor (<= 1) towards an iteration KL of 0.01 and a KL early stop at 0.02, the penalty curriculum 5x shorter than the paper's (its runs are 5x shorter: T = 2.4M steps for Go2), no randomisation for the first 3M steps/robot (randomised from the first step, a single-robot Go2 policy sank onto its knees and did not track commands within 1.5M steps; unrandomised it reached 0.53 of the xy-tracking maximum at 2.3M), checkpoint every 250k steps/robot. Why: Adam's first steps at 4e-4 moved the policy by approx KL ~195 in iteration 1 (with the warm-up: 0.003); with 1,024-sample minibatches a fixed 4e-4 kept KL at 0.04-0.15 (clip fraction 0.5-0.7) and the gait collapsed, a fixed 1e-4 still had single steps with KL > 0.1. Measured ~320-720 steps/s under load for Unitree Go2 (metrics.csv: steps_per_second, rollout_seconds, update_seconds, lr_scale, kl_stop_fraction).
 
 Explicit options override the preset. The run folder holds config.yaml, metrics.csv, tensorboard/, checkpoints/ and curves.png. Ctrl-C (or SIGTERM) saves a checkpoint and exits; --resume continues from the newest one.
 """
@@ -123,6 +123,10 @@ def register(app: typer.Typer) -> None:
                                                        help="steps per robot between checkpoints"),
         no_layer_norm: bool = typer.Option(False, "--no-layer-norm", help="LayerNorm ablation (paper appendix)"),
         threads: Optional[int] = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
+        randomize_after: Optional[int] = typer.Option(
+            None, "--randomize-after",
+            help="steps per robot before domain randomisation, observation noise and dropout start "
+                 "(cpu preset: 3M; paper: 0; the mjx backend always randomises from the start)"),
         max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: Optional[str] = typer.Option(None, "--backend",
@@ -141,7 +145,7 @@ def register(app: typer.Typer) -> None:
 
         overrides = dict(steps=steps, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, seed=seed,
                          checkpoint_every=checkpoint_every, epochs=epochs, minibatches=minibatches,
-                         learning_rate=learning_rate, env_threads=threads)
+                         learning_rate=learning_rate, env_threads=threads, randomize_after=randomize_after)
         if resume:
             if run_dir is None:
                 run_dir = newest_run_dir()

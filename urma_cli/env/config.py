@@ -43,6 +43,7 @@ class EnvConfig:
     command_resample_prob: float = 0.002
     randomization_resample_prob: float = 0.002  # default when randomization.yaml gives none
     curriculum: bool = True           # penalty ramp min(t/T, 1); False = final coefficients
+    curriculum_scale: float = 1.0     # multiplies every robot's ramp length T (rewards.yaml)
     # randomisation groups (see GROUPS)
     terrain: bool = True
     trunk: bool = True

@@ -132,7 +132,7 @@ class MultiRobotEnv:
                 self.pair_right[rows, :p] = t.pairs[:, 1]
                 self.pair_mask[rows, :p] = True
             self.coefficients[rows] = t.coefficients
-            self.curriculum_steps[rows] = t.curriculum_steps
+            self.curriculum_steps[rows] = t.curriculum_steps * cfg.curriculum_scale
             self.nominal_height[rows] = t.nominal_height
             self.height_kind[rows] = t.height_termination
             self.min_height[rows] = t.min_height

@@ -28,10 +28,15 @@ the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
   T9  torque is the actuator force, mean of tau^2 over the physics substeps.
   T12 counts the robot's bodies whose non-foot collision geoms touch the floor during the policy
       step (the trunk included; as the reference implementation counts collision groups).
-  T13 is taken literally from the paper: -sum_f contact_f (t_air_f - 0.5) where t_air_f is the
-      time the foot had been in the air before this step (0 for a foot that stayed on the
-      ground). NB: the authors' reference code adds this term with the opposite sign
-      (+coef * sum contact (t_air - 0.5)); SPEC says the paper wins.
+  T13 keeps the paper's sign, -sum_f 1(p_f) (p_f^T - 0.5), and reads the indicator 1(p_f) as
+      "foot f touches down at this step" (as in legged_gym, where the term comes from): p_f^T,
+      the air time, only exists at a touchdown. A foot that stays on the ground, or in the
+      air, adds 0. So a touchdown after a swing shorter than 0.5 s earns reward and a longer
+      swing costs. Reading 1(p_f) as "in contact" instead (t_air = 0 for a stance foot) turns
+      the term into +0.5 per stance foot per step, a bonus for standing still: measured on
+      Go2 (`urma train --robots unitree_go2 --preset cpu`, 37 min, 1.87M steps) the policy
+      stood and never walked (xy tracking 0.16-0.29 of its maximum). NB: the authors'
+      reference code uses the opposite sign (+coef * sum contact (t_air - 0.5)).
   T14 -sum over left/right pairs (robot.yaml symmetry_pairs) of both-feet-in-the-air.
 """
 
@@ -192,6 +197,7 @@ def reward_terms(
     m = joint_mask.astype(q.dtype)
     fm = foot_mask.astype(q.dtype)
     cf = contact.astype(q.dtype) * fm
+    touchdown = cf * (air_time_prev > 0).astype(q.dtype)
     xy_err = xp.sum((lin_vel[:, :2] - command[:, :2]) ** 2, axis=-1)
     yaw_err = (ang_vel[:, 2] - command[:, 2]) ** 2
     mid = 0.5 * (range_lo + range_hi)
@@ -214,7 +220,7 @@ def reward_terms(
         "action_rate": -xp.sum(((action - last_action) ** 2) * m, axis=-1),
         "height": -(height - nominal_height) ** 2,
         "collisions": -n_collisions.astype(q.dtype),
-        "air_time": -xp.sum(cf * (air_time_prev - AIR_TIME_TARGET), axis=-1),
+        "air_time": -xp.sum(touchdown * (air_time_prev - AIR_TIME_TARGET), axis=-1),
         "symmetry": -xp.sum(no_left * no_right * pair_mask.astype(q.dtype), axis=-1),
     }
 

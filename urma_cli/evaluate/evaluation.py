@@ -60,6 +60,7 @@ class EvalConfig:
     threads: int = 0
     command_resample_prob: float = 0.002
     curriculum_steps: int | None = None   # None: final penalty coefficients
+    curriculum_scale: float = 1.0         # the run's TrainConfig.curriculum_scale
     backend: str = "cpu"                  # cpu | mjx | auto (mjx when JAX sees a GPU)
 
     @property
@@ -136,7 +137,7 @@ def make_env(robots, cfg: EvalConfig):
     from ..env.mjx_backend import make_env as make_backend_env
 
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
-              command_resample_prob=0.0)
+              command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
     ramp = cfg.curriculum_steps is not None
     env_cfg = EnvConfig(curriculum=ramp, **kw) if cfg.randomize else EnvConfig.evaluation(curriculum=ramp, **kw)
     env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)

@@ -33,6 +33,20 @@ of short Unitree Go2 runs):
   skips an iteration's remaining gradient steps once a minibatch's KL exceeds 0.02
   (``target_kl``). With this the Go2 episode length reached 917/1000 within ~200k steps.
 - Budget 20M steps per robot (far more than an hour here); the lr anneals over it.
+- Penalty curriculum. The paper ramps the penalties T3-T14 in over T steps per robot (table 3,
+  12M for Go2) of a 100M-step run; the cpu preset's runs are 5x shorter, so it ramps 5x
+  faster (``curriculum_scale`` 0.2 = 20M / 100M: T = 2.4M for Go2), and the penalties reach
+  their final weights within the run.
+- Randomisation after 3M steps per robot (``randomize_after``): the first 3M steps run without
+  SPEC §7's domain randomisation, observation noise and dropout, then the env is rebuilt with
+  all of it. Measured on Go2, single-robot MLP, this preset otherwise (metrics.csv):
+  randomised from the first step, xy tracking stayed at 0.18-0.29 of its maximum over 1.5M
+  steps (standing still earns ~0.19) while the robot sank onto its knees (1-2 thigh/calf
+  floor contacts per step: under the initial-state randomisation and the pushes a low,
+  statically held stance survives better than a tall one); unrandomised, it reached 0.39 at
+  2.0M steps and 0.53 at 2.3M (sampled actions: -1 m/s commanded gave -0.74 m/s, yaw +-1
+  rad/s gave +-0.8-0.9). URMA on Go2 knelt with either T and with or without randomisation
+  (all 12 mean actions drifted to about -1.8 together; see the note in docs/results).
 """
 
 from __future__ import annotations
@@ -53,6 +67,8 @@ CPU_WARMUP_UPDATES = 80
 CPU_LEARNING_RATE = 4e-4
 CPU_ADAPTIVE_KL = 0.01
 CPU_TARGET_KL = 0.02
+CPU_CURRICULUM_SCALE = 0.2
+CPU_RANDOMIZE_AFTER = 3_000_000
 
 
 @dataclass(frozen=True)
@@ -67,6 +83,8 @@ class TrainConfig:
     checkpoint_every: int = 250_000  # env steps per robot between checkpoints
     keep_checkpoints: int = 3
     layer_norm: bool = True
+    curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
+    randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
     env_threads: int = 0  # 0 = all cores
     ppo: PPOConfig = field(default_factory=PPOConfig)
 
@@ -116,6 +134,7 @@ def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = 
                            ppo=PPOConfig(epochs=10, minibatches=16))
     return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=CPU_ENVS_PER_ROBOT,
                        rollout_steps=CPU_ROLLOUT_STEPS, checkpoint_every=250_000,
+                       curriculum_scale=CPU_CURRICULUM_SCALE, randomize_after=CPU_RANDOMIZE_AFTER,
                        ppo=PPOConfig(epochs=CPU_EPOCHS, minibatches=CPU_MINIBATCHES, warmup_updates=CPU_WARMUP_UPDATES,
                                      learning_rate=CPU_LEARNING_RATE, target_kl=CPU_TARGET_KL,
                                      adaptive_kl=CPU_ADAPTIVE_KL))
@@ -140,9 +159,13 @@ def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
 
 
 def validate(cfg: TrainConfig) -> None:
+    if cfg.randomize_after < 0:
+        raise UrmaError(f"--randomize-after must be >= 0 (got {cfg.randomize_after})")
     for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
         if getattr(cfg, name) <= 0:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
+    if not cfg.curriculum_scale > 0:
+        raise UrmaError(f"curriculum_scale must be positive (got {cfg.curriculum_scale})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:
         raise UrmaError("epochs and minibatches must be positive")
     if not cfg.ppo.learning_rate >= 0:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -125,12 +126,14 @@ class MjxTrainer(Trainer):
 
         def factory(robots, c: TrainConfig, seed: int):
             base = env_cfg or EnvConfig()
-            from dataclasses import replace
 
             # every host builds the same (global) env description; each materialises its shard
-            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot * hosts), seed=seed,
+            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot * hosts,
+                                                    curriculum_scale=c.curriculum_scale), seed=seed,
                                     mjx_cfg=mjx_cfg)
 
+        # the fused MJX loop keeps one env for the whole run: randomisation from the first step
+        cfg = replace(cfg, randomize_after=0)
         super().__init__(cfg, run_dir, resume=resume, env_factory=factory)
         self.iteration_fn = make_iteration_fn(self.env, self.net, ppo.make_update_fn(self.net, self.optimizer,
                                                                                         cfg.ppo), cfg, self.mesh)

@@ -17,7 +17,7 @@ GLOBAL_COLUMNS = [
     "mean_return", "mean_episode_length", "episode_length_fraction", "xy_tracking", "xy_tracking_fraction",
     "yaw_tracking", "episodes", "loss", "policy_loss", "value_loss", "entropy", "approx_kl", "clip_fraction",
     "explained_variance", "action_std", "learning_rate", "grad_norm", "temperature_joints", "temperature_feet",
-    "rollout_seconds", "update_seconds", "kl_stop_fraction", "lr_scale",
+    "rollout_seconds", "update_seconds", "kl_stop_fraction", "lr_scale", "randomized",
 ]
 ROBOT_METRICS = ["return", "episode_length", "xy_tracking_fraction"]
 

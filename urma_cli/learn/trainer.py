@@ -109,7 +109,12 @@ class Trainer:
                                 f"not {','.join(self.robot_names)}", path=latest)
             self.np_rng.bit_generator.state = meta["numpy_rng"]
 
-        self.env = self._env_factory(self.robots, cfg, int(self.np_rng.integers(2**31 - 1)))
+        # randomisation starts after cfg.randomize_after steps per robot (only the default env
+        # factory can leave it out; custom factories, fine-tuning and MJX randomise throughout)
+        self.randomized = not (env_factory is None and cfg.randomize_after > 0)
+        if meta is not None and not self.randomized:
+            self.randomized = int(meta["global_step"]) // len(self.robot_names) >= cfg.randomize_after
+        self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
         self.robot_index = np.asarray(self.env.robot_index)
         self.episode_steps = int(getattr(getattr(self.env, "cfg", None), "episode_steps", 1000))
@@ -142,6 +147,20 @@ class Trainer:
                               resume_iteration=self.iteration if resume else None)
         self.tb = TensorBoard(self.run_dir / "tensorboard", purge_step=self.steps_per_robot if resume else None)
         self.env.set_global_step(self.steps_per_robot)
+
+    def _make_env(self):
+        seed = int(self.np_rng.integers(2**31 - 1))
+        if self.randomized:
+            return self._env_factory(self.robots, self.cfg, seed)
+        return self._env_factory(self.robots, self.cfg, seed, randomize=False)
+
+    def _start_randomization(self) -> None:
+        """Rebuild the env with randomisation on (episodes in flight restart)."""
+        self.close()
+        self.randomized = True
+        self.env = self._make_env()
+        self.env.set_global_step(self.steps_per_robot)
+        self.obs = self.env.reset()
 
     # ------------------------------------------------------------------ bookkeeping
     @property
@@ -278,7 +297,10 @@ class Trainer:
         self.global_step += self.cfg.batch_size
         self.wall_time += t2 - t0
         self.env.set_global_step(self.steps_per_robot)
-        return self._row(m, roll, t1 - t0, t2 - t1)
+        row = self._row(m, roll, t1 - t0, t2 - t1)
+        if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
+            self._start_randomization()
+        return row
 
     def _row(self, m, roll, t_roll, t_upd) -> dict[str, Any]:
         import jax
@@ -286,7 +308,8 @@ class Trainer:
         row: dict[str, Any] = {
             "iteration": self.iteration, "global_step": self.global_step, "steps_per_robot": self.steps_per_robot,
             "wall_time": round(self.wall_time, 2), "steps_per_second": self.cfg.batch_size / max(t_roll + t_upd, 1e-9),
-            "rollout_seconds": t_roll, "update_seconds": t_upd, "episodes": roll["episodes"], **m,
+            "rollout_seconds": t_roll, "update_seconds": t_upd, "episodes": roll["episodes"],
+            "randomized": int(self.randomized), **m,
         }
         temps = []
         for enc in ("joint_encoder", "foot_encoder"):
@@ -391,12 +414,17 @@ def _jitted_init(net):
     return jax.jit(net.init)
 
 
-def _default_env_factory(robots, cfg: TrainConfig, seed: int):
+def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True):
+    """The training env; ``randomize=False`` switches every randomisation group off
+    (``TrainConfig.randomize_after``)."""
     try:
         from ..env import EnvConfig, MultiRobotEnv
+        from ..env.config import GROUPS
     except ImportError as exc:
         raise UrmaError(f"the environment is not available ({exc})") from None
-    return MultiRobotEnv(robots, EnvConfig(envs_per_robot=cfg.envs_per_robot, threads=cfg.env_threads), seed=seed)
+    off = {} if randomize else {g: False for g in GROUPS}
+    return MultiRobotEnv(robots, EnvConfig(envs_per_robot=cfg.envs_per_robot, threads=cfg.env_threads,
+                                           curriculum_scale=cfg.curriculum_scale, **off), seed=seed)
 
 
 def load_run_config(run_dir: Path) -> TrainConfig:
