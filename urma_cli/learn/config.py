@@ -39,14 +39,16 @@ of short Unitree Go2 runs):
   their final weights within the run.
 - Randomisation after 3M steps per robot (``randomize_after``): the first 3M steps run without
   SPEC §7's domain randomisation, observation noise and dropout, then the env is rebuilt with
-  all of it. Measured on Go2, single-robot MLP, this preset otherwise (metrics.csv):
-  randomised from the first step, xy tracking stayed at 0.18-0.29 of its maximum over 1.5M
-  steps (standing still earns ~0.19) while the robot sank onto its knees (1-2 thigh/calf
-  floor contacts per step: under the initial-state randomisation and the pushes a low,
-  statically held stance survives better than a tall one); unrandomised, it reached 0.39 at
-  2.0M steps and 0.53 at 2.3M (sampled actions: -1 m/s commanded gave -0.74 m/s, yaw +-1
-  rad/s gave +-0.8-0.9). URMA on Go2 knelt with either T and with or without randomisation
-  (all 12 mean actions drifted to about -1.8 together; see the note in docs/results).
+  all of it. Measured on Go2, single-robot MLP, this preset otherwise (metrics.csv;
+  docs/results/go2_mlp_randomisation.png): randomised from the first step, the return fell
+  from ~6 to ~2.5 within 1.5M steps while the robot sank onto its knees (1-2 thigh/calf floor
+  contacts per step: under the initial-state randomisation and the pushes a low, statically
+  held stance survives better than a tall one) and xy tracking stayed at 0.18-0.29 of its
+  maximum (standing still earns ~0.19); unrandomised, the return held at ~12, xy tracking was
+  about the same at 1.5M and then rose to 0.39 at 2.0M and 0.53 at 2.3M (sampled actions:
+  -1 m/s commanded gave -0.74 m/s, yaw +-1 rad/s gave +-0.8-0.9). URMA on Go2 knelt with
+  either T and with or without randomisation (all 12 mean actions drifted to about -1.8
+  together; docs/results/README.md).
 """
 
 from __future__ import annotations

@@ -112,7 +112,7 @@ def plot_curves(metrics_path: Path, out: Path, robots: list[str], max_episode_le
         ("policy", [("action std", "action_std"), ("lr x 1000", "learning_rate"),
                     ("tau joints", "temperature_joints"), ("tau feet", "temperature_feet")]),
     ]
-    many = len(robots) > 8
+    robot_labels = len(robots) <= 16  # one legend entry per robot up to the paper's 16
     for ax, (title, series) in zip(axes.ravel(), panels):
         for label, key in series:
             y = [r.get(key, math.nan) for r in rows]
@@ -120,7 +120,8 @@ def plot_curves(metrics_path: Path, out: Path, robots: list[str], max_episode_le
                 y = [v * 1000 for v in y]
             if all(math.isnan(v) for v in y):
                 continue
-            ax.plot(x, y, label=None if (many and label not in ("mean",)) else label,
+            hide = label in robots and not robot_labels
+            ax.plot(x, y, label=None if hide else label,
                     lw=2.0 if label == "mean" else 1.0, alpha=1.0 if label == "mean" else 0.7)
         if title == "PPO" and len(rows) > 2:
             # the first update's KL (Adam's first steps) would flatten the rest of the curve
@@ -133,8 +134,9 @@ def plot_curves(metrics_path: Path, out: Path, robots: list[str], max_episode_le
         ax.set_title(title)
         ax.set_xlabel("steps per robot")
         ax.grid(alpha=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
+        handles = ax.get_legend_handles_labels()[0]
+        if handles:
+            ax.legend(fontsize=6 if len(handles) > 5 else 7, ncol=2 if len(handles) > 5 else 1)
     fig.tight_layout()
     tmp = out.with_name(f".{out.stem}.tmp.png")
     fig.savefig(tmp, dpi=90)
