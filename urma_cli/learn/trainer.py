@@ -419,12 +419,11 @@ def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = 
     (``TrainConfig.randomize_after``)."""
     try:
         from ..env import EnvConfig, MultiRobotEnv
-        from ..env.config import GROUPS
     except ImportError as exc:
         raise UrmaError(f"the environment is not available ({exc})") from None
-    off = {} if randomize else {g: False for g in GROUPS}
-    return MultiRobotEnv(robots, EnvConfig(envs_per_robot=cfg.envs_per_robot, threads=cfg.env_threads,
-                                           curriculum_scale=cfg.curriculum_scale, **off), seed=seed)
+    make = EnvConfig if randomize else EnvConfig.unrandomized
+    return MultiRobotEnv(robots, make(envs_per_robot=cfg.envs_per_robot, threads=cfg.env_threads,
+                                      curriculum_scale=cfg.curriculum_scale), seed=seed)
 
 
 def load_run_config(run_dir: Path) -> TrainConfig:
