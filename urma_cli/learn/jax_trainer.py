@@ -32,9 +32,8 @@ import numpy as np
 
 from ..registry import REWARD_TERMS
 from . import distributed
-from . import trainer as _trainer
 from .config import TrainConfig
-from .trainer import TRACKING_SIGMA, Trainer
+from .trainer import TRACKING_SIGMA, Trainer, adapt_lr_scale
 
 
 class Rollout(NamedTuple):
@@ -162,16 +161,14 @@ class MjxTrainer(Trainer):
         from .ppo import learning_rate_at
 
         t0 = time.perf_counter()
-        # the CPU trainer's KL-adaptive factor on the annealed rate (when the trainer has one)
-        lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * getattr(self, "lr_scale", 1.0)
+        # the CPU trainer's KL-adaptive factor on the annealed rate
+        lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * self.lr_scale
         rep = lambda x: distributed.put_replicated(jnp.asarray(x, jnp.float32), self.mesh)  # noqa: E731
         self.state, self.env_state, self.key, m, stats = self.iteration_fn(
             self.state, self.env_state, self.key, rep(lr), rep(self.env.global_step))
         m = {name: float(v) for name, v in jax.device_get(m).items()}
-        if hasattr(self, "lr_scale") and hasattr(_trainer, "adapt_lr_scale"):
-            self.lr_scale = _trainer.adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan),
-                                                    self.cfg.ppo.adaptive_kl)
-            m["lr_scale"] = self.lr_scale
+        self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
+        m["lr_scale"] = self.lr_scale
         stats = jax.device_get(stats)
         t1 = time.perf_counter()
         done = np.asarray(stats["done"])
