@@ -38,13 +38,15 @@ def terms(**over):
     return {k: float(v[0]) for k, v in task.reward_terms(np, **_state(**over)).items()}
 
 
-def test_terms_at_rest_are_perfect_tracking_and_no_penalty():
+def test_terms_at_rest_are_perfect_tracking_and_only_the_stance_penalty():
     t = terms()
     assert set(t) == set(REWARD_TERMS)
     assert t["xy_velocity"] == pytest.approx(1.0)
     assert t["yaw_rate"] == pytest.approx(1.0)
     for name in REWARD_TERMS[2:]:
-        assert t[name] == pytest.approx(0.0), name    # standing feet earn no air-time reward
+        if name != "air_time":
+            assert t[name] == pytest.approx(0.0), name
+    assert t["air_time"] == pytest.approx(-2.0)    # four feet standing: 0.5 each (SPEC §6)
 
 
 def test_tracking_terms():
@@ -89,13 +91,17 @@ def test_collisions_air_time_symmetry():
               contact=np.array([[True, False, False, False]]),
               air_time_prev=np.array([[0.8, 0.3, 0.1, 0.0]]))
     assert t["collisions"] == -3.0
-    # only foot 0 touches down (after 0.8 s in the air): -(0.8 - 0.5)
-    assert t["air_time"] == pytest.approx(-0.3)
+    # authors' code (SPEC §6): each foot in contact costs 0.5 after its timer is reset to 0,
+    # however long it was in the air; feet in the air cost nothing
+    assert t["air_time"] == pytest.approx(-0.5)
     # pair (0, 1): 0 touches -> no violation; pair (2, 3): both up -> one
     assert t["symmetry"] == -1.0
-    # touchdowns after short swings earn reward; a foot that stayed down (air time 0) adds 0
     t = terms(contact=np.array([[True, True, True, False]]), air_time_prev=np.array([[0.2, 0.0, 0.4, 0.3]]))
-    assert t["air_time"] == pytest.approx(0.3 + 0.1)
+    assert t["air_time"] == pytest.approx(-1.5)
+    # standing on four feet costs more than trotting on two: the term pays for stepping
+    stand = terms(contact=np.ones((1, 4), bool), air_time_prev=np.zeros((1, 4)))["air_time"]
+    trot = terms(contact=np.array([[True, False, False, True]]), air_time_prev=np.zeros((1, 4)))["air_time"]
+    assert stand == pytest.approx(-2.0) and trot == pytest.approx(-1.0)
 
 
 def test_padding_feet_and_pairs_do_not_count():

@@ -82,6 +82,20 @@ def test_export_robot_without_foot_observations(policy, tmp_path):
     assert "foot_obs" not in feed
 
 
+def test_export_readout_variant_matches_jax(tmp_path):
+    """URMA's --readout variant (per-joint readout of the core latent) exports exactly too."""
+    from urma_cli.evaluate.onnx_export import export_policy
+    from urma_cli.evaluate.policy import Policy
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.evaluate.testing import tiny_run
+
+    pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True)))
+    assert "readout" in pol.actor_params
+    robot = load_robot("unitree_go1")
+    rep = export_policy(pol, robot, tmp_path / "ro.onnx")
+    _check_equivalence(pol, robot, rep["onnx"])
+
+
 def test_export_refuses_baselines_and_bad_names(tmp_path):
     from urma_cli.evaluate.onnx_export import export_policy
     from urma_cli.evaluate.policy import Policy

@@ -90,7 +90,13 @@ def test_urma_initial_std_temperature_and_clipping():
     net = make_network("urma", 12, 1)
     params = _init(net, obs)
     mean, log_std, value, temps = _apply(net, params, obs)
-    np.testing.assert_allclose(np.exp(np.asarray(log_std)), 1.0, rtol=1e-6)
+    # the authors' initialisation (SPEC §4): log-std Dense orthogonal 0.1, bias log 1.0, so the
+    # std starts near 1; the mean's last layer orthogonal 0.01, so the means start near 0
+    m = np.asarray(obs.joint_mask)
+    std = np.exp(np.asarray(log_std))[m]
+    assert abs(np.log(std).mean()) < 0.1 and 0.6 < std.min() and std.max() < 1.6
+    assert np.abs(np.asarray(mean)[m]).max() < 0.1
+    np.testing.assert_allclose(np.asarray(params["params"]["actor"]["log_std"]["bias"]), 0.0)
     np.testing.assert_allclose(np.asarray(temps), 1.0 + 0.015, rtol=1e-6)
     # a huge output bias is clipped to ±10, a huge log-std to log 2
     p = jax.tree_util.tree_map(lambda x: x, params)
@@ -99,6 +105,50 @@ def test_urma_initial_std_temperature_and_clipping():
     mean, log_std, _, _ = _apply(net, p, obs)
     np.testing.assert_allclose(np.asarray(mean), 10.0)
     np.testing.assert_allclose(np.exp(np.asarray(log_std)), 2.0, rtol=1e-5)
+
+
+def test_description_table_gives_the_same_outputs_and_gradients():
+    """Networks fed a table of distinct descriptions + row index equal the per-sample ones."""
+    from urma_cli.learn.descriptions import description_table, with_table
+
+    one = synthetic_observation(3, 12, 4, joints=[12, 10, 12], feet=[4, 4, 2], num_robots=2)
+    rep = np.array([0, 1, 2, 1, 0, 0, 2, 1])  # 8 samples, 3 distinct descriptions
+    obs = jax.tree_util.tree_map(lambda x: x[rep], one)
+    obs = obs._replace(joint_obs=synthetic_observation(8, 12, 4, seed=5).joint_obs * obs.joint_mask[..., None])
+    index, jt, ft = description_table(obs.joint_desc, obs.foot_desc)
+    assert jt.shape[0] == 8 and len(set(index.tolist())) == 3  # rows bucketed to >= 8
+    np.testing.assert_array_equal(jt[index], obs.joint_desc)
+    np.testing.assert_array_equal(ft[index], obs.foot_desc)
+    for arch in ("urma", "single"):
+        net = make_network(arch, 12, 2)
+        params = _init(net, obs)
+        tabled, idx = with_table(obs)
+        full = net.apply(params, obs)
+        fast = net.apply(params, tabled, idx)
+        for a, b in zip(full[:3], fast[:3]):
+            np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-5, atol=1e-6)
+
+        def loss(p, o, i=None):
+            mean, log_std, value, _ = net.apply(p, o, i)
+            return jnp.sum(jnp.where(o.joint_mask, mean * 1.3 + log_std, 0.0)) + jnp.sum(value)
+
+        g_full = jax.grad(loss)(params, obs)
+        g_fast = jax.grad(loss)(params, tabled, idx)
+        for a, b in zip(jax.tree_util.tree_leaves(g_full), jax.tree_util.tree_leaves(g_fast)):
+            np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-4, atol=1e-5)
+
+
+def test_per_robot_advantage_normalisation():
+    from urma_cli.learn.ppo import normalize_advantages
+
+    adv = jnp.array([1.0, 3.0, 100.0, 300.0, 200.0])
+    rid = jnp.array([0, 0, 1, 1, 1])
+    out = np.asarray(normalize_advantages(adv, rid, 2))
+    np.testing.assert_allclose(out[:2], [-1.0, 1.0], atol=1e-6)  # robot 0 on its own scale
+    np.testing.assert_allclose(out[2:], np.array([-1.0, 1.0, 0.0]) * np.sqrt(1.5), atol=1e-5)
+    whole = np.asarray(normalize_advantages(adv, rid, 1))
+    np.testing.assert_allclose(whole.mean(), 0.0, atol=1e-6)
+    assert abs(whole[0] - whole[1]) < 0.1  # over the batch robot 0's difference vanishes
 
 
 def test_layer_norm_switch_removes_layer_norms():

@@ -157,11 +157,14 @@ def test_first_update_is_small_with_warmup(tmp_path):
         opt = ppo.make_optimizer(pc)
         update = ppo.make_update_fn(tr.net, opt, pc)
         state, _ = update(ppo.TrainState(params, opt.init(params)), batch, pc.learning_rate, jax.random.key(0))
-        mean, log_std, _, _ = tr.net.apply(state.params, batch.obs)
+        mean, log_std, _, _ = tr.net.apply(state.params, *batch.network_inputs())
         logratio = ppo.gaussian_logp(mean, log_std, batch.actions, batch.obs.joint_mask) - batch.logp
         kls[warmup] = float(jnp.mean(jnp.exp(logratio) - 1.0 - logratio))
-    assert kls[0] > 0.3, kls
-    assert kls[cfg.ppo.warmup_updates] < 0.01, kls
+    # with the authors' initialisation (mean's last layer orthogonal 0.01) one full step at the
+    # paper's lr stays near PPO's usual KL (Flax's default init gave 4.2 here); the warm-up's
+    # first step is 1/warmup_updates of it
+    assert 1e-4 < kls[0] < 0.1, kls
+    assert kls[cfg.ppo.warmup_updates] < kls[0] / 100, kls
 
     # KL early stop: the first step (KL 0 before it) is taken, the second sees KL > target and
     # it and the two steps after it are skipped (Adam's step count stays at 1)

@@ -10,7 +10,8 @@ _PKG = Path(__file__).resolve().parent
 
 
 def _data_dir(name: str) -> Path:
-    """`robots/`, `templates/`, `sources/`: top level in a checkout, `urma_cli/_data/` in a wheel."""
+    """`robots/`, `templates/`, `sources/`, `pretrained/`: top level in a checkout,
+    `urma_cli/_data/` in a wheel."""
     checkout = _PKG.parent / name
     if checkout.is_dir() and (_PKG.parent / "pyproject.toml").is_file():
         return checkout
@@ -29,6 +30,20 @@ def templates_dir() -> Path:
 def sources_dir() -> Path:
     """Model sources written by this project for robots no package ships (e.g. silver_badger)."""
     return _data_dir("sources")
+
+
+def pretrained_dir() -> Path:
+    """The shipped pretrained runs, one run folder per name: `pretrained/<name>/` (a checkout)
+    or `urma_cli/_data/pretrained/<name>/` (a wheel); ``--from pretrained[:NAME]`` reads them.
+
+    The environment variable `URMA_PRETRAINED_DIR` replaces this folder (the tests use it for a
+    temporary one; a user can point it at downloaded runs). The folders are read-only data:
+    no command writes into them.
+    """
+    override = os.environ.get("URMA_PRETRAINED_DIR", "").strip()
+    if override:
+        return Path(override).expanduser().resolve()
+    return _data_dir("pretrained")
 
 
 def robot_search_path() -> list[Path]:

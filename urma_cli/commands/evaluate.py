@@ -23,7 +23,7 @@ Actions are deterministic (the policy mean); randomisation, noise and dropout ar
 
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
 
-Without --from the newest run under runs/ is used."""
+Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (eval writes only --plot, where you say)."""
 
 
 def _fmt(v, spec="{:.3f}"):
@@ -74,7 +74,9 @@ def _label(k: int) -> str:
 def register(app: typer.Typer) -> None:
     @app.command("eval", help=HELP)
     def eval_(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
+        from_: Optional[Path] = typer.Option(None, "--from",
+                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                                   "(a shipped, read-only run) (default: newest under runs/)"),
         robots: Optional[str] = typer.Option(None, "--robots", "-r",
                                              help="robots to evaluate: all | group | NAME,NAME (default: the run's)"),
         exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
@@ -85,7 +87,9 @@ def register(app: typer.Typer) -> None:
         seconds: float = typer.Option(20.0, "--seconds", help="episode length cap in seconds (50 policy steps/s)"),
         seed: int = typer.Option(0, "--seed", help="seed of the command schedule and the env"),
         randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
-        compare: Optional[Path] = typer.Option(None, "--compare", help="a second run evaluated the same way, side by side"),
+        compare: Optional[Path] = typer.Option(None, "--compare",
+                                               help="a second run (folder, runs/NAME or pretrained[:NAME]) "
+                                                    "evaluated the same way, side by side"),
         plot: Optional[Path] = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
         as_json: bool = typer.Option(False, "--json", help="print a JSON list, one object per robot (and run)"),
         threads: int = typer.Option(0, "--threads", help="physics threads (default: all cores)"),
@@ -98,13 +102,14 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         from ..evaluate.evaluation import EvalConfig, evaluate
         from ..evaluate.policy import Policy
-        from ..evaluate.runs import resolve_run
+        from ..evaluate.runs import refuse_pretrained_output, resolve_run
         from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
         from ..env.mjx_backend import resolve_backend
         from ..registry import resolve_robot_set
 
         note = err if as_json else console
         backend = resolve_backend(backend)
+        refuse_pretrained_output(plot, "bar chart")
         run = resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))
         runs = [run]
         if compare is not None:

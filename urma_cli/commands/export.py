@@ -16,13 +16,15 @@ The ONNX graph computes the deterministic action (the policy mean); beside it is
 
 ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
 
-URMA runs only. --robot defaults to the run's first training robot; any registry robot works (zero-shot). Without --from the newest run under runs/ is used."""
+URMA runs only. --robot defaults to the run's first training robot; any registry robot works (zero-shot). Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the ONNX file and manifest go to --out)."""
 
 
 def register(app: typer.Typer) -> None:
     @app.command("export", help=HELP)
     def export(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
+        from_: Optional[Path] = typer.Option(None, "--from",
+                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                                   "(a shipped, read-only run) (default: newest under runs/)"),
         out: Path = typer.Option(Path("policy.onnx"), "--out", "-o", help="ONNX file to write (manifest: same name .yaml)"),
         robot: Optional[str] = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
         no_verify: bool = typer.Option(False, "--no-verify", help="skip the onnxruntime check"),
@@ -30,8 +32,10 @@ def register(app: typer.Typer) -> None:
         from ..errors import UrmaError
         from ..evaluate.onnx_export import export_policy
         from ..evaluate.policy import Policy
-        from ..evaluate.runs import resolve_run
+        from ..evaluate.runs import refuse_pretrained_output, resolve_run
         from ..registry import load_robot
+
+        refuse_pretrained_output(out, "ONNX file")
 
         try:
             import onnx  # noqa: F401

@@ -20,17 +20,21 @@ Targets outside the training set: URMA just works (zero-shot start). multi_head 
 
 --backend cpu trains with the MuJoCo C engine, --backend mjx with the fully jitted MJX trainer (as `urma train --backend`); the default is the source run's backend (the fine-tuning run's own with --resume). On mjx a multi_head/single parent needs targets with exactly its joint and foot counts (observations cannot be padded inside the jitted step).
 
-Without --from the newest run under runs/ is used."""
+Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the fine-tuning run is written under runs/)."""
 
 
 def register(app: typer.Typer) -> None:
     @app.command("finetune", help=HELP)
     def finetune(
         target: Optional[str] = typer.Option(None, "--target", "-t", help="robots to fine-tune on: NAME[,NAME] or a group"),
-        from_: Optional[Path] = typer.Option(None, "--from", help="source run (default: newest under runs/)"),
+        from_: Optional[Path] = typer.Option(None, "--from",
+                                              help="source run: a run folder, runs/NAME, or pretrained / "
+                                                   "pretrained:NAME (a shipped, read-only run) "
+                                                   "(default: newest under runs/)"),
         steps: Optional[int] = typer.Option(None, "--steps", help="fine-tuning budget, steps per robot (default: by preset)"),
         run_dir: Optional[Path] = typer.Option(None, "--run-dir",
-                                               help="new run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>-finetune)"),
+                                               help="new run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>-finetune, "
+                                                    "also for a pretrained source)"),
         envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="parallel envs per robot (default: the parent's)"),
         rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration (default: the parent's)"),
         checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every", help="steps per robot between checkpoints"),

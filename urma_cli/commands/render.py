@@ -15,13 +15,15 @@ HELP = """Render an offscreen MuJoCo video of a policy driving one robot.
 
 The run's policy acts with deterministic actions, randomisation off and a constant --command; frames show the robot's visual meshes (its collision shapes when it has none) from a camera tracking the trunk. Writes seconds x fps frames as .mp4 (H.264 via imageio-ffmpeg) or .gif.
 
-Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used."""
+Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the video goes to --out)."""
 
 
 def register(app: typer.Typer) -> None:
     @app.command("render", help=HELP)
     def render(
-        from_: Optional[Path] = typer.Option(None, "--from", help="run folder (default: newest under runs/)"),
+        from_: Optional[Path] = typer.Option(None, "--from",
+                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                                   "(a shipped, read-only run) (default: newest under runs/)"),
         robot: Optional[str] = typer.Option(None, "--robot", help="robot to render (default: the run's first)"),
         out: Path = typer.Option(Path("policy.mp4"), "--out", "-o", help="video file (.mp4 or .gif)"),
         seconds: float = typer.Option(5.0, "--seconds", help="video length in seconds"),
@@ -32,13 +34,14 @@ def register(app: typer.Typer) -> None:
         seed: int = typer.Option(0, "--seed", help="env seed"),
     ) -> None:
         from ..evaluate.render import parse_command, select_backend, validate_video
+        from ..evaluate.runs import refuse_pretrained_output, resolve_run
 
         cmd = parse_command(command)
         validate_video(out, seconds, fps, width, height)
+        refuse_pretrained_output(out, "video")
         backend = select_backend()  # before MuJoCo is imported
         from ..evaluate.policy import Policy
         from ..evaluate.render import render_video
-        from ..evaluate.runs import resolve_run
         from ..registry import load_robot
 
         run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False))

@@ -114,6 +114,8 @@ def register(app: typer.Typer) -> None:
         minibatches: Optional[int] = typer.Option(None, "--minibatches", help="PPO minibatches per epoch"),
         learning_rate: Optional[float] = typer.Option(None, "--learning-rate",
                                                       help="initial learning rate (annealed linearly to 0 over --steps)"),
+        entropy_coef: Optional[float] = typer.Option(
+            None, "--entropy-coef", help="entropy bonus per joint (paper: 0; default: the preset's)"),
         seed: Optional[int] = typer.Option(None, "--seed", help="random seed (default: 0)"),
         run_dir: Optional[Path] = typer.Option(None, "--run-dir",
                                                help="run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>)"),
@@ -122,6 +124,13 @@ def register(app: typer.Typer) -> None:
         checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every",
                                                        help="steps per robot between checkpoints"),
         no_layer_norm: bool = typer.Option(False, "--no-layer-norm", help="LayerNorm ablation (paper appendix)"),
+        readout: Optional[bool] = typer.Option(
+            None, "--readout/--no-readout",
+            help="URMA variant (not the paper's): each joint also reads the core latent through a vector made "
+                 "from its description (default: the preset's)"),
+        init_temperature: Optional[float] = typer.Option(
+            None, "--init-temperature", help="URMA attention temperature at step 0 (learnable; paper 1.0; "
+                                             "default: the preset's)"),
         threads: Optional[int] = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         randomize_after: Optional[int] = typer.Option(
             None, "--randomize-after",
@@ -139,13 +148,16 @@ def register(app: typer.Typer) -> None:
         from ..learn.distributed import initialize as _init_distributed
 
         _init_distributed(distributed)  # before JAX touches a device
+        from ..evaluate.runs import refuse_pretrained_output
         from ..learn.config import default_preset, preset_config, with_overrides
         from ..learn.trainer import Trainer, default_run_dir, load_run_config, newest_run_dir
         from ..registry import resolve_robot_set
 
+        refuse_pretrained_output(run_dir, "run (fine-tune a shipped run with `urma finetune --from pretrained`)")
         overrides = dict(steps=steps, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, seed=seed,
                          checkpoint_every=checkpoint_every, epochs=epochs, minibatches=minibatches,
-                         learning_rate=learning_rate, env_threads=threads, randomize_after=randomize_after)
+                         learning_rate=learning_rate, env_threads=threads, randomize_after=randomize_after,
+                         entropy_coef=entropy_coef)
         if resume:
             if run_dir is None:
                 run_dir = newest_run_dir()
@@ -161,7 +173,8 @@ def register(app: typer.Typer) -> None:
             names = [r.name for r in resolve_robot_set(robots, exclude)]
             arch = arch or "urma"
             cfg = preset_config(preset or default_preset(), names, arch)
-            cfg = with_overrides(cfg, layer_norm=False if no_layer_norm else None, **overrides)
+            cfg = with_overrides(cfg, layer_norm=False if no_layer_norm else None, decoder_readout=readout,
+                                 init_temperature=init_temperature, **overrides)
             run_dir = run_dir or default_run_dir(arch)
             if run_dir.exists() and any(run_dir.iterdir()):
                 raise UrmaError("run folder exists; use --resume to continue it or choose another --run-dir",

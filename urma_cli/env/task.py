@@ -28,15 +28,16 @@ the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
   T9  torque is the actuator force, mean of tau^2 over the physics substeps.
   T12 counts the robot's bodies whose non-foot collision geoms touch the floor during the policy
       step (the trunk included; as the reference implementation counts collision groups).
-  T13 keeps the paper's sign, -sum_f 1(p_f) (p_f^T - 0.5), and reads the indicator 1(p_f) as
-      "foot f touches down at this step" (as in legged_gym, where the term comes from): p_f^T,
-      the air time, only exists at a touchdown. A foot that stays on the ground, or in the
-      air, adds 0. So a touchdown after a swing shorter than 0.5 s earns reward and a longer
-      swing costs. Reading 1(p_f) as "in contact" instead (t_air = 0 for a stance foot) turns
-      the term into +0.5 per stance foot per step, a bonus for standing still: measured on
-      Go2 (`urma train --robots unitree_go2 --preset cpu`, 37 min, 1.87M steps) the policy
-      stood and never walked (xy tracking 0.16-0.29 of its maximum). NB: the authors'
-      reference code uses the opposite sign (+coef * sum contact (t_air - 0.5)).
+  T13 as the authors' code computes it (the code behind the paper's numbers, SPEC §6):
+      sum_f contact_f (t_f - 0.5), where t_f is the time since the foot's last contact
+      *after* this step's update (0 for a foot in contact), times the positive coefficient
+      0.1. So a foot on the ground costs 0.5 coef per step and a foot in the air nothing:
+      the term pays for stepping and against standing. The paper's table prints a minus sign
+      the code does not have. Two readings tried before (session notes, docs/results): the
+      paper's sign with 1(p_f) = "in contact" paid +0.5 per stance foot (a bonus for standing,
+      measured: Go2 stood and never walked); legged_gym's touchdown bonus,
+      -sum_f touchdown_f (t_air - 0.5), let the single-robot MLP walk but paid nothing
+      against URMA's kneeling stance.
   T14 -sum over left/right pairs (robot.yaml symmetry_pairs) of both-feet-in-the-air.
 """
 
@@ -197,7 +198,7 @@ def reward_terms(
     m = joint_mask.astype(q.dtype)
     fm = foot_mask.astype(q.dtype)
     cf = contact.astype(q.dtype) * fm
-    touchdown = cf * (air_time_prev > 0).astype(q.dtype)
+    air_time_now = xp.where(contact, 0.0, air_time_prev + dt)  # update_air_time, as in the reference
     xy_err = xp.sum((lin_vel[:, :2] - command[:, :2]) ** 2, axis=-1)
     yaw_err = (ang_vel[:, 2] - command[:, 2]) ** 2
     mid = 0.5 * (range_lo + range_hi)
@@ -220,7 +221,7 @@ def reward_terms(
         "action_rate": -xp.sum(((action - last_action) ** 2) * m, axis=-1),
         "height": -(height - nominal_height) ** 2,
         "collisions": -n_collisions.astype(q.dtype),
-        "air_time": -xp.sum(touchdown * (air_time_prev - AIR_TIME_TARGET), axis=-1),
+        "air_time": xp.sum(cf * (air_time_now - AIR_TIME_TARGET), axis=-1),
         "symmetry": -xp.sum(no_left * no_right * pair_mask.astype(q.dtype), axis=-1),
     }
 

@@ -41,7 +41,7 @@ import numpy as np
 from ..errors import UrmaError
 from ..yamlio import load_yaml, write_yaml
 from .policy import pad_observation
-from .runs import RunInfo
+from .runs import RunInfo, refuse_pretrained_output
 
 LR_DIVISOR = 3.0
 DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
@@ -133,6 +133,8 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "optimizer": "fresh Adam moments; lr annealed linearly from lr_parent/3 to 0 over the budget",
         "curriculum_offset": int(meta.get("steps_per_robot", 0)),
     }
+    if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
+        record["parent_pretrained"] = parent.pretrained
     return cfg, record
 
 
@@ -187,6 +189,10 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
     from ..learn.checkpoint import load_checkpoint
 
     run_dir = Path(run_dir)
+    refuse_pretrained_output(run_dir, "fine-tuning run")
+    if run_dir.resolve().is_relative_to(parent.path.resolve()):
+        raise UrmaError(f"the new run folder lies inside its source run {parent.path}; the source is only read "
+                        "(choose another --run-dir)", path=run_dir)
     if run_dir.exists() and any(run_dir.iterdir()):
         raise UrmaError("run folder exists; choose another --run-dir (or --resume it)", path=run_dir)
     trainer = _make_trainer(cfg, run_dir, record, False, backend or run_backend(parent.config))
@@ -210,6 +216,7 @@ def resume_finetune(run_dir: Path, backend: str | None = None):
     from ..learn.trainer import load_run_config
 
     run_dir = Path(run_dir)
+    refuse_pretrained_output(run_dir, "fine-tuning run")
     conf = load_yaml(run_dir / "config.yaml")
     if not isinstance(conf, dict) or "finetune" not in conf:
         raise UrmaError("not a fine-tuning run (no 'finetune' section in config.yaml)", path=run_dir)

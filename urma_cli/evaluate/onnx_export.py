@@ -144,6 +144,15 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
         h = g.layer_norm(h, p["mean_ln"], "mean_ln")
     m = g.dense(g.elu(h), p["mean_out"], "mean_out")  # [b, J, 1]
     m = g.op("Squeeze", [m, g.const(np.array([-1], np.int64))])
+    if "readout" in p:  # the --readout variant: + <x / rms(x), W_r g_j + b_r> / C (networks.URMAActor)
+        ms = g.op("ReduceMean", [g.op("Mul", [x, x])], "x_ms", axes=[-1], keepdims=1)  # opset 17
+        x_hat = g.op("Div", [x, g.op("Sqrt", [g.op("Add", [ms, g.const(np.float32(1e-6))])])], "x_hat")
+        r = g.dense(d, p["readout"], "readout")  # [b, J, C]
+        xr = g.op("MatMul", [r, g.op("Unsqueeze", [x_hat, g.const(np.array([-1], np.int64))])])  # [b, J, 1]
+        xr = g.op("Squeeze", [xr, g.const(np.array([-1], np.int64))])
+        m = g.op("Add", [m, g.op("Mul", [xr, g.const(np.float32(1.0 / nc), "inv_c")])], "mean_readout")
+        off = g.op("Squeeze", [g.dense(d, p["offset"], "offset"), g.const(np.array([-1], np.int64))])
+        m = g.op("Add", [m, off], "mean_offset")
     g.nodes.append(helper.make_node("Clip", [m, g.const(np.float32(-10.0)), g.const(np.float32(10.0))], ["action"],
                                     name="action"))
     g.nodes.append(helper.make_node(

@@ -119,6 +119,7 @@ class Policy:
         if net_rec.get("padding_core"):
             widths["padding_core"] = tuple(int(w) for w in net_rec["padding_core"])
         layer_norm = bool(net_rec.get("layer_norm", self.cfg.layer_norm))
+        widths["decoder_readout"] = bool(net_rec.get("decoder_readout", self.cfg.decoder_readout))
         self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=layer_norm, **widths),
                                         j_max=self.j_max, num_robots=len(self.train_robots))
         self.params = load_params(run.checkpoint, meta)

@@ -4,6 +4,17 @@ A run folder is what ``urma train`` (or ``urma finetune``) writes: ``config.yaml
 ``train`` section, ``checkpoints/ckpt_<iteration>.json`` + ``.msgpack``, ``metrics.csv``.
 When ``--from`` is left out, the newest run under ``runs/`` (the one whose newest checkpoint
 was written last, :func:`urma_cli.learn.trainer.newest_run_dir`) is used and printed.
+
+Pretrained runs: ``--from pretrained`` is the shipped run ``pretrained/<DEFAULT_PRETRAINED>/``
+and ``--from pretrained:NAME`` the shipped run ``pretrained/NAME/``
+(:func:`urma_cli.paths.pretrained_dir`; ``URMA_PRETRAINED_DIR`` replaces it). They have the
+layout of a run folder (plus ``pretrained.yaml``, written by ``scripts/ship_pretrained.py``)
+and are read-only: :func:`refuse_pretrained_output` keeps every command's output out of them.
+
+``--from X`` is resolved in this order: the folder ``X``; ``runs/X``; then, for ``pretrained``
+or ``pretrained:NAME``, the shipped run. (For those two spellings a folder ``X`` or ``runs/X``
+counts only if it is a run folder, with a ``config.yaml``: in a checkout ``pretrained/`` is the
+folder of all shipped runs, not a run.)
 """
 
 from __future__ import annotations
@@ -16,6 +27,8 @@ from ..errors import UrmaError
 from ..yamlio import load_yaml
 
 RUNS_ROOT = Path("runs")
+PRETRAINED = "pretrained"               # --from pretrained, --from pretrained:NAME
+DEFAULT_PRETRAINED = "urma_quadrupeds"  # the run --from pretrained means
 
 
 @dataclass(frozen=True)
@@ -23,6 +36,7 @@ class RunInfo:
     path: Path
     config: dict[str, Any]          # the whole config.yaml
     checkpoint: Path                # newest checkpoint side file (JSON)
+    pretrained: str | None = None   # the shipped run's name (read-only folder), else None
 
     @property
     def train(self) -> dict[str, Any]:
@@ -38,28 +52,93 @@ class RunInfo:
 
     @property
     def label(self) -> str:
-        return self.path.name
+        return f"{PRETRAINED}:{self.pretrained}" if self.pretrained else self.path.name
+
+
+def pretrained_name(run: Path | str) -> str | None:
+    """The shipped run ``run`` names (``pretrained`` -> :data:`DEFAULT_PRETRAINED`,
+    ``pretrained:NAME`` -> NAME), or None when it is no such spelling."""
+    s = str(run)
+    if s == PRETRAINED:
+        return DEFAULT_PRETRAINED
+    if not s.startswith(PRETRAINED + ":"):
+        return None
+    return s[len(PRETRAINED) + 1:] or DEFAULT_PRETRAINED
+
+
+def pretrained_names() -> list[str]:
+    """The shipped pretrained runs (folders with a config.yaml under the pretrained folder)."""
+    from ..paths import pretrained_dir
+
+    root = pretrained_dir()
+    if not root.is_dir():
+        return []
+    return sorted(d.name for d in root.iterdir() if d.is_dir() and (d / "config.yaml").is_file())
+
+
+def pretrained_run_dir(name: str) -> Path:
+    """The folder of the shipped pretrained run ``name``; a one-line error listing the shipped
+    ones when there is none of that name."""
+    from ..paths import pretrained_dir
+
+    if not name or "/" in name or "\\" in name or name.startswith("."):
+        raise UrmaError(f"'{PRETRAINED}:{name}': a shipped run is named {PRETRAINED}:NAME, NAME a plain folder name")
+    path = pretrained_dir() / name
+    if not (path / "config.yaml").is_file():
+        available = ", ".join(pretrained_names()) or "none"
+        raise UrmaError(f"no pretrained run '{name}' is shipped (available: {available})")
+    return path
+
+
+def is_pretrained_path(path: Path | str) -> bool:
+    """Whether ``path`` lies in the pretrained folder (read-only shipped data)."""
+    from ..paths import pretrained_dir
+
+    try:
+        Path(path).resolve().relative_to(pretrained_dir().resolve())
+    except ValueError:
+        return False
+    return True
+
+
+def refuse_pretrained_output(path: Path | str | None, what: str = "output") -> None:
+    """A one-line error when a command would write ``path`` into the pretrained folder."""
+    if path is not None and is_pretrained_path(path):
+        raise UrmaError(f"the pretrained runs are read-only shipped data; write the {what} elsewhere", path=path)
 
 
 def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=None) -> RunInfo:
-    """The run ``--from`` names, or the newest run under ``root`` (``announce(path)`` is told)."""
+    """The run ``--from`` names (a folder, ``runs/NAME``, ``pretrained``, ``pretrained:NAME``),
+    or the newest run under ``root`` (``announce(path)`` is told)."""
     from ..learn.checkpoint import list_checkpoints
     from ..learn.trainer import newest_run_dir
 
+    pretrained = None
     if run is None:
         found = newest_run_dir(root)
         if found is None:
             raise UrmaError(f"no run with a checkpoint under {root}/ (train one with `urma train`, "
-                            "or name one with --from RUN)")
+                            "name one with --from RUN, or use the shipped --from pretrained)")
         if announce is not None:
             announce(found)
         path = found
     else:
         path = Path(run)
-        if not path.is_dir() and (Path(root) / str(run)).is_dir():
-            path = Path(root) / str(run)
+        name = pretrained_name(run)
+
+        def usable(p: Path) -> bool:
+            return p.is_dir() and (name is None or (p / "config.yaml").is_file())
+
+        if not usable(path):
+            if usable(Path(root) / str(run)):
+                path = Path(root) / str(run)
+            elif name is not None:
+                path = pretrained_run_dir(name)
+                pretrained = name
     if not path.is_dir():
         raise UrmaError("run folder not found", path=path)
+    if pretrained is None and is_pretrained_path(path):  # a shipped run named by its path
+        pretrained = path.resolve().name
     cfg_path = path / "config.yaml"
     if not cfg_path.is_file():
         raise UrmaError("not a run folder (no config.yaml)", path=path)
@@ -69,4 +148,4 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
     ckpts = list_checkpoints(path / "checkpoints")
     if not ckpts:
         raise UrmaError("the run has no checkpoint yet", path=path / "checkpoints")
-    return RunInfo(path=path, config=config, checkpoint=ckpts[-1])
+    return RunInfo(path=path, config=config, checkpoint=ckpts[-1], pretrained=pretrained)

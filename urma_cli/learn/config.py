@@ -49,6 +49,19 @@ of short Unitree Go2 runs):
   -1 m/s commanded gave -0.74 m/s, yaw +-1 rad/s gave +-0.8-0.9). URMA on Go2 knelt with
   either T and with or without randomisation (all 12 mean actions drifted to about -1.8
   together; docs/results/README.md).
+- Attention temperature at step 0: 0.1 instead of the paper's 1.0 (URMA only). tau is
+  learnable, but Adam moves log tau by about lr per gradient step, so on a CPU budget
+  (~2,000 gradient steps per million samples) it stays where it starts: measured 0.115 ->
+  0.116 over 1.4M Go2 steps. At tau = 1 the softmax of tanh outputs in [-1, 1] is nearly
+  uniform, and z_joints is close to the plain sum of the joints' embeddings. Measured on a
+  supervised probe (real Go2 observations, a random joint-specific function of the whole
+  state to regress, Adam 4e-4, minibatch 1,024; /tmp experiment described in
+  docs/results/README.md): R^2 after 150/600 steps 0.29/0.70 at tau 1.0, 0.40/0.82 at 0.1,
+  0.42/0.83 at 0.03; the single MLP 0.87/0.96.
+- Since the authors' initialisation (networks.py), the first full-lr Adam step of URMA on
+  real Go2 data gives approx KL 0.018 (4.2 with Flax's default init); the warm-up is kept, as
+  it costs nothing once it is over, and the KL controls stay as a guard (in the Go2 runs of
+  issue 10 the lr scale stayed at 1.0 until the policy started to walk).
 """
 
 from __future__ import annotations
@@ -71,6 +84,7 @@ CPU_ADAPTIVE_KL = 0.01
 CPU_TARGET_KL = 0.02
 CPU_CURRICULUM_SCALE = 0.2
 CPU_RANDOMIZE_AFTER = 3_000_000
+CPU_INIT_TEMPERATURE = 0.1
 
 
 @dataclass(frozen=True)
@@ -85,6 +99,8 @@ class TrainConfig:
     checkpoint_every: int = 250_000  # env steps per robot between checkpoints
     keep_checkpoints: int = 3
     layer_norm: bool = True
+    init_temperature: float = 1.0  # URMA's attention temperature at step 0 (learnable; SPEC §4: 1.0)
+    decoder_readout: bool = False  # opt-in URMA variant: per-joint readout of the core latent (networks.py)
     curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
     randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
     env_threads: int = 0  # 0 = all cores
@@ -137,6 +153,7 @@ def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = 
     return TrainConfig(robots=robots, arch=arch, preset=preset, steps=20_000_000, envs_per_robot=CPU_ENVS_PER_ROBOT,
                        rollout_steps=CPU_ROLLOUT_STEPS, checkpoint_every=250_000,
                        curriculum_scale=CPU_CURRICULUM_SCALE, randomize_after=CPU_RANDOMIZE_AFTER,
+                       init_temperature=CPU_INIT_TEMPERATURE,
                        ppo=PPOConfig(epochs=CPU_EPOCHS, minibatches=CPU_MINIBATCHES, warmup_updates=CPU_WARMUP_UPDATES,
                                      learning_rate=CPU_LEARNING_RATE, target_kl=CPU_TARGET_KL,
                                      adaptive_kl=CPU_ADAPTIVE_KL))
@@ -151,7 +168,8 @@ def default_preset() -> str:
 
 def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
     """Explicit options (not None) override the preset; ``epochs``/``minibatches`` go to PPO."""
-    ppo_kw = {k: kw.pop(k) for k in ("epochs", "minibatches", "learning_rate") if kw.get(k) is not None}
+    ppo_kw = {k: kw.pop(k) for k in ("epochs", "minibatches", "learning_rate", "entropy_coef")
+              if kw.get(k) is not None}
     kw = {k: v for k, v in kw.items() if v is not None}
     cfg = replace(cfg, **kw)
     if ppo_kw:
@@ -166,10 +184,16 @@ def validate(cfg: TrainConfig) -> None:
     for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
         if getattr(cfg, name) <= 0:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
+    if not cfg.init_temperature > 0:
+        raise UrmaError(f"--init-temperature must be positive (got {cfg.init_temperature})")
+    if cfg.decoder_readout and cfg.arch != "urma":
+        raise UrmaError("--readout is an option of the urma architecture")
     if not cfg.curriculum_scale > 0:
         raise UrmaError(f"curriculum_scale must be positive (got {cfg.curriculum_scale})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:
         raise UrmaError("epochs and minibatches must be positive")
+    if not cfg.ppo.entropy_coef >= 0:
+        raise UrmaError(f"--entropy-coef must be >= 0 (got {cfg.ppo.entropy_coef})")
     if not cfg.ppo.learning_rate >= 0:
         raise UrmaError(f"--learning-rate must be >= 0 (got {cfg.ppo.learning_rate})")
     if cfg.batch_size < cfg.ppo.minibatches:

@@ -16,8 +16,21 @@ tests/test_networks.py):
 - ``f_psi`` (Dense 4 -> ELU) is also used for feet (Dense 4 on the 2 foot values).
 - The actor core ends with the linear Dense 128 of SPEC §4 (no activation); the critic core
   is 512 -> LN -> ELU -> 256 -> ELU -> 128 -> ELU -> 1.
-- The log-std head (Dense 1 on g_omega(d_j)) starts with a zero kernel and zero bias, so
-  every joint starts at std exactly 1.0.
+- Initialisation as in the authors' code (SPEC §4): orthogonal with gain sqrt(2) on the hidden
+  Dense layers of the cores, decoders and MLP baselines, orthogonal 0.01 on the mean's last
+  Dense, orthogonal 0.1 with bias log(1.0) = 0 on URMA's log-std Dense (the baselines' state-
+  independent log-std vector starts at 0), orthogonal 1.0 on the critics' output; biases zero.
+  The attention encoders' Dense layers keep Flax's default (LeCun normal) — SPEC is silent.
+  Why it matters: with Flax's default on the mean's last layer every joint of a fresh URMA
+  policy shared a random offset of up to +-1 action unit and the first Adam step moved the
+  means ~47x more (issue 10).
+- Description tables (speed, no change of values): everything that depends only on a
+  description vector — the attention weights softmax(f_phi(d)/tau), the decoder's
+  g_omega(d_j), its share of the mean's first layer and the log-std head — is computed on
+  ``obs.joint_desc`` / ``obs.foot_desc`` as given and, when ``desc_index`` [B] is passed,
+  gathered per sample afterwards: the learner then passes a table of the U distinct
+  descriptions of a batch (U ~ number of environments, the batch has thousands of samples)
+  instead of one copy per sample. Gradients flow through the gather.
 - Actor and critic are separate networks (no shared parameters).
 - Baselines (no description vectors, they see the padded joint order):
   ``multi_head`` = one input encoder and one output decoder per morphology group
@@ -62,11 +75,30 @@ class NetworkConfig:
     decoder: int = 128
     init_temperature: float = 1.0
     min_temperature: float = 0.015
+    # opt-in, not the paper's URMA (``urma train --readout``): each joint also reads the core
+    # latent through its own description-made vector and gets a description-made offset,
+    # mean_j += <core / rms(core), W_r g_j + b_r> / C + (w_o . g_j + b_o)  (see URMAActor)
+    decoder_readout: bool = False
     # baselines
     head_width: int = 256  # multi-head: per-group encoder width
     head_decoder: int = 104  # multi-head: per-group decoder width
     padding_core: tuple[int, ...] = (576, 424, 256)
     single_core: tuple[int, ...] = (512, 256, 128)
+
+
+HIDDEN_INIT = nn.initializers.orthogonal(2.0 ** 0.5)
+MEAN_OUT_INIT = nn.initializers.orthogonal(0.01)
+LOG_STD_INIT = nn.initializers.orthogonal(0.1)
+VALUE_OUT_INIT = nn.initializers.orthogonal(1.0)
+
+
+def _dense(width: int, name: str, init=HIDDEN_INIT):
+    return nn.Dense(width, kernel_init=init, bias_init=nn.initializers.zeros, name=name)
+
+
+def _gather(x, index):
+    """Rows of a per-description array for each sample (identity without an index)."""
+    return x if index is None else jnp.take(x, index, axis=0)
 
 
 def _norm(x, on: bool, name: str | None = None):
@@ -92,13 +124,13 @@ class AttentionEncoder(nn.Module):
     min_temperature: float
 
     @nn.compact
-    def __call__(self, obs, desc, mask):
+    def __call__(self, obs, desc, mask, desc_index=None):
         h = nn.Dense(self.latent, name="desc_in")(desc)
         h = nn.elu(_norm(h, self.layer_norm, "desc_ln"))
         h = jnp.tanh(nn.Dense(self.latent, name="desc_out")(h))
         log_tau = self.param("log_temperature", nn.initializers.constant(jnp.log(self.init_temperature)), ())
         tau = jnp.exp(log_tau) + self.min_temperature
-        attn = jax.nn.softmax(h / tau, axis=-1)  # [B, N, latent]
+        attn = _gather(jax.nn.softmax(h / tau, axis=-1), desc_index)  # [B, N, latent]
         emb = nn.elu(nn.Dense(self.obs_embed, name="obs_embed")(obs))  # [B, N, obs_embed]
         m = mask.astype(attn.dtype)[..., None]
         z = jnp.einsum("bnl,bne->ble", attn * m, emb)  # masked sum over joints
@@ -119,24 +151,25 @@ class ConcatDense(nn.Module):
     features: int
 
     @nn.compact
-    def __call__(self, core, emb, g):
+    def __call__(self, core, emb, g, desc_index=None):
+        # g may be a description table [U, J, G]: its product is gathered per sample (module doc)
         c, e = core.shape[-1], emb.shape[-1]
-        kernel = self.param("kernel", nn.initializers.lecun_normal(), (c + e + g.shape[-1], self.features))
+        kernel = self.param("kernel", HIDDEN_INIT, (c + e + g.shape[-1], self.features))
         bias = self.param("bias", nn.initializers.zeros, (self.features,))
         per_sample = core @ kernel[:c] + bias
-        return per_sample[:, None, :] + emb @ kernel[c:c + e] + g @ kernel[c + e:]
+        return per_sample[:, None, :] + emb @ kernel[c:c + e] + _gather(g @ kernel[c + e:], desc_index)
 
 
-def _encoders(c: "NetworkConfig", obs):
+def _encoders(c: "NetworkConfig", obs, desc_index=None):
     """The joint and foot attention encoders of an URMA actor or critic (called inside its
     compact ``__call__``, so the submodules are that module's ``joint_encoder`` and
     ``foot_encoder``): ((z_joints, f_psi(o_j), tau_j), (z_feet, f_psi(o_f), tau_f))."""
     joints = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
                               c.min_temperature, name="joint_encoder")(
-        obs.joint_obs, obs.joint_desc, obs.joint_mask)
+        obs.joint_obs, obs.joint_desc, obs.joint_mask, desc_index)
     feet = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
                             c.min_temperature, name="foot_encoder")(
-        obs.foot_obs, obs.foot_desc, obs.foot_mask)
+        obs.foot_obs, obs.foot_desc, obs.foot_mask, desc_index)
     return joints, feet
 
 
@@ -144,25 +177,33 @@ class URMAActor(nn.Module):
     cfg: NetworkConfig
 
     @nn.compact
-    def __call__(self, obs):
+    def __call__(self, obs, desc_index=None):
         c = self.cfg
-        (zj, emb_j, tau_j), (zf, _, tau_f) = _encoders(c, obs)
+        (zj, emb_j, tau_j), (zf, _, tau_f) = _encoders(c, obs, desc_index)
         x = jnp.concatenate([obs.general, zj, zf], axis=-1)
         for i, w in enumerate(c.core):
-            x = nn.Dense(w, name=f"core_{i}")(x)
+            x = _dense(w, f"core_{i}")(x)
             if i == 0:
                 x = _norm(x, c.layer_norm, "core_ln")
             if i < len(c.core) - 1:
                 x = nn.elu(x)
-        # universal morphology decoder, per joint
-        g = nn.Dense(c.decoder, name="dec_desc_in")(obs.joint_desc)
+        # universal morphology decoder, per joint (g on the description table, gathered below)
+        g = _dense(c.decoder, "dec_desc_in")(obs.joint_desc)
         g = nn.elu(_norm(g, c.layer_norm, "dec_desc_ln"))
-        g = nn.Dense(c.decoder, name="dec_desc_out")(g)  # [B, J, 128]
-        h = ConcatDense(c.decoder, name="mean_in")(x, jax.lax.stop_gradient(emb_j), g)
+        g = _dense(c.decoder, "dec_desc_out")(g)  # [U or B, J, 128]
+        h = ConcatDense(c.decoder, name="mean_in")(x, jax.lax.stop_gradient(emb_j), g, desc_index)
         h = nn.elu(_norm(h, c.layer_norm, "mean_ln"))
-        mean = jnp.clip(nn.Dense(1, name="mean_out")(h)[..., 0], -MEAN_CLIP, MEAN_CLIP)
-        log_std = nn.Dense(1, kernel_init=nn.initializers.zeros, bias_init=nn.initializers.zeros,
-                           name="log_std")(g)[..., 0]
+        mean = _dense(1, "mean_out", MEAN_OUT_INIT)(h)[..., 0]
+        if c.decoder_readout:
+            # <x / rms(x), W_r g_j + b_r> / C: without the normalisation the bilinear form's Adam
+            # steps (every entry of W_r moves by ~lr at once) change the mean by O(10) per step
+            r = _gather(_dense(x.shape[-1], "readout", MEAN_OUT_INIT)(g), desc_index)  # [B, J, C]
+            x_hat = x * jax.lax.rsqrt(jnp.mean(x * x, axis=-1, keepdims=True) + 1e-6)
+            mean = mean + jnp.einsum("bc,bjc->bj", x_hat, r) / x.shape[-1]
+            # and a per-joint offset straight from the description, learned as fast as the log-std
+            mean = mean + _gather(_dense(1, "offset", MEAN_OUT_INIT)(g)[..., 0], desc_index)
+        mean = jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP)
+        log_std = _gather(_dense(1, "log_std", LOG_STD_INIT)(g)[..., 0], desc_index)
         log_std = jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX)
         return mean, log_std, jnp.stack([tau_j, tau_f])
 
@@ -171,29 +212,28 @@ class URMACritic(nn.Module):
     cfg: NetworkConfig
 
     @nn.compact
-    def __call__(self, obs):
-        (zj, _, _), (zf, _, _) = _encoders(self.cfg, obs)
+    def __call__(self, obs, desc_index=None):
+        (zj, _, _), (zf, _, _) = _encoders(self.cfg, obs, desc_index)
         c = self.cfg
         x = jnp.concatenate([obs.critic_general, zj, zf], axis=-1)
-        return _mlp(x, c.core, c.layer_norm, 1, "core")[..., 0]
+        return _mlp(x, c.core, c.layer_norm, 1, "core", VALUE_OUT_INIT)[..., 0]
 
 
-def _mlp(x, widths, layer_norm: bool, out: int, prefix: str, out_init: Callable | None = None):
+def _mlp(x, widths, layer_norm: bool, out: int, prefix: str, out_init: Callable = HIDDEN_INIT):
     for i, w in enumerate(widths):
-        x = nn.Dense(w, name=f"{prefix}_{i}")(x)
+        x = _dense(w, f"{prefix}_{i}")(x)
         if i == 0:
             x = _norm(x, layer_norm, f"{prefix}_ln")
         x = nn.elu(x)
-    kw = {"kernel_init": out_init} if out_init is not None else {}
-    return nn.Dense(out, name=f"{prefix}_out", **kw)(x)
+    return _dense(out, f"{prefix}_out", out_init)(x)
 
 
 def _mlp_policy_or_value(module: nn.Module, x, widths, layer_norm: bool, j_max: int, critic: bool):
     """The flat-MLP baselines' output (called inside ``module``'s compact ``__call__``): the value
     [B] for a critic, else (mean clipped ±10, a state-independent log-std per joint, no temperatures)."""
     if critic:
-        return _mlp(x, widths, layer_norm, 1, "mlp")[..., 0]
-    mean = _mlp(x, widths, layer_norm, j_max, "mlp")
+        return _mlp(x, widths, layer_norm, 1, "mlp", VALUE_OUT_INIT)[..., 0]
+    mean = _mlp(x, widths, layer_norm, j_max, "mlp", MEAN_OUT_INIT)
     log_std = jnp.broadcast_to(module.param("log_std", nn.initializers.zeros, (j_max,)), mean.shape)
     return jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP), jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX), jnp.zeros((0,))
 
@@ -206,20 +246,21 @@ class MultiHeadNet(nn.Module):
     critic: bool = False
 
     @nn.compact
-    def __call__(self, obs):
+    def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
         x = flat_obs(obs, self.critic)
         out_dim = 1 if self.critic else self.j_max
+        out_init = VALUE_OUT_INIT if self.critic else MEAN_OUT_INIT
         group = jnp.clip(obs.morph_group, 0, NUM_MORPH_GROUPS - 1)
-        enc = jnp.stack([nn.elu(_norm(nn.Dense(c.head_width, name=f"enc_{k}")(x), c.layer_norm, f"enc_ln_{k}"))
+        enc = jnp.stack([nn.elu(_norm(_dense(c.head_width, f"enc_{k}")(x), c.layer_norm, f"enc_ln_{k}"))
                          for k in range(NUM_MORPH_GROUPS)], axis=1)  # [B, G, W]
         h = jnp.take_along_axis(enc, group[:, None, None], axis=1)[:, 0]
         for i, w in enumerate(c.core[:-1]):
-            h = nn.elu(nn.Dense(w, name=f"core_{i}")(h))
+            h = nn.elu(_dense(w, f"core_{i}")(h))
         outs = []
         for k in range(NUM_MORPH_GROUPS):
-            d = nn.elu(_norm(nn.Dense(c.head_decoder, name=f"dec_{k}")(h), c.layer_norm, f"dec_ln_{k}"))
-            outs.append(nn.Dense(out_dim, name=f"dec_out_{k}")(d))
+            d = nn.elu(_norm(_dense(c.head_decoder, f"dec_{k}")(h), c.layer_norm, f"dec_ln_{k}"))
+            outs.append(_dense(out_dim, f"dec_out_{k}", out_init)(d))
         out = jnp.take_along_axis(jnp.stack(outs, 1), group[:, None, None], axis=1)[:, 0]
         if self.critic:
             return out[..., 0]
@@ -236,7 +277,7 @@ class PaddingNet(nn.Module):
     critic: bool = False
 
     @nn.compact
-    def __call__(self, obs):
+    def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
         onehot = jax.nn.one_hot(obs.robot_id, self.num_robots)
         x = jnp.concatenate([flat_obs(obs, self.critic), onehot], axis=-1)
@@ -251,7 +292,7 @@ class SingleNet(nn.Module):
     critic: bool = False
 
     @nn.compact
-    def __call__(self, obs):
+    def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
         return _mlp_policy_or_value(self, flat_obs(obs, self.critic), c.single_core, c.layer_norm, self.j_max,
                                     self.critic)
@@ -259,6 +300,9 @@ class SingleNet(nn.Module):
 
 class ActorCritic(nn.Module):
     """Actor and critic side by side: ``apply(params, obs) -> (mean, log_std, value, temperatures)``.
+
+    ``apply(params, obs, desc_index)``: ``obs.joint_desc`` / ``obs.foot_desc`` are tables of
+    distinct descriptions [U, ...] and ``desc_index`` [B] picks each sample's row (module doc).
 
     ``temperatures`` is ``[joint tau, foot tau]`` (effective, including the minimum) for URMA
     and empty for the baselines.
@@ -284,15 +328,15 @@ class ActorCritic(nn.Module):
         else:  # guarded by the config layer; a programming error here
             raise ValueError(f"unknown architecture {a!r}")
 
-    def __call__(self, obs):
-        mean, log_std, temps = self.actor(obs)
-        return mean, log_std, self.critic(obs), temps
+    def __call__(self, obs, desc_index=None):
+        mean, log_std, temps = self.actor(obs, desc_index)
+        return mean, log_std, self.critic(obs, desc_index), temps
 
-    def policy(self, obs):
-        return self.actor(obs)
+    def policy(self, obs, desc_index=None):
+        return self.actor(obs, desc_index)
 
-    def value(self, obs):
-        return self.critic(obs)
+    def value(self, obs, desc_index=None):
+        return self.critic(obs, desc_index)
 
 
 URMA_POLICY_PARAMS = 431_648  # URMA's actor at the SPEC §4 sizes (independent of joints and robots)

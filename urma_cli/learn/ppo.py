@@ -7,8 +7,15 @@ function (two nested ``jax.lax.scan``), identical on CPU and GPU.
 Choices where SPEC and paper are silent:
 
 - Value loss ``0.5 * (V - R)^2`` without value clipping, times the critic coefficient 1.0.
-- Advantages normalised per minibatch (mean 0, std 1), as the brief asks.
+- Advantages are normalised per robot inside each minibatch (mean 0, std 1 over that robot's
+  samples), as the authors' code does (SPEC §5; ``per_robot_advantages``). Without it a robot
+  whose returns are large (a tall quadruped that tracks) drowns the signal of one that
+  struggles. ``per_robot_advantages=False`` normalises over the whole minibatch.
 - Adam with ``eps = 1e-5``; gradients clipped to a global norm of 5.0 before Adam.
+- Description tables: when the batch carries ``desc_index`` (learn/descriptions.py) the
+  observations hold no per-sample descriptions; every minibatch passes the iteration's table
+  of distinct descriptions and each sample's row index to the network, which computes the
+  description-only branches once per table row (networks.py). Same values, less work.
 - Optional linear warm-up of the step size over the first ``warmup_updates`` gradient steps
   (a factor ``min(1, (k + 1) / warmup_updates)`` on Adam's update, counted in the optimizer
   state so that it survives resuming; the logged ``learning_rate`` is the annealed base rate).
@@ -43,6 +50,7 @@ Choices where SPEC and paper are silent:
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any, Callable, NamedTuple
@@ -70,6 +78,7 @@ class PPOConfig:
     warmup_updates: int = 0  # gradient steps of linear step-size warm-up (0 = none)
     target_kl: float = 0.0  # skip the iteration's remaining gradient steps above this KL (0 = never)
     adaptive_kl: float = 0.0  # trainer scales the lr down/up (<= 1x) towards this iteration KL (0 = off)
+    per_robot_advantages: bool = True  # normalise advantages per robot in each minibatch (authors' code)
 
 
 class TrainState(NamedTuple):
@@ -78,7 +87,11 @@ class TrainState(NamedTuple):
 
 
 class Batch(NamedTuple):
-    """Flat samples ``[N, ...]`` for the update."""
+    """Flat samples ``[N, ...]`` for the update.
+
+    With ``desc_index`` [N] the observations' ``joint_desc``/``foot_desc`` are ``None`` and
+    ``joint_desc_table`` [U, J, 23] / ``foot_desc_table`` [U, F, 10] hold the distinct
+    descriptions (not split into minibatches)."""
 
     obs: Any
     actions: jnp.ndarray
@@ -86,6 +99,26 @@ class Batch(NamedTuple):
     advantages: jnp.ndarray
     returns: jnp.ndarray
     values: jnp.ndarray
+    desc_index: Any = None
+    joint_desc_table: Any = None
+    foot_desc_table: Any = None
+
+    def network_inputs(self):
+        """``(obs, desc_index)`` to pass to the network for the whole batch."""
+        if self.desc_index is None:
+            return self.obs, None
+        return self.obs._replace(joint_desc=self.joint_desc_table, foot_desc=self.foot_desc_table), self.desc_index
+
+
+def normalize_advantages(adv, robot_id, num_groups: int):
+    """(adv - mean) / std per robot (``robot_id`` [N] in [0, num_groups)); one group: the whole batch."""
+    if num_groups <= 1:
+        return (adv - adv.mean()) / (adv.std() + 1e-8)
+    seg = functools.partial(jax.ops.segment_sum, segment_ids=robot_id, num_segments=num_groups)
+    n = jnp.maximum(seg(jnp.ones_like(adv)), 1.0)
+    centred = adv - (seg(adv) / n)[robot_id]
+    std = jnp.sqrt(seg(centred * centred) / n)[robot_id]
+    return centred / (std + 1e-8)
 
 
 def make_optimizer(cfg: PPOConfig) -> optax.GradientTransformation:
@@ -137,11 +170,12 @@ def compute_gae(rewards, values, dones, last_value, gamma: float, lam: float):
 
 
 def make_act_fn(net) -> Callable:
-    """Jitted ``act(params, obs, key) -> (actions, logp, value)`` sampling the Gaussian policy."""
+    """Jitted ``act(params, obs, key, desc_index=None) -> (actions, logp, value)`` sampling the
+    Gaussian policy (``desc_index``: ``obs`` holds description tables, see networks.py)."""
 
     @jax.jit
-    def act(params, obs, key):
-        mean, log_std, value, _ = net.apply(params, obs)
+    def act(params, obs, key, desc_index=None):
+        mean, log_std, value, _ = net.apply(params, obs, desc_index)
         noise = jax.random.normal(key, mean.shape, mean.dtype)
         actions = jnp.where(obs.joint_mask, mean + jnp.exp(log_std) * noise, 0.0)
         return actions, gaussian_logp(mean, log_std, actions, obs.joint_mask), value
@@ -150,19 +184,28 @@ def make_act_fn(net) -> Callable:
 
 
 def make_value_fn(net) -> Callable:
-    return jax.jit(lambda params, obs: net.apply(params, obs, method="value"))
+    return jax.jit(lambda params, obs, desc_index=None: net.apply(params, obs, desc_index, method="value"))
 
 
-def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig) -> Callable:
-    """Jitted ``update(state, batch, lr, key) -> (state, metrics)``: all epochs and minibatches."""
+def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
+                   num_robots: int | None = None) -> Callable:
+    """Jitted ``update(state, batch, lr, key) -> (state, metrics)``: all epochs and minibatches.
 
-    def loss_fn(params, mb: Batch):
-        mean, log_std, value, temps = net.apply(params, mb.obs)
-        mask = mb.obs.joint_mask
+    ``num_robots``: how many robot ids the batch's ``obs.robot_id`` spans (the env's robots;
+    default the network's) for the per-robot advantage normalisation."""
+    groups = int(num_robots if num_robots is not None else getattr(net, "num_robots", 1))
+    groups = groups if cfg.per_robot_advantages else 1
+
+    def loss_fn(params, mb: Batch, tables):
+        obs, desc_index = mb.obs, None
+        if mb.desc_index is not None:
+            obs, desc_index = obs._replace(joint_desc=tables[0], foot_desc=tables[1]), mb.desc_index
+        mean, log_std, value, temps = net.apply(params, obs, desc_index)
+        mask = obs.joint_mask
         logp = gaussian_logp(mean, log_std, mb.actions, mask)
         logratio = logp - mb.logp
         ratio = jnp.exp(logratio)
-        adv = (mb.advantages - mb.advantages.mean()) / (mb.advantages.std() + 1e-8)
+        adv = normalize_advantages(mb.advantages, obs.robot_id, groups)
         pg_loss = jnp.maximum(-adv * ratio, -adv * jnp.clip(ratio, 1.0 - cfg.clip, 1.0 + cfg.clip)).mean()
         v_loss = 0.5 * jnp.mean((value - mb.returns) ** 2)
         entropy = gaussian_entropy(log_std, mask).mean()
@@ -188,11 +231,13 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig)
         opt_state = state.opt_state
         opt_state.hyperparams["learning_rate"] = jnp.asarray(lr, jnp.float32)
         state = TrainState(state.params, opt_state)
+        tables = (batch.joint_desc_table, batch.foot_desc_table)
+        samples = batch._replace(joint_desc_table=None, foot_desc_table=None)
 
         def minibatch_step(carry, idx):
             st, stopped = carry
-            mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), batch)
-            (_, stats), grads = grad_fn(st.params, mb)
+            mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), samples)
+            (_, stats), grads = grad_fn(st.params, mb, tables)
             updates, opt_state = optimizer.update(grads, st.opt_state, st.params)
             new = TrainState(optax.apply_updates(st.params, updates), opt_state)
             if cfg.target_kl > 0:

@@ -121,12 +121,15 @@ class Trainer:
 
         self.obs = self.env.reset()
         sample = jax.tree_util.tree_map(lambda x: np.asarray(x)[:2], self.obs)
-        self.net_cfg = networks.budget_config(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm),
+        self.net_cfg = networks.budget_config(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm,
+                                                                     init_temperature=cfg.init_temperature,
+                                                                     decoder_readout=cfg.decoder_readout),
                                               sample, self.j_max, len(self.robots))
         self.net = networks.ActorCritic(self.net_cfg, j_max=self.j_max, num_robots=len(self.robots))
         init_key, self.key = jax.random.split(self.key)
         params = _jitted_init(self.net)(init_key, sample)
-        self.optimizer, self.act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo)
+        self.optimizer, self.act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo,
+                                                                                         len(self.robots))
         self.state = ppo.TrainState(params, self.optimizer.init(params))
         if latest is not None:
             self.state, meta = load_checkpoint(latest, self.state)
@@ -180,7 +183,7 @@ class Trainer:
             "network": {"arch": self.cfg.arch, "j_max": self.j_max, "f_max": self.f_max,
                         "num_robots": len(self.robots), "policy_params": self.policy_params,
                         "head_width": self.net_cfg.head_width, "padding_core": list(self.net_cfg.padding_core),
-                        "layer_norm": self.net_cfg.layer_norm},
+                        "layer_norm": self.net_cfg.layer_norm, "decoder_readout": self.net_cfg.decoder_readout},
         }
 
     def save(self) -> Path:
@@ -217,6 +220,7 @@ class Trainer:
         import jax
         import jax.numpy as jnp
 
+        from .descriptions import description_table
         from .ppo import Batch
 
         T, B, gamma = self.cfg.rollout_steps, self.env.num_envs, self.cfg.ppo.gamma
@@ -235,7 +239,7 @@ class Trainer:
         obs = self.obs
         for t in range(T):
             self.key, k = jax.random.split(self.key)
-            a, logp, v = self.act(params, obs, k)
+            a, logp, v = self.act(params, obs, k)  # (tables do not pay off for one step's batch: measured)
             a, logp, v = np.asarray(a), np.asarray(logp), np.asarray(v)
             for buf, x in zip(obs_buf, obs):
                 buf[t] = x
@@ -270,9 +274,15 @@ class Trainer:
         last_value = self.value(params, obs)
         adv, ret = self.gae(jnp.asarray(rew_buf), jnp.asarray(val_buf), jnp.asarray(done_buf), last_value,
                             float(gamma), float(self.cfg.ppo.gae_lambda))
-        flat = lambda x: jnp.asarray(x).reshape((T * B,) + x.shape[2:])  # noqa: E731
-        batch = Batch(obs=jax.tree_util.tree_map(flat, obs_buf), actions=flat(act_buf), logp=flat(logp_buf),
-                      advantages=flat(adv), returns=flat(ret), values=flat(val_buf))
+        flat = lambda x: x.reshape((T * B,) + x.shape[2:])  # noqa: E731
+        # the update sees each distinct description once (learn/descriptions.py)
+        index, joint_table, foot_table = description_table(flat(obs_buf.joint_desc), flat(obs_buf.foot_desc))
+        samples = obs_buf._replace(joint_desc=None, foot_desc=None)
+        batch = Batch(obs=jax.tree_util.tree_map(lambda x: jnp.asarray(flat(x)), samples),
+                      actions=jnp.asarray(flat(act_buf)), logp=jnp.asarray(flat(logp_buf)),
+                      advantages=flat(adv), returns=flat(ret), values=jnp.asarray(flat(val_buf)),
+                      desc_index=jnp.asarray(index), joint_desc_table=jnp.asarray(joint_table),
+                      foot_desc_table=jnp.asarray(foot_table))
         roll = {"xy_frac": xy_frac / T, "yaw_frac": yaw_frac / T, "xy_term": xy_term / T, "episodes": episodes,
                 "terms": {k: v / T for k, v in term_sums.items()}, "reward": float(rew_buf.mean())}
         return batch, roll
@@ -395,16 +405,17 @@ def adapt_lr_scale(scale: float, kl: float, target: float) -> float:
 
 
 @functools.lru_cache(maxsize=8)
-def learner_functions(net, ppo_cfg):
+def learner_functions(net, ppo_cfg, num_robots: int | None = None):
     """(optimizer, act, value, update, gae) for a network and PPO config, built once per process
-    so that a resumed or repeated run in the same process reuses the compiled functions."""
+    so that a resumed or repeated run in the same process reuses the compiled functions.
+    ``num_robots``: robots of the env (per-robot advantage normalisation; default the net's)."""
     import jax
 
     from . import ppo
 
     optimizer = ppo.make_optimizer(ppo_cfg)
-    return (optimizer, ppo.make_act_fn(net), ppo.make_value_fn(net), ppo.make_update_fn(net, optimizer, ppo_cfg),
-            jax.jit(ppo.compute_gae, static_argnums=(4, 5)))
+    return (optimizer, ppo.make_act_fn(net), ppo.make_value_fn(net),
+            ppo.make_update_fn(net, optimizer, ppo_cfg, num_robots), jax.jit(ppo.compute_gae, static_argnums=(4, 5)))
 
 
 @functools.lru_cache(maxsize=8)
