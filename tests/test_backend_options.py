@@ -39,7 +39,10 @@ def test_eval_mjx_backend_matches_cpu_backend():
     a, b = cpu.summary(), mjx.summary()
     assert a["backend"] == "cpu" and b["backend"] == "mjx"
     assert a["mean_episode_length"] == b["mean_episode_length"] == 10 and a["fall_rate"] == b["fall_rate"] == 0
-    assert a["mean_abs_action"] > 0.01 and a["xy_error"] > 0 and a["mean_return"] > 0  # a real, moving episode
+    # a real, moving episode (an untrained actor's means are ~0.01: the mean head starts at
+    # orthogonal 0.01, SPEC §4)
+    assert a["mean_abs_action"] > 1e-3 and a["xy_error"] > 0 and a["mean_return"] > 0
+    assert abs(a["mean_abs_action"] - b["mean_abs_action"]) < 0.05 * a["mean_abs_action"]
     assert abs(a["mean_return"] - b["mean_return"]) < RETURN_TOL, (a, b)
     for key in ("xy_error", "yaw_error", "mean_abs_action"):
         assert abs(a[key] - b[key]) < ERROR_TOL, (key, a[key], b[key])
