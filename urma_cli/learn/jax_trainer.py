@@ -134,8 +134,8 @@ class MjxTrainer(Trainer):
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step
         cfg = replace(cfg, randomize_after=0)
         super().__init__(cfg, run_dir, resume=resume, env_factory=factory)
-        self.iteration_fn = make_iteration_fn(self.env, self.net, ppo.make_update_fn(self.net, self.optimizer,
-                                                                                        cfg.ppo), cfg, self.mesh)
+        update = ppo.make_update_fn(self.net, self.optimizer, cfg.ppo, len(self.robots))  # per-robot advantages
+        self.iteration_fn = make_iteration_fn(self.env, self.net, update, cfg, self.mesh)
         init = jax.jit(self.env.initial_state, out_shardings=distributed.env_sharding(self.mesh))
         self.key, k_env = jax.random.split(self.key)
         self.env_state = init(k_env)
