@@ -31,7 +31,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from urma_cli.learn import ppo
-from urma_cli.learn.descriptions import description_table
+from urma_cli.learn.descriptions import tabled_batch
 from urma_cli.learn.config import CPU_ENVS_PER_ROBOT, CPU_MINIBATCHES, CPU_ROLLOUT_STEPS
 from urma_cli.learn.networks import make_network, policy_param_count
 from urma_cli.learn.synthetic import synthetic_observation
@@ -59,11 +59,8 @@ def bench(arch: str, n_samples: int, minibatches: int, j_max: int, f_max: int, n
         returns=jnp.asarray(rng.normal(size=n_samples).astype(np.float32)),
         values=jnp.asarray(rng.normal(size=n_samples).astype(np.float32)),
     )
-    if distinct is not None:
-        index, jt, ft = description_table(obs.joint_desc, obs.foot_desc)
-        batch = batch._replace(obs=batch.obs._replace(joint_desc=None, foot_desc=None),
-                               desc_index=jnp.asarray(index), joint_desc_table=jnp.asarray(jt),
-                               foot_desc_table=jnp.asarray(ft))
+    if distinct is not None:  # as the trainer passes it
+        batch = jax.tree_util.tree_map(jnp.asarray, tabled_batch(batch))
     update = ppo.make_update_fn(net, opt, cfg)
     t0 = time.perf_counter()
     state, m = update(state, batch, 1e-4, jax.random.key(1))

@@ -109,7 +109,7 @@ def test_urma_initial_std_temperature_and_clipping():
 
 def test_description_table_gives_the_same_outputs_and_gradients():
     """Networks fed a table of distinct descriptions + row index equal the per-sample ones."""
-    from urma_cli.learn.descriptions import description_table, with_table
+    from urma_cli.learn.descriptions import description_table
 
     one = synthetic_observation(3, 12, 4, joints=[12, 10, 12], feet=[4, 4, 2], num_robots=2)
     rep = np.array([0, 1, 2, 1, 0, 0, 2, 1])  # 8 samples, 3 distinct descriptions
@@ -122,7 +122,7 @@ def test_description_table_gives_the_same_outputs_and_gradients():
     for arch in ("urma", "single"):
         net = make_network(arch, 12, 2)
         params = _init(net, obs)
-        tabled, idx = with_table(obs)
+        tabled, idx = obs._replace(joint_desc=jt, foot_desc=ft), index
         full = net.apply(params, obs)
         fast = net.apply(params, tabled, idx)
         for a, b in zip(full[:3], fast[:3]):

@@ -127,7 +127,7 @@ def register(app: typer.Typer) -> None:
         readout: Optional[bool] = typer.Option(
             None, "--readout/--no-readout",
             help="URMA variant (not the paper's): each joint also reads the core latent through a vector made "
-                 "from its description (default: the preset's)"),
+                 "from its description, plus an offset made from it (default: the preset's)"),
         init_temperature: Optional[float] = typer.Option(
             None, "--init-temperature", help="URMA attention temperature at step 0 (learnable; paper 1.0; "
                                              "default: the preset's)"),

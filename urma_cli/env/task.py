@@ -198,7 +198,7 @@ def reward_terms(
     m = joint_mask.astype(q.dtype)
     fm = foot_mask.astype(q.dtype)
     cf = contact.astype(q.dtype) * fm
-    air_time_now = xp.where(contact, 0.0, air_time_prev + dt)  # update_air_time, as in the reference
+    air_time_now, _ = update_air_time(xp, contact, air_time_prev, dt)  # updated first, as in the reference
     xy_err = xp.sum((lin_vel[:, :2] - command[:, :2]) ** 2, axis=-1)
     yaw_err = (ang_vel[:, 2] - command[:, 2]) ** 2
     mid = 0.5 * (range_lo + range_hi)

@@ -39,8 +39,10 @@ def description_table(joint_desc: np.ndarray, foot_desc: np.ndarray):
     return inverse.reshape(-1).astype(np.int32), joint_desc[pick], foot_desc[pick]
 
 
-def with_table(obs):
-    """``(obs with description tables, desc_index)`` for one batch of observations (a NamedTuple
-    with ``joint_desc``/``foot_desc`` fields)."""
-    index, jt, ft = description_table(obs.joint_desc, obs.foot_desc)
-    return obs._replace(joint_desc=jt, foot_desc=ft), index
+def tabled_batch(batch):
+    """The same PPO batch (``ppo.Batch``, numpy or jax arrays) with its per-sample descriptions
+    moved into a table of distinct ones: ``obs.joint_desc``/``foot_desc`` become None and
+    ``desc_index``, ``joint_desc_table``, ``foot_desc_table`` are set."""
+    index, joint_table, foot_table = description_table(batch.obs.joint_desc, batch.obs.foot_desc)
+    return batch._replace(obs=batch.obs._replace(joint_desc=None, foot_desc=None), desc_index=index,
+                          joint_desc_table=joint_table, foot_desc_table=foot_table)

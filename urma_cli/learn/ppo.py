@@ -197,9 +197,7 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
     groups = groups if cfg.per_robot_advantages else 1
 
     def loss_fn(params, mb: Batch, tables):
-        obs, desc_index = mb.obs, None
-        if mb.desc_index is not None:
-            obs, desc_index = obs._replace(joint_desc=tables[0], foot_desc=tables[1]), mb.desc_index
+        obs, desc_index = mb._replace(joint_desc_table=tables[0], foot_desc_table=tables[1]).network_inputs()
         mean, log_std, value, temps = net.apply(params, obs, desc_index)
         mask = obs.joint_mask
         logp = gaussian_logp(mean, log_std, mb.actions, mask)

@@ -220,7 +220,7 @@ class Trainer:
         import jax
         import jax.numpy as jnp
 
-        from .descriptions import description_table
+        from .descriptions import tabled_batch
         from .ppo import Batch
 
         T, B, gamma = self.cfg.rollout_steps, self.env.num_envs, self.cfg.ppo.gamma
@@ -275,14 +275,10 @@ class Trainer:
         adv, ret = self.gae(jnp.asarray(rew_buf), jnp.asarray(val_buf), jnp.asarray(done_buf), last_value,
                             float(gamma), float(self.cfg.ppo.gae_lambda))
         flat = lambda x: x.reshape((T * B,) + x.shape[2:])  # noqa: E731
+        batch = Batch(obs=jax.tree_util.tree_map(flat, obs_buf), actions=flat(act_buf), logp=flat(logp_buf),
+                      advantages=flat(adv), returns=flat(ret), values=flat(val_buf))
         # the update sees each distinct description once (learn/descriptions.py)
-        index, joint_table, foot_table = description_table(flat(obs_buf.joint_desc), flat(obs_buf.foot_desc))
-        samples = obs_buf._replace(joint_desc=None, foot_desc=None)
-        batch = Batch(obs=jax.tree_util.tree_map(lambda x: jnp.asarray(flat(x)), samples),
-                      actions=jnp.asarray(flat(act_buf)), logp=jnp.asarray(flat(logp_buf)),
-                      advantages=flat(adv), returns=flat(ret), values=jnp.asarray(flat(val_buf)),
-                      desc_index=jnp.asarray(index), joint_desc_table=jnp.asarray(joint_table),
-                      foot_desc_table=jnp.asarray(foot_table))
+        batch = jax.tree_util.tree_map(jnp.asarray, tabled_batch(batch))
         roll = {"xy_frac": xy_frac / T, "yaw_frac": yaw_frac / T, "xy_term": xy_term / T, "episodes": episodes,
                 "terms": {k: v / T for k, v in term_sums.items()}, "reward": float(rew_buf.mean())}
         return batch, roll
