@@ -157,13 +157,44 @@ def test_zero_action_of_a_robot_that_cannot_stand_judges_only_numerics(tmp_path)
     assert not strict.passed and any("tilted" in x for x in strict.reasons)
 
 
+def test_feedforward_problems_are_notes_for_a_robot_that_cannot_stand(tmp_path):
+    """A feed-forward beyond the torque limits fails the hold of a robot that should stand; for
+    one with can_stand: false it is a note (a reason why it cannot stand, not a broken model)."""
+    from urma_cli.check import check_hold
+    from urma_cli.registry import load_model
+    from urma_cli.yamlio import load_yaml, write_yaml
+
+    folder = _copy_robot("unitree_a1", tmp_path)
+
+    def weak(root):
+        for el in root.iter("position"):
+            el.set("forcerange", "-1 1")
+
+    _edit_model(folder, weak)
+    robot = load_robot(folder)
+    cfg = CheckConfig(seconds=0.5, mjx_step=False)
+    strict = check_hold(robot, load_model(robot.model_path), cfg)
+    assert not strict.passed and any("exceeds the torque limit" in r for r in strict.reasons)
+    info = load_yaml(folder / "robot.yaml")
+    info["can_stand"] = False
+    write_yaml(folder / "robot.yaml", info)
+    robot = load_robot(folder)
+    lenient = check_hold(robot, load_model(robot.model_path), cfg)
+    assert not any("torque limit" in r for r in lenient.reasons)
+    assert any("exceeds the torque limit" in n for n in lenient.notes)
+
+
 def test_mjx_step_runs():
     res = check_robot(_need("unitree_a1"), CheckConfig(seconds=0.2, mjx_step=True))
     assert res.compile.passed, res.compile.reasons
     assert res.compile.metrics["mjx_step_seconds"] > 0
 
 
-def test_model_without_feet_fails(tmp_path):
+def test_model_without_feet_is_refused(tmp_path):
+    """Foot geoms robot.yaml names but model.xml lacks: refused when the folder is loaded
+    (urma_cli/robot_schema.py), so check, train and eval all stop with the same line."""
+    from urma_cli.errors import UrmaError
+
     folder = _copy_robot("unitree_a1", tmp_path)
     feet = {f["geom"] for f in load_robot(folder).feet}
 
@@ -174,10 +205,8 @@ def test_model_without_feet_fails(tmp_path):
                     parent.remove(child)
 
     _edit_model(folder, drop_feet)
-    res = check_robot(load_robot(folder), FAST)
-    assert not res.passed
-    assert not res.hold.passed
-    assert res.hold.reasons
+    with pytest.raises(UrmaError, match=r"robot\.yaml: feet\['FR_foot'\]\.geom: no geom of this name in model\.xml"):
+        load_robot(folder)
 
 
 def _app() -> typer.Typer:

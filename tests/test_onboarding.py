@@ -198,9 +198,9 @@ def test_bolt_com_centred_over_its_point_feet():
     assert not ff.reasons, ff.reasons  # vertical foot forces can carry the weight
     h0, h, tilt = hold(r.model_path, r.info)
     assert h > 0.8 * h0 and tilt < 10  # holds for a second ...
-    # ... but two point feet are a line support: statically unstable in pitch, can_stand false
-    assert r.info["can_stand"] is False and "point feet" in r.info["stand_note"]
-    assert "line between them" in r.info["stand_note"]
+    # ... but two point feet are a line support: urma check's 10 s hold sees it tip over
+    assert r.info["can_stand"] is False and "point feet cannot balance statically" in r.info["stand_note"]
+    assert r.info["stand_note"].startswith("fails urma check's 10 s hold (trunk sank")
 
 
 def test_com_centring_is_generic():
@@ -384,7 +384,18 @@ def test_quadruped_with_arm_is_a_quadruped():
     assert st.morphology == "quadruped" and len(st.feet) == 4 and len(st.joints) == 18
 
 
-@pytest.mark.parametrize("name", ["talos", "unitree_g1", "romeo", "icub"])
+def test_romeo_stands_once_add_robot_raised_its_gains():
+    """Romeo is not in the paper's table: its gains are scaffolded, so when urma check's hold
+    fails at them add-robot tries higher ones; at 2x (kp 182 > m g h_com / 2 = 132 per ankle)
+    the hold passes, and robot.yaml, control.yaml and model.xml say so."""
+    r = load_robot("romeo")
+    assert r.info["can_stand"] is True and r.info["stand_note"].endswith("with kp x2")
+    assert any(n.startswith("kp raised x2 to") for n in r.info["notes"])
+    m = load_model(r.model_path)
+    assert m.actuator_gainprm[0, 0] == pytest.approx(r.control["kp"]) and r.control["kp"] > 132
+
+
+@pytest.mark.parametrize("name", ["talos", "unitree_g1", "icub"])
 def test_humanoid_models_stand_with_stiff_pd(name):
     """The humanoids fall at the paper's gains (kp below m·g·h: they need the policy, so
     can_stand is false), but their models -- soles, masses, pose -- hold with 10x stiffer PD."""

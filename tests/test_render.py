@@ -48,6 +48,58 @@ def test_render_writes_seconds_times_fps_frames(run_dir, backend, tmp_path, suff
     assert r.returncode == 0, r.stderr + r.stdout
     assert out.is_file() and out.stat().st_size > 0
     assert count_frames(out) == round(seconds * fps)
+    if suffix == ".gif":  # the checker floor: the bottom quarter (time bar excluded) is far from uniform
+        import imageio.v3 as iio
+
+        for f in iio.imread(out, plugin="pillow", index=None)[..., :3]:
+            assert f[-30:-3].astype(float).std(axis=(0, 1)).max() > 20
+
+
+LOOK = """
+import json, sys
+import numpy as np
+from urma_cli.evaluate.render import RenderScene
+from urma_cli.registry import load_model, load_robot
+import mujoco
+r = load_robot("unitree_go1")
+sc = RenderScene(r, 160, 120)
+m = sc.model
+q = m.qpos0.copy()
+out = {"tracking": int(sc.cam.type) == int(mujoco.mjtCamera.mjCAMERA_TRACKING),
+       "trackbody": mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, sc.cam.trackbodyid), "frames": []}
+for dx in (0.0, 1.5, 3.0):  # the robot walks 3 m along x
+    qq = q.copy(); qq[0] += dx
+    rgb = sc.frame(qq)
+    sc.renderer.enable_segmentation_rendering()
+    seg = sc.renderer.render()
+    sc.renderer.disable_segmentation_rendering()
+    geom = (seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM)) & (seg[..., 0] >= 0)
+    trunk = geom & (m.geom_bodyid[np.clip(seg[..., 0], 0, None)] == sc.trunk_id)
+    ys, xs = np.nonzero(trunk)
+    out["frames"].append({"std": float(rgb[90:].astype(float).std(axis=(0, 1)).max()),
+                          "centre": [float(xs.mean()) / 160, float(ys.mean()) / 120], "pixels": int(len(xs)),
+                          "again": bool((sc.frame(qq) == rgb).all())})
+train = load_model(r.model_path)
+out["train_materials"] = [train.material(i).name for i in range(train.nmat)]
+out["train_lights"] = int(train.nlight)
+print(json.dumps(out))
+"""
+
+
+def test_render_look_checker_floor_and_trunk_tracking(backend):
+    import json
+
+    r = subprocess.run([sys.executable, "-c", LOOK], env=dict(os.environ, MUJOCO_GL=backend), capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    res = json.loads(r.stdout.strip().splitlines()[-1])
+    assert res["tracking"] and res["trackbody"] == "base"
+    for f in res["frames"]:
+        assert f["std"] > 20, f  # a checker floor, not one colour
+        assert f["pixels"] > 50 and abs(f["centre"][0] - 0.5) < 0.15 and abs(f["centre"][1] - 0.5) < 0.2, f
+        assert f["again"], f  # deterministic frames
+    # the look is render-only: the training model has no floor texture and no light
+    assert not any(n.startswith("urma_look") for n in res["train_materials"]) and res["train_lights"] == 0
 
 
 def test_render_errors(run_dir, tmp_path):

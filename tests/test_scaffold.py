@@ -164,12 +164,22 @@ def test_bad_input_is_a_user_error():
 
 
 def _write_robot(root, name, morphology, joints, mass, size, kp):
+    """A minimal robot folder that passes load_robot's validation (urma_cli/robot_schema.py)."""
     d = root / name
     d.mkdir()
-    (d / "model.xml").write_text("<mujoco/>\n")
-    write_yaml(d / "robot.yaml", {"name": name, "morphology": morphology,
-                                  "joints": [f"j{i}" for i in range(joints)], "nominal_pose": {}})
-    write_yaml(d / "description.yaml", {"mass": mass, "size": size})
+    names = [f"j{i}" for i in range(joints)]
+    (d / "model.xml").write_text(
+        "<mujoco><worldbody><body name='trunk'><freejoint/>"
+        + "".join(f"<joint name='{j}' axis='0 1 0'/>" for j in names)
+        + "</body></worldbody><actuator>" + "".join(f"<position name='{j}' joint='{j}'/>" for j in names)
+        + "</actuator></mujoco>\n")
+    write_yaml(d / "robot.yaml", {"name": name, "morphology": morphology, "joints": names, "trunk": "trunk",
+                                  "nominal_pose": {j: 0.0 for j in names}, "nominal_height": 0.1})
+    joint = {"position": [0.0, 0.0, 0.0], "axis": [0.0, 1.0, 0.0], "child_joints": 0, "nominal": 0.0,
+             "torque_limit": 1.0, "velocity_limit": 1.0, "damping": 0.0, "armature": 0.0, "stiffness": 0.0,
+             "friction": 0.0, "range": [-1.0, 1.0]}
+    write_yaml(d / "description.yaml", {"mass": mass, "size": size, "bbox": {"min": [0, 0, 0], "max": size},
+                                        "joints": [{"name": j, **joint} for j in names]})
     res = sc.scaffold({"name": name, "morphology": morphology, "joints": joints, "mass": mass, "size": size},
                       like="bittle")
     write_yaml(d / "control.yaml", {**res.control, "kp": kp})

@@ -49,7 +49,9 @@ Choices where the task is silent:
   silently otherwise) or a generalised velocity above ``max_speed`` (100 rad/s or m/s).
 * ``check all`` includes held-out robots: they must be physically sane too.
 * A robot with ``can_stand: false`` gets ``unstand_seconds`` (0.5 s) of hold (the same
-  pass criteria in that window) and no upright requirement in the zero-action test.
+  pass criteria in that window) and no upright requirement in the zero-action test; the
+  problems of its feed-forward (CoM off the support, torque limits, target outside ctrlrange:
+  why it cannot stand) are notes, not failures.
 * Pinocchio and MuJoCo are cross-checked (mass, gravity torques, foot positions); when
   Pinocchio cannot read the model, MuJoCo's own gravity and Jacobians are used and a note
   says so.
@@ -316,12 +318,15 @@ def _pinocchio_gravity_and_jacobians(robot: Robot, model, data, points: list[np.
             q[iq:iq + 7] = np.r_[data.qpos[qa:qa + 3], x, y, z, w]
             mj_to_pin_v[da:da + 6] = np.arange(iv, iv + 6)
             continue
-        if jt not in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)):
-            raise RuntimeError(f"joint '{name}': ball joints are not mapped")
         if name is None or not pmodel.existJointName(name):
             raise RuntimeError(f"joint '{name}' not found by name in the Pinocchio model")
         pj = pmodel.getJointId(name)
         jm = pmodel.joints[pj]
+        if jt == int(mujoco.mjtJoint.mjJNT_BALL):  # (w, x, y, z) -> (x, y, z, w); local angular velocity
+            w, x, y, z = data.qpos[qa:qa + 4]
+            q[jm.idx_q:jm.idx_q + 4] = [x, y, z, w]
+            mj_to_pin_v[da:da + 3] = np.arange(jm.idx_v, jm.idx_v + 3)
+            continue
         if jm.nq == 2:  # unbounded revolute: (cos, sin)
             q[jm.idx_q:jm.idx_q + 2] = [math.cos(data.qpos[qa]), math.sin(data.qpos[qa])]
         else:
@@ -642,9 +647,9 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     lo, hi = model.actuator_ctrlrange[act].T
     limited = model.actuator_ctrllimited[act].astype(bool)
     outside = limited & ((ctrl[act] < lo - 1e-9) | (ctrl[act] > hi + 1e-9))
-    if outside.any():
+    if outside.any():  # (for a robot that cannot stand, like the feed-forward's own problems, a note)
         names = [robot.joints[k] for k in np.flatnonzero(outside)]
-        reasons.append(f"feed-forward target outside ctrlrange for {', '.join(names[:4])}")
+        (reasons if can_stand else notes).append(f"feed-forward target outside ctrlrange for {', '.join(names[:4])}")
     trace = simulate(model, robot, ctrl, seconds, cfg)
     m = _height_metrics(trace, nominal, cfg)
     m["torque_margin"] = round(ff.margin, 4)
@@ -653,8 +658,8 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     m["feedforward_source"] = ff.source
     if ff.margin < cfg.min_torque_margin:
         k = int(np.argmax(np.abs(ff.tau) / ff.torque_limit))
-        reasons.append(f"feed-forward exceeds the torque limit ({robot.joints[k]}: "
-                       f"{ff.tau[k]:.3g} of {ff.torque_limit[k]:.3g} N m)")
+        (reasons if can_stand else notes).append(f"feed-forward exceeds the torque limit ({robot.joints[k]}: "
+                                                 f"{ff.tau[k]:.3g} of {ff.torque_limit[k]:.3g} N m)")
     reasons += _failure_reasons(trace)
     if trace.nonfinite_time is None and trace.unstable_time is None:
         lo_r, hi_r = 1.0 - cfg.height_tolerance, 1.0 + cfg.height_tolerance

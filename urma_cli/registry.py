@@ -7,7 +7,10 @@ A robot folder ``robots/<name>/`` holds (all written by ``urma add-robot``):
     position actuator per controlled joint (named like the joint, in the order of
     ``robot.yaml: joints``, which is also the qpos order), primitive collision geoms only,
     named foot geoms, self-collisions off. Visual meshes are referenced as
-    ``package://<pkg>/<path>`` and resolved when loading (never absolute paths).
+    ``package://<pkg>/<path>`` and resolved when loading (never absolute paths). It may also
+    hold the source's passive joints (no actuator: mimic joints, closed-chain and ball joints;
+    qpos then interleaves them, so joints are found by name) and its ``<equality>`` joint
+    couplings and ``connect`` constraints (between sites named ``connect<k>_a`` / ``_b``).
 ``robot.yaml``
     name, display_name, morphology, held_out, source {file, format, pose, command}, trunk,
     joints, feet [{name, body, geom}], foot_observations, symmetry_pairs, nominal_pose,
@@ -19,6 +22,10 @@ A robot folder ``robots/<name>/`` holds (all written by ``urma add-robot``):
 ``control.yaml``   kp, kd, sigma_a.
 ``rewards.yaml``   coefficients {T1..T14 by name}, curriculum_steps, scaffolded_from.
 ``randomization.yaml``   SPEC §7 ranges, grouped.
+
+:func:`load_robot` validates every file (``robot_schema.py``: types, ranges, finiteness, the
+names across files and model.xml, mesh files present) and refuses an invalid folder with one
+line naming the file and field.
 """
 
 from __future__ import annotations
@@ -31,7 +38,7 @@ from typing import Any
 import numpy as np
 
 from .errors import UrmaError
-from .paths import resolve_uri, robot_search_path
+from .paths import robot_search_path
 from .yamlio import load_yaml
 
 MORPHOLOGIES = ("quadruped", "biped", "humanoid", "hexapod", "other")
@@ -139,17 +146,19 @@ def load_robot(name_or_path: str | Path) -> Robot:
     for f in ROBOT_FILES:
         if not (path / f).is_file():
             raise UrmaError(f"robot folder is missing {f}", path=path)
-    info = load_yaml(path / "robot.yaml")
-    if not isinstance(info, dict) or "joints" not in info:
-        raise UrmaError("not a robot description (no 'joints')", path=path / "robot.yaml")
+    from .robot_schema import validate_robot
+
+    files = {f: load_yaml(path / f) for f in ROBOT_FILES if f.endswith(".yaml")}
+    validate_robot(path, files)  # one-line UrmaError naming the file and field
+    info = files["robot.yaml"]
     return Robot(
         name=info.get("name", path.name),
         path=path,
         info=info,
-        description=load_yaml(path / "description.yaml"),
-        control=load_yaml(path / "control.yaml"),
-        rewards=load_yaml(path / "rewards.yaml"),
-        randomization=load_yaml(path / "randomization.yaml"),
+        description=files["description.yaml"],
+        control=files["control.yaml"],
+        rewards=files["rewards.yaml"],
+        randomization=files["randomization.yaml"],
     )
 
 
@@ -188,7 +197,10 @@ def resolve_robot_set(spec: str, exclude: str | list[str] | None = None) -> list
 
 
 def load_spec(model_path: str | Path, visual: bool = False):
-    """MjSpec of a robot's model.xml with ``package://`` meshes resolved.
+    """MjSpec of a robot's model.xml (or a source MJCF) with ``package://`` meshes resolved.
+
+    Mesh files are resolved against ``<compiler meshdir>`` (or ``assetdir``) relative to the
+    file's folder, as MuJoCo does; ``<include>`` and textures are MuJoCo's own.
 
     ``visual=False`` drops every mesh geom and mesh asset (collisions are primitives anyway),
     which makes compiling fast and is what training uses.
@@ -201,12 +213,13 @@ def load_spec(model_path: str | Path, visual: bool = False):
     except Exception as exc:  # mujoco raises ValueError with its own message
         raise UrmaError(f"MuJoCo cannot read the model: {str(exc).splitlines()[0]}", path=model_path) from None
     if visual:
+        from .robot_schema import mesh_file
+
+        base = model_path.parent / spec.meshdir  # <compiler meshdir/assetdir>; absolute stays absolute
         for mesh in spec.meshes:
             if mesh.file:
-                uri = mesh.file
-                if uri.startswith("package:/") and not uri.startswith("package://"):
-                    uri = "package://" + uri[len("package:/"):]  # MjSpec collapses the '//'
-                mesh.file = str(resolve_uri(uri, model_path.parent))
+                mesh.file = str(mesh_file(mesh.file, base))
+        spec.meshdir = ""  # every file is resolved now
     else:
         for geom in list(spec.geoms):
             if geom.type == mujoco.mjtGeom.mjGEOM_MESH:

@@ -21,6 +21,7 @@ nominal_height: 0.539104
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.4999 of 0.5391 m, tilt 0.33 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
+  nominal, tilt <= 0.0001 rad)'
 repairs: []
 notes: []

@@ -18,9 +18,8 @@ nominal_height: 0.348098
 locked: {}
 termination: {kind: height, min_height: 0.174}
 can_stand: false
-stand_note: 'point feet: the support is the line between them, statically unstable in pitch (held 1 s
-  under PD (height 0.3442 of 0.3481 m, tilt 0.75 deg), but a line support tips over within seconds; balancing
-  needs the policy)'
+stand_note: fails urma check's 10 s hold (trunk sank to 24% of nominal height (below 90% from t=4.41 s));
+  point feet cannot balance statically
 repairs: []
 notes: ['nominal pose: FL_HFE, FR_HFE turned by +0.0712 rad to put the centre of mass over the point-foot
     support (19.0 mm outside before, 0.0 mm after)']

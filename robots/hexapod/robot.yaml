@@ -28,6 +28,7 @@ nominal_height: 0.165186
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.164 of 0.1652 m, tilt 0.0 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
+  nominal, tilt <= 0 rad)'
 repairs: []
 notes: []

@@ -23,7 +23,8 @@ nominal_height: 0.59926
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.5701 of 0.5993 m, tilt 0.75 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..101% of
+  nominal, tilt <= 0.0047 rad)'
 repairs: []
 notes: ['kp raised from 93.199 to 373.248 (kd 2.33 -> 9.3313): the nominal stance needs up to 56 N m,
     static sag <= 0.15 rad']

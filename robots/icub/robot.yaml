@@ -24,10 +24,11 @@ locked: {neck_yaw: 0.0, l_wrist_prosup: 0.0, l_wrist_yaw: 0.0, l_wrist_pitch: 0.
   r_wrist_prosup: 0.0, r_wrist_yaw: 0.0, r_wrist_pitch: 0.0}
 termination: {kind: height, min_height: 0.2969}
 can_stand: false
-stand_note: 'falls under PD at the nominal pose within 1 s under PD (height 0.3329 of 0.5939 m, tilt 52.82
-  deg); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
-  over the ankles: holding it needs an ankle stiffness of m g h_com = 28.3 kg x 9.81 x 0.479 m = 133 N
-  m/rad (67 per ankle) but kp is 41.557 (the paper''s uniform gains; the policy must balance)'
+stand_note: 'fails urma check''s 10 s hold (trunk sank to 23% of nominal height (below 90% from t=1.92
+  s)); kp x2, x3, x4 tried: no better; stands with 10x stiffer PD: statically unstable at these gains
+  (needs the policy); inverted pendulum over the ankles: holding it needs an ankle stiffness of m g h_com
+  = 28.3 kg x 9.81 x 0.479 m = 133 N m/rad (67 per ankle) but kp is 41.557 (the paper''s uniform gains;
+  the policy must balance)'
 repairs: ['r_hip_1: inertia moments 0, 0, 0 floored at 1e-06', 'r_hip_2: inertia moments -5.42e-20, -5.42e-20,
     0 floored at 1e-06', 'r_upper_leg: inertia moments -1.8e-22, 0, 4.08e-18 floored at 1e-06', 'r_lower_leg:
     inertia moments -6.11e-21, 8.47e-22, 1.11e-18 floored at 1e-06', 'r_ankle_1: inertia moments 4.89e-21,

@@ -137,26 +137,26 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="LHipYaw" joint="LHipYaw" kp="90.9767" kv="2.0218" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="LHipRoll" joint="LHipRoll" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
-    <position name="LHipPitch" joint="LHipPitch" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="LKneePitch" joint="LKneePitch" kp="90.9767" kv="2.0218" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="LAnklePitch" joint="LAnklePitch" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="LAnkleRoll" joint="LAnkleRoll" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="RHipYaw" joint="RHipYaw" kp="90.9767" kv="2.0218" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
-    <position name="RHipRoll" joint="RHipRoll" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
-    <position name="RHipPitch" joint="RHipPitch" kp="90.9767" kv="2.0218" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
-    <position name="RKneePitch" joint="RKneePitch" kp="90.9767" kv="2.0218" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
-    <position name="RAnklePitch" joint="RAnklePitch" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
-    <position name="RAnkleRoll" joint="RAnkleRoll" kp="90.9767" kv="2.0218" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
-    <position name="TrunkYaw" joint="TrunkYaw" kp="90.9767" kv="2.0218" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
-    <position name="LShoulderPitch" joint="LShoulderPitch" kp="90.9767" kv="2.0218" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="LShoulderYaw" joint="LShoulderYaw" kp="90.9767" kv="2.0218" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
-    <position name="LElbowRoll" joint="LElbowRoll" kp="90.9767" kv="2.0218" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="LElbowYaw" joint="LElbowYaw" kp="90.9767" kv="2.0218" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
-    <position name="RShoulderPitch" joint="RShoulderPitch" kp="90.9767" kv="2.0218" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
-    <position name="RShoulderYaw" joint="RShoulderYaw" kp="90.9767" kv="2.0218" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
-    <position name="RElbowRoll" joint="RElbowRoll" kp="90.9767" kv="2.0218" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
-    <position name="RElbowYaw" joint="RElbowYaw" kp="90.9767" kv="2.0218" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
+    <position name="LHipYaw" joint="LHipYaw" kp="181.953" kv="4.0436" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="LHipRoll" joint="LHipRoll" kp="181.953" kv="4.0436" forcerange="-46.6 46.6" ctrlrange="-0.261799 0.523599" />
+    <position name="LHipPitch" joint="LHipPitch" kp="181.953" kv="4.0436" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="LKneePitch" joint="LKneePitch" kp="181.953" kv="4.0436" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="LAnklePitch" joint="LAnklePitch" kp="181.953" kv="4.0436" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="LAnkleRoll" joint="LAnkleRoll" kp="181.953" kv="4.0436" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="RHipYaw" joint="RHipYaw" kp="181.953" kv="4.0436" forcerange="-9.2 9.2" ctrlrange="-0.261799 0.261799" />
+    <position name="RHipRoll" joint="RHipRoll" kp="181.953" kv="4.0436" forcerange="-46.6 46.6" ctrlrange="-0.523599 0.261799" />
+    <position name="RHipPitch" joint="RHipPitch" kp="181.953" kv="4.0436" forcerange="-46.6 46.6" ctrlrange="-1.71042 0.401426" />
+    <position name="RKneePitch" joint="RKneePitch" kp="181.953" kv="4.0436" forcerange="-38.17 38.17" ctrlrange="0 2.00713" />
+    <position name="RAnklePitch" joint="RAnklePitch" kp="181.953" kv="4.0436" forcerange="-25.76 25.76" ctrlrange="-0.523599 0.785398" />
+    <position name="RAnkleRoll" joint="RAnkleRoll" kp="181.953" kv="4.0436" forcerange="-25.76 25.76" ctrlrange="-0.349066 0.349066" />
+    <position name="TrunkYaw" joint="TrunkYaw" kp="181.953" kv="4.0436" forcerange="-80.902 80.902" ctrlrange="-0.785398 0.785398" />
+    <position name="LShoulderPitch" joint="LShoulderPitch" kp="181.953" kv="4.0436" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="LShoulderYaw" joint="LShoulderYaw" kp="181.953" kv="4.0436" forcerange="-9.031 9.031" ctrlrange="-0.430472 1.14032" />
+    <position name="LElbowRoll" joint="LElbowRoll" kp="181.953" kv="4.0436" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="LElbowYaw" joint="LElbowYaw" kp="181.953" kv="4.0436" forcerange="-6.02 6.02" ctrlrange="-1.5708 0" />
+    <position name="RShoulderPitch" joint="RShoulderPitch" kp="181.953" kv="4.0436" forcerange="-19.095 19.095" ctrlrange="-1.44478 2.22041" />
+    <position name="RShoulderYaw" joint="RShoulderYaw" kp="181.953" kv="4.0436" forcerange="-9.031 9.031" ctrlrange="-1.14032 0.430472" />
+    <position name="RElbowRoll" joint="RElbowRoll" kp="181.953" kv="4.0436" forcerange="-7.404 7.404" ctrlrange="-2.0944 2.0944" />
+    <position name="RElbowYaw" joint="RElbowYaw" kp="181.953" kv="4.0436" forcerange="-6.02 6.02" ctrlrange="0 1.5708" />
   </actuator>
 </mujoco>

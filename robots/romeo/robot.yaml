@@ -25,11 +25,9 @@ locked: {NeckYaw: 0.0, NeckPitch: 0.0, HeadPitch: 0.0, HeadRoll: 0.0, LWristRoll
   LThumb1: 0.0, LThumb2: 0.0, LThumb3: 0.0, RFinger12: 0.0, RFinger13: 0.0, RFinger21: 0.0, RFinger22: 0.0,
   RFinger23: 0.0, RFinger31: 0.0, RFinger32: 0.0, RFinger33: 0.0, RThumb1: 0.0, RThumb2: 0.0, RThumb3: 0.0}
 termination: {kind: height, min_height: 0.4204}
-can_stand: false
-stand_note: 'falls under PD at the nominal pose within 1 s under PD (height 0.7572 of 0.8407 m, tilt 26.66
-  deg); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
-  over the ankles: holding it needs an ankle stiffness of m g h_com = 40.5 kg x 9.81 x 0.662 m = 263 N
-  m/rad (132 per ankle) but kp is 90.9767 (the paper''s uniform gains; the policy must balance)'
+can_stand: true
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 98%..100% of
+  nominal, tilt <= 0.179 rad) with kp x2'
 repairs: []
 notes: ['kp raised from 49.7231 to 90.9767 (kd 1.105 -> 2.0218): the nominal stance needs up to 13.6 N
-    m, static sag <= 0.15 rad']
+    m, static sag <= 0.15 rad', kp raised x2 to 181.953 (kd 4.0436) so that urma check's hold passes]

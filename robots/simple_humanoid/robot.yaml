@@ -25,9 +25,8 @@ locked: {RARM_WRIST_Y: 0.0, RARM_WRIST_P: 0.0, RARM_WRIST_R: 0.0, LARM_WRIST_Y: 
   LARM_WRIST_R: 0.0, WAIST_P: 0.0}
 termination: {kind: height, min_height: 0.3391}
 can_stand: false
-stand_note: 'point feet: the support is the line between them, statically unstable in pitch (held 1 s
-  under PD (height 0.6384 of 0.6782 m, tilt 11.92 deg), but a line support tips over within seconds; balancing
-  needs the policy)'
+stand_note: fails urma check's 10 s hold (trunk sank to 7% of nominal height (below 90% from t=3.83 s));
+  point feet cannot balance statically
 repairs: []
 notes: ['the source has no collision geometry: capsules along the links (skeleton) used', 'link ''BODY'':
     2 collision shape(s) dropped (--no-collision)', 'nominal pose: RLEG_HIP_P, LLEG_HIP_P turned by -0.0641

@@ -26,8 +26,8 @@ locked: {head_1_joint: 0.0, head_2_joint: 0.0, arm_left_6_joint: 0.0, arm_left_7
   arm_right_7_joint: 0.1, gripper_left_joint: 0.0, gripper_right_joint: 0.0}
 termination: {kind: height, min_height: 0.5099}
 can_stand: false
-stand_note: 'falls under PD at the nominal pose within 1 s under PD (height 0.2828 of 1.0198 m, tilt 94.8
-  deg); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
+stand_note: 'fails urma check''s 10 s hold (trunk sank to 10% of nominal height (below 90% from t=3.24
+  s)); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
   over the ankles: holding it needs an ankle stiffness of m g h_com = 90.3 kg x 9.81 x 0.877 m = 777 N
   m/rad (388 per ankle) but kp is 80 (the paper''s uniform gains; the policy must balance)'
 repairs: []

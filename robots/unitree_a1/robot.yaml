@@ -23,6 +23,7 @@ nominal_height: 0.265713
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.197 of 0.2657 m, tilt 6.27 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..100% of
+  nominal, tilt <= 0.0021 rad)'
 repairs: []
 notes: []

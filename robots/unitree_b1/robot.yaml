@@ -23,7 +23,8 @@ nominal_height: 0.527695
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.4678 of 0.5277 m, tilt 2.27 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..100% of
+  nominal, tilt <= 0.0044 rad)'
 repairs: []
 notes: ['kp raised from 200 to 229.364 (kd 7.6682 -> 8.7941): the nominal stance needs up to 34.4 N m,
     static sag <= 0.15 rad']

@@ -28,8 +28,8 @@ locked: {waist_roll_joint: 0.0, waist_pitch_joint: 0.0, left_wrist_pitch_joint: 
   right_wrist_pitch_joint: 0.0, right_wrist_yaw_joint: 0.0}
 termination: {kind: height, min_height: 0.3959}
 can_stand: false
-stand_note: 'falls under PD at the nominal pose within 1 s under PD (height 0.7319 of 0.7919 m, tilt 30.36
-  deg); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
+stand_note: 'fails urma check''s 10 s hold (trunk sank to 13% of nominal height (below 90% from t=2.41
+  s)); stands with 10x stiffer PD: statically unstable at these gains (needs the policy); inverted pendulum
   over the ankles: holding it needs an ankle stiffness of m g h_com = 33.3 kg x 9.81 x 0.703 m = 230 N
   m/rad (115 per ankle) but kp is 45 (the paper''s uniform gains; the policy must balance)'
 repairs: []

@@ -23,6 +23,7 @@ nominal_height: 0.273826
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.1983 of 0.2738 m, tilt 4.55 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..100% of
+  nominal, tilt <= 0.002 rad)'
 repairs: []
 notes: []

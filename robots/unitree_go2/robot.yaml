@@ -23,6 +23,7 @@ nominal_height: 0.342216
 locked: {}
 termination: {kind: trunk_contact}
 can_stand: true
-stand_note: holds the nominal pose for 1 s under PD (height 0.2505 of 0.3422 m, tilt 8.5 deg)
+stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
+  nominal, tilt <= 0.0068 rad)'
 repairs: []
 notes: []

@@ -57,7 +57,8 @@ def add_robot(
     Reads the URDF/MJCF safely, takes the nominal pose from the SRDF beside it, detects trunk,
     feet and morphology, writes robots/<name>/ (model.xml, robot.yaml, description.yaml,
     control.yaml, rewards.yaml, randomization.yaml) atomically and checks that the model
-    compiles in MuJoCo and MJX and holds its pose for a second.
+    compiles in MuJoCo and MJX, and runs `urma check`'s own tests on it: can_stand in robot.yaml
+    is their verdict (with higher gains tried where ours to choose), so the two commands agree.
     """
     from ..onboarding.pipeline import AddRobotOptions
     from ..onboarding.pipeline import add_robot as run
@@ -107,6 +108,8 @@ def add_robot(
     if res.scaffold_chosen:
         t.add_row("scaffolded from", f"{res.scaffold_chosen} (distance {res.scaffold_distance:.3f})")
     t.add_row("stands", ("[green]yes[/] " if info["can_stand"] else "[yellow]no[/] ") + info["stand_note"])
+    check = "[green]passed[/]" if res.stand.get("check_passed") else "[red]fails[/]: " + "; ".join(res.stand.get("reasons", []))
+    t.add_row("urma check", check + f" ({res.stand.get('seconds', 0):g} s tests, as `urma check {res.name}` runs them)")
     for r in info["repairs"]:
         t.add_row("[yellow]repaired[/]", r)
     for n in res.notes:

@@ -14,26 +14,44 @@ def _short(source: str) -> str:
     return source.rsplit("/", 1)[-1]
 
 
-def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON list instead of a table.")) -> None:
-    """List the registry: name, morphology, joints, feet, mass, L×W×H, trunk height, held-out, source."""
-    from ..registry import load_robot, robot_names
+def _rows() -> tuple[list[dict], list[dict]]:
+    """(valid robots' summaries, invalid folders as {name, path, error})."""
+    from ..errors import UrmaError
+    from ..registry import load_robot, robot_path, robot_names
 
-    rows = []
+    rows, broken = [], []
     for n in robot_names():
-        r = load_robot(n)
+        try:
+            r = load_robot(n)
+        except UrmaError as exc:
+            broken.append({"name": n, "path": str(robot_path(n)), "error": str(exc)})
+            continue
         row = r.summary()
         row["trunk"] = r.info.get("trunk")
-        row["nominal_height"] = round(float(r.info.get("nominal_height", 0.0)), 3)
+        row["nominal_height"] = round(float(r.info["nominal_height"]), 3)
         row["can_stand"] = r.info.get("can_stand")
+        row["error"] = None
         rows.append(row)
+    return rows, broken
+
+
+def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON list instead of a table.")) -> None:
+    """List the registry: name, morphology, joints, feet, mass, L×W×H, trunk height, held-out, source.
+
+    A robot folder that fails validation is listed after the table with its error (in --json:
+    an entry with name, path and error; valid entries have error null); the others are listed."""
+    rows, broken = _rows()
     if json_out:
-        typer.echo(json.dumps(rows, indent=2))
+        typer.echo(json.dumps(rows + broken, indent=2))
         return
     from rich import box
+    from rich.markup import escape
 
     console = Console()
     wide = console.width >= 100  # at 80 columns (a pipe, a small terminal) the source column is dropped
-    t = Table(title=f"urma registry ({len(rows)} robots)", box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True,
+    invalid = f", {len(broken)} invalid" if broken else ""
+    t = Table(title=f"urma registry ({len(rows)} robots{invalid})", box=box.SIMPLE_HEAD, pad_edge=False,
+              collapse_padding=True,
               caption=None if wide else "narrow output: source column left out (see --json)")
     for col, kw in (("name", {}), ("morphology", {}), ("J", {"justify": "right"}), ("feet", {"justify": "right"}),
                     ("kg", {"justify": "right"}), ("L×W×H m", {}), ("h m", {"justify": "right"}), ("held", {})):
@@ -47,6 +65,9 @@ def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON lis
                  "yes" if r["held_out"] else ""]
         t.add_row(*cells, *([_short(r["source"])] if wide else []))
     console.print(t)
+    for b in broken:
+        console.print(f"[bold]{escape(b['name'])}[/] [red]invalid:[/] {escape(b['error'])}", highlight=False,
+                      soft_wrap=True)
 
 
 def describe_data(name: str) -> dict:

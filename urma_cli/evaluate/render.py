@@ -2,11 +2,14 @@
 
 The policy acts in the ordinary (collision-only) environment with randomisation off and a
 constant command; after every policy step the simulated ``qpos`` is copied into the robot's
-*visual* model (``load_model(visual=True)``: the same joints plus the package meshes), and
-frames are rendered from a camera that tracks the trunk. A model without visual meshes is
-drawn with its collision primitives (geom group 3, hidden otherwise). A fall resets the robot as in
-training. ``seconds * fps`` frames are written (fps at most the 50 Hz control rate; frame
-``i`` shows the state after ``floor(i * 50 / fps)`` policy steps).
+*visual* model (``load_spec(visual=True)``: the same joints plus the package meshes) with a
+render-only look added (:func:`add_look`: checker floor, gradient sky, a shadow-casting
+sun-like spot light that follows the trunk; never in a training model), and frames are
+rendered from a MuJoCo tracking camera (``mjCAMERA_TRACKING`` on the trunk body), so the robot
+stays in frame as it walks across the floor. A model without visual meshes is drawn with its
+collision primitives (geom group 3, hidden otherwise). A fall resets the robot as in training.
+``seconds * fps`` frames are written (fps at most the 50 Hz control rate; frame ``i`` shows the
+state after ``floor(i * 50 / fps)`` policy steps).
 
 OpenGL: MuJoCo picks its backend from ``MUJOCO_GL`` when it is first imported. When the
 variable is unset, EGL is tried first and OSMesa second, each in a short subprocess, and the
@@ -99,48 +102,141 @@ def validate_video(out: Path, seconds: float, fps: int, width: int, height: int)
         raise UrmaError("--seconds x --fps gives no frame")
 
 
+# The render-only look (never part of a training model): a checker floor, a gradient sky, a
+# shadow-casting sun-like spot light that follows the trunk, and a trunk-tracking camera.
+FLOOR_SQUARE_M = 0.25  # side of one checker square
+SKY_RGB = ((0.62, 0.76, 0.92), (0.12, 0.16, 0.26))
+CHECKER_RGB = ((0.86, 0.86, 0.83), (0.42, 0.47, 0.53))
+
+
+def add_look(spec, trunk: str | None = None) -> None:
+    """Add the render look to a robot's MjSpec in place (textures, floor material, light).
+
+    The first plane geom of the world body gets the checker material (one is added, collision
+    free, when there is none); the light is a child of the trunk body with ``mode=trackcom`` so
+    its shadow map stays centred on the robot however far it walks. Nothing here adds a degree
+    of freedom: ``qpos`` keeps the simulation's layout.
+    """
+    import mujoco
+
+    names = {t.name for t in spec.textures} | {m.name for m in spec.materials}
+    tag = "urma_look"
+    while any(n.startswith(tag) for n in names):
+        tag += "_"
+    spec.add_texture(name=f"{tag}_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=list(SKY_RGB[0]), rgb2=list(SKY_RGB[1]),
+                     width=256, height=1536)
+    spec.add_texture(name=f"{tag}_checker", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=list(CHECKER_RGB[0]),
+                     rgb2=list(CHECKER_RGB[1]), mark=mujoco.mjtMark.mjMARK_EDGE, markrgb=[0.3, 0.32, 0.35],
+                     width=256, height=256)
+    mat = spec.add_material(name=f"{tag}_floor", texuniform=True, reflectance=0.05, rgba=[1, 1, 1, 1])
+    reps = 1.0 / (2 * FLOOR_SQUARE_M)  # a checker texture holds 2 x 2 squares
+    mat.texrepeat = [reps, reps]
+    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = f"{tag}_checker"
+    floor = next((g for g in spec.worldbody.geoms if g.type == mujoco.mjtGeom.mjGEOM_PLANE), None)
+    if floor is None:
+        floor = spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], contype=0,
+                                        conaffinity=0)
+    floor.material = f"{tag}_floor"
+    floor.rgba = [1, 1, 1, 1]
+    body = spec.body(trunk) if trunk else None
+    parent = body if body is not None else spec.worldbody
+    # a high spot light aimed at the trunk stands in for the sun: MuJoCo's directional-light
+    # shadow map is fitted to the model's extent, which leaves a walking robot without a shadow
+    sun = np.array([1.2, 0.9, 4.0])
+    parent.add_light(name=f"{tag}_sun", type=mujoco.mjtLightType.mjLIGHT_SPOT, castshadow=True,
+                     mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM if body is not None else
+                     mujoco.mjtCamLight.mjCAMLIGHT_FIXED,
+                     pos=sun.tolist(), dir=(-sun / np.linalg.norm(sun)).tolist(), cutoff=50.0, exponent=1.0,
+                     attenuation=[1, 0, 0], diffuse=[0.7, 0.7, 0.66], specular=[0.25, 0.25, 0.25],
+                     ambient=[0.1, 0.1, 0.1])
+
+
+class RenderScene:
+    """The robot's visual model with the render look, an offscreen renderer and the tracking camera.
+
+    ``frame(qpos)`` returns one RGB frame (height x width x 3 uint8) of the robot in that pose;
+    the same qpos always gives the same frame."""
+
+    def __init__(self, robot, width: int, height: int, backend: str | None = None):
+        import mujoco
+
+        from ..registry import load_spec
+
+        trunk = robot.info.get("trunk")
+        spec = load_spec(robot.model_path, visual=True)
+        add_look(spec, trunk)
+        try:
+            model = spec.compile()
+        except Exception as exc:
+            raise UrmaError(f"MuJoCo cannot compile the model: {str(exc).splitlines()[0]}",
+                            path=robot.model_path) from None
+        model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
+        model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+        model.vis.headlight.ambient[:] = (0.35, 0.35, 0.35)  # a fill light; the sun casts the shadows
+        model.vis.headlight.diffuse[:] = (0.35, 0.35, 0.35)
+        model.vis.headlight.specular[:] = (0.1, 0.1, 0.1)
+        model.vis.quality.shadowsize = 4096
+        model.vis.map.zfar = 80.0  # let the floor run to the horizon
+        self.model, self.data = model, mujoco.MjData(model)
+        try:
+            self.renderer = mujoco.Renderer(model, height=height, width=width)
+        except Exception as exc:
+            raise UrmaError(f"MuJoCo cannot render offscreen with MUJOCO_GL={backend or os.environ.get('MUJOCO_GL')}: "
+                            f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        self.trunk_id = max(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, trunk), 1) if trunk else 1
+        cam.trackbodyid = self.trunk_id
+        cam.distance = 2.2 * max(max(robot.size), 0.3)
+        cam.elevation, cam.azimuth = -20.0, 135.0
+        self.cam = cam
+        self.opt = mujoco.MjvOption()
+        visual = [g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH
+                  and model.geom_group[g] < 3 and model.geom_bodyid[g] > 0]
+        if not visual:  # no visual meshes in this model: show the collision primitives instead
+            self.opt.geomgroup[:] = 1
+
+    def pose(self, qpos) -> None:
+        import mujoco
+
+        self.data.qpos[:] = qpos
+        mujoco.mj_forward(self.model, self.data)
+        # twice: MuJoCo lays out an infinite plane's tiles around the camera of the *previous*
+        # scene update, so one update would make a frame depend on the frame before it
+        for _ in range(2):
+            self.renderer.update_scene(self.data, camera=self.cam, scene_option=self.opt)
+
+    def frame(self, qpos) -> np.ndarray:
+        self.pose(qpos)
+        return self.renderer.render().copy()
+
+    def close(self) -> None:
+        self.renderer.close()
+
+
 def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0.0, 0.0), fps: int = 25,
                  width: int = 640, height: int = 480, seed: int = 0, progress=None) -> dict:
     out = Path(out)
     validate_video(out, seconds, fps, width, height)
     backend = select_backend()
-    import mujoco
-
     from ..env import EnvConfig, MultiRobotEnv
     from .evaluation import with_command
 
     steps_at = frame_steps(seconds, fps)
     total = steps_at[-1]
-    model = robot.load_model(visual=True)
-    model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
-    model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
-    model.vis.headlight.ambient[:] = (0.45, 0.45, 0.45)  # robot models carry no lights of their own
-    model.vis.headlight.diffuse[:] = (0.75, 0.75, 0.75)
-    data = mujoco.MjData(model)
     cmd = np.asarray(command, dtype=np.float64)
     env = MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1, threads=1, episode_steps=total + 10,
                                                       command_resample_prob=0.0), seed=seed)
+    scene = None
     try:
         phys = env.slots[0].phys
-        if phys.nq != model.nq:
-            raise UrmaError(f"visual model has {model.nq} qpos values, the simulation {phys.nq}", path=robot.model_path)
+        scene = RenderScene(robot, width, height, backend=backend)
+        if phys.nq != scene.model.nq:
+            raise UrmaError(f"visual model has {scene.model.nq} qpos values, the simulation {phys.nq}",
+                            path=robot.model_path)
         policy.bind([robot.name], env.J_max, env.F_max)
-        try:
-            renderer = mujoco.Renderer(model, height=height, width=width)
-        except Exception as exc:
-            raise UrmaError(f"MuJoCo cannot render offscreen with MUJOCO_GL={backend}: "
-                            f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
-        cam = mujoco.MjvCamera()
-        cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        trunk = robot.info.get("trunk")
-        cam.trackbodyid = max(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, trunk), 1) if trunk else 1
-        cam.distance = 2.2 * max(max(robot.size), 0.3)
-        cam.elevation, cam.azimuth = -20.0, 135.0
-        opt = mujoco.MjvOption()
-        visual = [g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH
-                  and model.geom_group[g] < 3 and model.geom_bodyid[g] > 0]
-        if not visual:  # no visual meshes in this model: show the collision primitives instead
-            opt.geomgroup[:] = 1
         frames = []
         obs = env.reset()
         falls = 0
@@ -148,10 +244,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
 
         def snap():
             st = phys.state[0]
-            data.qpos[:] = st[phys.qpos_i:phys.qpos_i + phys.nq]
-            mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=cam, scene_option=opt)
-            frames.append(renderer.render().copy())
+            frames.append(scene.frame(st[phys.qpos_i:phys.qpos_i + phys.nq]))
             if progress is not None:
                 progress(len(frames), len(steps_at))
 
@@ -168,8 +261,9 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
             falls += int(np.asarray(res.terminated).sum())
             obs = res.obs
             step += 1
-        renderer.close()
     finally:
+        if scene is not None:
+            scene.close()
         env.close()
     out.parent.mkdir(parents=True, exist_ok=True)
     _write(out, frames, fps)

@@ -1,6 +1,10 @@
 """The raw description data (SPEC §3) computed with Pinocchio in the nominal pose.
 
-The model is built from the source URDF with a free-flyer root; joints locked with ``--fix``
+The model is built from the source URDF with a free-flyer root, or (``fmt="model"``, MJCF
+sources) from the meshless model.xml written from the structure, the same reader as ``urma
+check`` (:func:`urma_cli.check.pinocchio_model`): MuJoCo resolves what the source file uses
+(includes, classes, degrees, several joints in one body) and the description is that of the
+simulated model. Joints locked with ``--fix``
 are removed with ``pin.buildReducedModel`` at their nominal value. The trunk sits at the
 origin with identity orientation, so world coordinates are trunk-frame coordinates.
 Axes come from each joint's motion subspace (``getJointJacobian``, LOCAL) rotated to the
@@ -23,6 +27,10 @@ def _load(path: Path, fmt: str):
     try:
         if fmt == "urdf":
             return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
+        if fmt == "model":
+            from ..check import pinocchio_model
+
+            return pinocchio_model(path)
         model = pin.buildModelFromMJCF(str(path))
         if model.njoints < 2 or model.joints[1].shortname() != "JointModelFreeFlyer":
             model = pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer(), "root")
@@ -37,18 +45,33 @@ def _set(model, q: np.ndarray, jid: int, value: float) -> None:
     j = model.joints[jid]
     if j.nq == 2:  # continuous joint: (cos, sin)
         q[j.idx_q:j.idx_q + 2] = (np.cos(value), np.sin(value))
-    else:
-        q[j.idx_q] = value
+    elif j.nq == 1:
+        q[j.idx_q] = value  # (ball joints stay at their neutral orientation)
 
 
-def describe(path: Path, fmt: str, st: Structure, offsets: dict | None = None) -> dict:
-    """``joints`` (position, axis, child_joints) and ``feet`` (position) in the trunk frame."""
+def _child_joints(model, names: list[str], controlled: set[str]) -> dict[str, int]:
+    """Controlled joints whose nearest controlled ancestor is each joint."""
+    count = {n: 0 for n in controlled}
+    for i in range(2, model.njoints):
+        if names[i] not in controlled:
+            continue
+        p = model.parents[i]
+        while p > 1 and names[p] not in controlled:
+            p = model.parents[p]
+        if p > 1:
+            count[names[p]] += 1
+    return count
+
+
+def describe(path: Path, fmt: str, st: Structure) -> dict:
+    """``joints`` (position, axis, child_joints) and ``feet`` (position) in the trunk frame;
+    ``fmt``: ``urdf`` (the source) or ``model`` (a model.xml written from ``st``)."""
     import pinocchio as pin
 
     full = _load(path, fmt)
     names = list(full.names)
     q_ref = pin.neutral(full)
-    nominal = {j.name: j.nominal for j in st.joints} | st.locked
+    nominal = {j.name: j.nominal for j in [*st.passive, *st.joints]} | st.locked
     for jid in range(2, full.njoints):
         _set(full, q_ref, jid, nominal.get(names[jid], 0.0))
     lock_ids = [names.index(n) for n in st.locked if n in names]
@@ -68,7 +91,7 @@ def describe(path: Path, fmt: str, st: Structure, offsets: dict | None = None) -
     T0 = data.oMi[1]  # the free flyer = trunk frame
     R0, p0 = T0.rotation, T0.translation
     out_joints = []
-    parent_of = {names[i]: names[model.parents[i]] for i in range(2, model.njoints)}
+    children = _child_joints(model, names, {j.name for j in st.joints})
     for j in st.joints:
         jid = names.index(j.name)
         M = data.oMi[jid]
@@ -81,16 +104,15 @@ def describe(path: Path, fmt: str, st: Structure, offsets: dict | None = None) -
             "name": j.name,
             "position": R0.T @ (M.translation - p0),
             "axis": axis,
-            "child_joints": sum(1 for c, p in parent_of.items() if p == j.name),
+            "child_joints": children[j.name],
         })
     out_feet = []
-    offsets = offsets or {}
     for f in st.feet:
-        top = st.bodies[f.body].top_link  # the foot geom is posed in this link's frame
+        # the foot geom is posed in the body frame: the top link's frame (URDF), the body (model)
+        top = st.bodies[f.body].top_link if fmt == "urdf" else st.bodies[f.body].name
         if not model.existFrame(top):
             raise UrmaError(f"Pinocchio has no frame for link '{top}' (foot {f.name})", path=path)
         M = data.oMf[model.getFrameId(top)]
-        offset = offsets.get(top, np.zeros(3))  # MJCF: Pinocchio's frame is the body frame
-        p = M.rotation @ (f.geom.pose[:3, 3] + offset) + M.translation
+        p = M.rotation @ f.geom.pose[:3, 3] + M.translation
         out_feet.append({"name": f.name, "position": R0.T @ (p - p0)})
     return {"joints": out_joints, "feet": out_feet, "pin_mass": float(pin.computeTotalMass(full))}

@@ -27,8 +27,8 @@ from xml.etree.ElementTree import Element, SubElement, indent, tostring
 
 import numpy as np
 
-from .geometry import mat_to_quat
-from .structure import Structure, principal_inertia
+from .geometry import joint_motion, mat_to_quat
+from .structure import VIRTUAL_INERTIA, ControlledJoint, Structure, principal_inertia
 
 TIMESTEP = 0.005
 CONE = "elliptic"
@@ -90,30 +90,31 @@ def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, r
             SubElement(asset, "mesh", **attrs)
         return meshes[key]
 
-    def emit(i: int, parent_el: Element) -> None:
+    joint_of = {j.body: j for j in [*st.joints, *st.passive]}
+    sites = _connect_sites(st)
+
+    def emit(i: int, parent_el: Element) -> Element:
         b = st.bodies[i]
         el = SubElement(parent_el, "body", name=b.name)
+        cj = joint_of.get(i)
         if b.parent is None:
             el.set("pos", _v([0, 0, st.nominal_height]))
             SubElement(el, "freejoint", name="root")
         else:
-            _pose(el, b.T_parent)
-        diag, V = principal_inertia(b.inertia, b.name, repairs)
+            motion = _ref_motion(cj, st)
+            _pose(el, b.T_parent if motion is None else b.T_parent @ motion)
+        if b.virtual:
+            diag, V = np.full(3, VIRTUAL_INERTIA), np.eye(3)
+        else:
+            diag, V = principal_inertia(b.inertia, b.name, repairs)
         ine = SubElement(el, "inertial", pos=_v(b.com), mass=_f(b.mass), diaginertia=_v(diag))
         q = mat_to_quat(V)
         if np.abs(q - [1, 0, 0, 0]).max() > 1e-9:
             ine.set("quat", _v(q))
-        if b.joint is not None:
-            cj = next(j for j in st.joints if j.body == i)
-            attrs = {"name": cj.name, "type": cj.kind, "axis": _v(cj.axis),
-                     "range": _v([cj.lower, cj.upper]), "armature": _f(cj.armature)}
-            if cj.damping > 0:
-                attrs["damping"] = _f(cj.damping)
-            if cj.friction > 0:
-                attrs["frictionloss"] = _f(cj.friction)
-            if cj.stiffness > 0:
-                attrs["stiffness"] = _f(cj.stiffness)
-            SubElement(el, "joint", **attrs)
+        if cj is not None:
+            SubElement(el, "joint", **_joint_attrs(cj, st))
+        for name, pos in sites.get(i, []):
+            SubElement(el, "site", name=name, pos=_v(pos))
         for g in b.geoms:
             attrs = {}
             if g.name:
@@ -135,15 +136,106 @@ def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, r
             gel.set("conaffinity", "0")
             gel.set("group", "2")
             gel.set("mass", "0")
-        for c in b.children:
-            emit(c, el)
+        return el
 
-    emit(0, world)
+    todo = [(0, world)]
+    while todo:  # depth first, children in order (iterative: any depth)
+        i, parent_el = todo.pop()
+        el = emit(i, parent_el)
+        todo.extend((c, el) for c in reversed(st.bodies[i].children))
     if not len(asset):
         root.remove(asset)
     act = SubElement(root, "actuator")
     for j in st.joints:
-        SubElement(act, "position", name=j.name, joint=j.name, kp=_f(kp), kv=_f(kd),
-                   forcerange=_v([-j.torque_limit, j.torque_limit]), ctrlrange=_v([j.lower, j.upper]))
+        attrs = dict(name=j.name, joint=j.name, kp=_f(kp), kv=_f(kd), forcerange=_v([-j.torque_limit, j.torque_limit]))
+        if not j.continuous:
+            attrs["ctrlrange"] = _v([j.lower, j.upper])
+        SubElement(act, "position", **attrs)
+    _equalities(root, st)
     indent(root, "  ")
     return tostring(root, encoding="unicode") + "\n"
+
+
+def _controlled(cj: ControlledJoint, st: Structure) -> bool:
+    return any(cj is j for j in st.joints)
+
+
+def _ref_motion(cj: ControlledJoint | None, st: Structure) -> np.ndarray | None:
+    """A passive joint starts at its nominal value: its body is written in that pose and the
+    joint gets ``ref`` = nominal (MuJoCo's qpos0), so the joint coordinate is unchanged."""
+    if cj is None or _controlled(cj, st) or cj.kind not in ("hinge", "slide") or not cj.nominal:
+        return None
+    return joint_motion(cj.kind, cj.axis, cj.nominal)
+
+
+def _ref(name: str, st: Structure) -> float:
+    """MuJoCo's qpos0 of a joint of the written model (see :func:`_ref_motion`)."""
+    return next((j.nominal for j in st.passive if j.name == name and j.kind in ("hinge", "slide")), 0.0)
+
+
+def _joint_attrs(cj: ControlledJoint, st: Structure) -> dict[str, str]:
+    controlled = _controlled(cj, st)
+    attrs = {"name": cj.name, "type": cj.kind}
+    if cj.kind != "ball":
+        attrs["axis"] = _v(cj.axis)
+    if not cj.continuous and (controlled or cj.upper > cj.lower):
+        attrs["range"] = _v([cj.lower, cj.upper])
+    if not controlled and _ref(cj.name, st):
+        attrs["ref"] = _f(_ref(cj.name, st))
+    if controlled or cj.armature > 0:
+        attrs["armature"] = _f(cj.armature)
+    if cj.damping > 0:
+        attrs["damping"] = _f(cj.damping)
+    if cj.friction > 0:
+        attrs["frictionloss"] = _f(cj.friction)
+    if cj.stiffness > 0:
+        attrs["stiffness"] = _f(cj.stiffness)
+    return attrs
+
+
+def _connect_sites(st: Structure) -> dict[int, list[tuple[str, np.ndarray]]]:
+    """Body index -> [(site name, position)] of the two ends of every connect constraint."""
+    index = {b.name: i for i, b in enumerate(st.bodies)}
+    out: dict[int, list[tuple[str, np.ndarray]]] = {}
+    connects = [e for e in st.equalities if e.kind == "connect"]
+    for k, e in enumerate(connects):
+        for end, body, pos in (("a", e.names[0], e.data[:3]), ("b", e.names[1], e.data[3:6])):
+            out.setdefault(index[body], []).append((f"connect{k}_{end}", np.asarray(pos)))
+    return out
+
+
+DEFAULT_SOLREF = (0.02, 1.0)
+DEFAULT_SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)
+
+
+def _shifted_poly(coef, x0: float, y0: float) -> list[float]:
+    """MuJoCo's joint equality is ``y - y0 = P(x - x0)`` (x0, y0: qpos0); the source's
+    ``y = Q(x)``: P(u) = Q(u + x0) - y0."""
+    from numpy.polynomial import Polynomial
+
+    c = (Polynomial(list(coef)) if x0 == 0 else Polynomial(list(coef))(Polynomial([x0, 1.0]))).coef
+    c = [*c, 0.0, 0.0, 0.0, 0.0, 0.0][:5]
+    c[0] -= y0
+    return c
+
+
+def _equalities(root: Element, st: Structure) -> None:
+    if not st.equalities:
+        return
+    eq_el = SubElement(root, "equality")
+    k = 0
+    for e in st.equalities:
+        if e.kind == "joint":
+            attrs = {"joint1": e.names[0]}
+            if e.names[1]:
+                attrs["joint2"] = e.names[1]
+            x0 = _ref(e.names[1], st) if e.names[1] else 0.0
+            attrs["polycoef"] = _v(_shifted_poly(e.data, x0, _ref(e.names[0], st)))
+        else:
+            attrs = {"site1": f"connect{k}_a", "site2": f"connect{k}_b"}
+            k += 1
+        el = SubElement(eq_el, e.kind, **attrs)
+        if e.solref and tuple(e.solref) != DEFAULT_SOLREF:
+            el.set("solref", _v(e.solref))
+        if e.solimp and tuple(e.solimp) != DEFAULT_SOLIMP:
+            el.set("solimp", _v(e.solimp))

@@ -9,12 +9,15 @@ neighbour), so rebuilding the registry is idempotent once all its robots exist.
 
 Besides the fields of the registry docstring, robot.yaml records ``locked`` (joints fixed with
 ``--fix`` and their value), ``repairs`` (inertias/masses changed so MuJoCo accepts them) and
-``notes`` (defaults used, meshes replaced, ...). ``can_stand`` comes from a one-second hold of
-the nominal pose under the position actuators (zero action); when it fails, the same hold with
-10x stiffer PD says whether the model or the gains are the reason (``stand_note``; for a
-two-legged robot on soles also the inverted-pendulum numbers ``m g h_com`` against kp). A
-robot on two point feet is ``can_stand: false`` even when it survives that second: its support
-is a line, statically unstable in pitch (Bolt tips over after about 4 s).
+``notes`` (defaults used, meshes replaced, files read from outside the source's folder, ...).
+``can_stand`` and ``stand_note`` come from ``urma check``'s own tests run on the folder being
+written (:mod:`.verdict`: one verdict, alternatives tried, the reason when it cannot stand), so
+``urma check`` on a freshly added robot agrees with the report.
+
+Refused before any work, one line each: a missing file, a dangling symlink or a symlink loop,
+``--name ""`` or an invalid name, ``--out`` naming a file (or under one), an existing robot
+without ``--force``. A failed run leaves nothing: the temporary folder and any ``--out``
+folders it created are removed.
 
 Order of the steps (chosen here): nominal pose (SRDF / keyframe) → structure → without SRDF or
 keyframe, for robots with 4+ feet, the IK leg stance of :func:`.pose.leg_stance` and the
@@ -23,15 +26,17 @@ robots whose CoM is outside the support, the hip-pitch centring of :mod:`.balanc
 structure again → description (Pinocchio) → scaffold (:mod:`.scaffold`) → model.xml → for
 robots not in the paper's table (and without ``--kp``) the gravity floor on kp (scaffold
 module docstring; the model is written again with the raised gains) → MuJoCo/MJX compile →
-stand test → robot.yaml.
+the verdict (``urma check``) → robot.yaml.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shutil
 import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -43,10 +48,8 @@ from ..yamlio import dump_yaml
 from .geometry import package_uri, shape_points
 from .pose import clip_into, find_srdf, has_group_states, read_group_state
 from .structure import Structure, build
-from .xmlsafe import detect_format, read_xml
-
-STAND_SECONDS = 1.0
-
+from .verdict import decide, run_check
+from .xmlsafe import check_file, detect_format, outside_files, read_xml
 
 @dataclass
 class AddRobotOptions:
@@ -98,19 +101,39 @@ def resolve_source(spec: str) -> tuple[Path, str]:
             raise UrmaError("no such file in the installed packages", path=spec)
         return p, spec
     p = Path(spec).expanduser()
-    if not p.exists():
-        raise UrmaError("file not found", path=spec)
+    check_file(p)  # missing, dangling symlink, symlink loop, folder: one line each
     return p, (package_uri(p) or spec)
 
 
 def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str, float], str]:
+    """Nominal value of every movable joint and where it came from; a coupled (mimic) joint
+    takes the value its joint equality gives."""
+    nominal, source = _source_pose(src, opts, notes)
+    return _coupled(nominal, src), source
+
+
+def _coupled(nominal: dict[str, float], src) -> dict[str, float]:
+    """``q1 = c0 + c1 q2 + ...`` of every joint equality, applied until the values settle (a
+    mimic of a mimic), each clipped into its joint's range."""
+    joints = {j.name: j for j in src.movable()}
+    eqs = [e for e in src.equalities if e.kind == "joint" and e.names[0] in joints]
+    out = dict(nominal)
+    for _ in range(len(eqs)):
+        for e in eqs:
+            x = out.get(e.names[1], 0.0) if e.names[1] else 0.0
+            j = joints[e.names[0]]
+            out[e.names[0]] = clip_into(float(np.polynomial.polynomial.polyval(x, e.data)), j.lower, j.upper)
+    return out
+
+
+def _source_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str, float], str]:
     srdf = Path(opts.srdf) if opts.srdf else (find_srdf(src.path) if src.format == "urdf" else None)
     if srdf is None and src.keyframes:  # MJCF keyframes
         if opts.pose is not None and opts.pose not in src.keyframes:
             raise UrmaError(f"--pose {opts.pose}: no keyframe of that name (has: {', '.join(src.keyframes)})", path=src.path)
         key = opts.pose or next((k for k in ("home", "standing", "stand") if k in src.keyframes), next(iter(src.keyframes)))
         values = src.keyframes[key]
-        return {j.name: clip_into(values.get(j.name, 0.0), j.lower, j.upper) for j in src.movable()}, f"keyframe {key}"
+        return {j.name: clip_into(values.get(j.name, j.ref), j.lower, j.upper) for j in src.movable()}, f"keyframe {key}"
     if opts.pose and srdf is None:
         raise UrmaError(f"--pose {opts.pose}: no SRDF found beside the model (give --srdf)", path=src.path)
     values: dict[str, float] = {}
@@ -125,7 +148,7 @@ def nominal_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str
     clipped = []
     for j in src.movable():
         lo, hi = j.lower, j.upper
-        v = values.get(j.name, 0.0)
+        v = values.get(j.name, j.ref)
         c = clip_into(v, lo, hi)
         if c != v and j.name in values:
             clipped.append(j.name)
@@ -174,51 +197,14 @@ def _symmetry_pairs(feet: list[dict]) -> list[list[str]]:
     return pairs
 
 
-def stand_test(model_path: Path, joints: list[str], nominal: list[float], seconds: float = STAND_SECONDS) -> dict:
-    """Hold the nominal pose under the position actuators (zero action); stood = trunk above
-    50 % of its start height and tilted less than 25° after ``seconds`` (a quick sanity loop;
-    ``urma check`` runs the full hold test)."""
-    import mujoco
-
-    from ..registry import load_model
-
-    m = load_model(model_path, visual=False)
-
-    def hold(model) -> tuple[bool, float, float, float]:
-        d = mujoco.MjData(model)
-        q0 = np.asarray(nominal)
-        d.qpos[7:7 + len(q0)] = q0
-        d.ctrl[:] = q0
-        mujoco.mj_forward(model, d)
-        h0 = float(d.qpos[2])
-        mujoco.mj_step(model, d, nstep=int(round(seconds / model.opt.timestep)))
-        z_axis = d.xmat[1].reshape(3, 3)[:, 2]
-        tilt = float(np.degrees(np.arccos(np.clip(z_axis[2], -1, 1))))
-        h = float(d.qpos[2])
-        finite = bool(np.all(np.isfinite(d.qpos)))
-        return finite and h > 0.5 * h0 and tilt < 25.0, h0, (h if finite else float("nan")), tilt
-
-    stood, h0, h, tilt = hold(m)
-    out = {"stood": bool(stood), "start_height": round(h0, 4), "height": round(h, 4),
-           "tilt_deg": round(tilt, 2), "seconds": seconds}
-    if not stood:  # same model with 10x stiffer PD and unlimited torque: model or gains?
-        m.actuator_gainprm[:, 0] *= 10
-        m.actuator_biasprm[:, 1] *= 10
-        m.actuator_biasprm[:, 2] *= 10
-        m.actuator_forcelimited[:] = 0
-        out["stood_stiff"] = bool(hold(m)[0])
-    return out
-
-
 def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     say = progress or (lambda msg: None)
     file, recorded = resolve_source(opts.path)
     root_el = read_xml(file, "URDF/MJCF")
     fmt = detect_format(file, root_el)
-    name = opts.name or default_name(file)
-    if not re.fullmatch(r"[A-Za-z0-9_][A-Za-z0-9_.-]*", name):
-        raise UrmaError(f"--name '{name}' is not a valid robot name (letters, digits, _ . -)")
+    name = _robot_name(opts.name, file)
     out_dir = Path(opts.out).expanduser() if opts.out else registry_dir()
+    _check_out_dir(out_dir)
     dest = out_dir / name
     # refuse early, before any work
     from ..registry import robot_names
@@ -241,15 +227,16 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     else:
         from .mjcf_in import read_mjcf
 
-        src = read_mjcf(file)
-    notes: list[str] = []
+        src = read_mjcf(file, root_el)
+    notes: list[str] = _outside_notes(src)
     _drop_collisions(src, opts.no_collision, notes)
+    _site_feet(src, opts.feet)
     nominal, pose_source = nominal_pose(src, opts, notes)
     st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
     if pose_source.startswith("heuristic"):  # no SRDF/keyframe: crouched IK stance for 4+ legs
         stance = _leg_stance(name, st, dest)
         if stance is not None:
-            nominal = {**nominal, **stance.joints}
+            nominal = _coupled({**nominal, **stance.joints}, src)
             st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
             pose_source = (f"heuristic: legs by IK, feet below the hips at {stance.fraction:g} of the "
                            f"stretched depth")
@@ -258,7 +245,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
                          f"{stance.residual * 1000:.1f} mm)")
     centring = _centre_com(name, st, dest)
     if centring is not None:
-        nominal = {**nominal, **centring.joints}
+        nominal = _coupled({**nominal, **centring.joints}, src)
         st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
         pose_source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
         notes.append(f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put the "
@@ -269,9 +256,7 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         raise UrmaError("the robot has no mass", path=file)
 
     say("computing the description with Pinocchio")
-    from .kinematics import describe
-
-    kin = describe(file, fmt, st, src.link_offsets)
+    kin = _describe(name, file, fmt, st, dest)
     lo, hi = _bbox(st)
     size = hi - lo
     mass = float(st.total_mass)
@@ -337,8 +322,12 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
         info["termination"] = termination
 
     # ---- write into a temporary folder, check, rename into place -----------------------------
-    out_dir.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
+    created = _make_dirs(out_dir)
+    try:
+        tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
+    except OSError as exc:
+        _remove_dirs(created)
+        raise UrmaError(f"cannot write into the folder ({exc.strerror})", path=out_dir) from None
     try:
         (tmp / "model.xml").write_text(xml)
         floor_applies = scaf is not None and not scaf.exact and opts.kp is None
@@ -358,21 +347,21 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
                 (tmp / "model.xml").write_text(xml)
         say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
         _compile_checks(tmp / "model.xml", opts.check_mjx)
-        stand = stand_test(tmp / "model.xml", info["joints"], [j.nominal for j in st.joints])
-        point_biped = len(st.feet) < 3 and all(f.geom.kind == "sphere" for f in st.feet)
-        if point_biped and stand["stood"]:  # a line support: statically unstable in pitch
-            stand["stood"] = False
-            stand["line_support"] = True
-        info["can_stand"] = bool(stand["stood"])
-        info["stand_note"] = _stand_note(stand, st, kp)
-        info["repairs"] = repairs
-        info["notes"] = notes
-        (tmp / "robot.yaml").write_text(dump_yaml(info))
-        (tmp / "description.yaml").write_text(dump_yaml(description))
-        if scaf is not None:
-            (tmp / "control.yaml").write_text(dump_yaml(control))
-            (tmp / "rewards.yaml").write_text(dump_yaml(scaf.rewards))
-            (tmp / "randomization.yaml").write_text(dump_yaml(scaf.randomization))
+        say("urma check (the same hold and zero-action tests)")
+        info.update(can_stand=True, stand_note="", repairs=repairs, notes=notes)  # the order of robot.yaml
+        files = _Folder(tmp, name, st, dest, repairs, info, description, control, scaf)
+        files.write(1.0)
+        verdict = decide(tmp, st, kp, tune=floor_applies, regain=files.write)
+        if verdict.kp_factor != 1.0:
+            control = files.control(verdict.kp_factor)
+            kp, kd = float(control["kp"]), float(control["kd"])
+            notes.append(f"kp raised x{verdict.kp_factor:g} to {kp:g} (kd {kd:g}) so that urma check's hold passes")
+        info["can_stand"] = verdict.can_stand
+        info["stand_note"] = verdict.note
+        files.write(verdict.kp_factor)
+        if not verdict.can_stand:  # what `urma check` will report for the folder as written
+            verdict.check = run_check(tmp)
+        stand = verdict.summary()
         os.chmod(tmp, 0o755)
         if dest.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{name}.old.", dir=out_dir))
@@ -383,11 +372,83 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
             os.replace(tmp, dest)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
+        _remove_dirs(created)
         raise
     return AddRobotResult(
         name=name, path=dest, structure=st, description=description, control=control or None,
         scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
         pose_source=pose_source, stand=stand, info=info, notes=notes)
+
+
+NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]*"
+
+
+def _robot_name(given: str | None, file: Path) -> str:
+    """``--name`` (refused when empty or invalid), else the file's stem."""
+    if given is None:
+        return default_name(file)
+    if not given.strip():
+        raise UrmaError("--name is empty (give a robot name, or leave --name out to use the file's stem)")
+    if not re.fullmatch(NAME_PATTERN, given):
+        raise UrmaError(f"--name '{given}' is not a valid robot name (letters, digits, _ . -)")
+    return given
+
+
+def _check_out_dir(out_dir: Path) -> None:
+    """``--out`` must be a folder or a path that can become one (refused before any work)."""
+    p = out_dir
+    while not p.exists() and p != p.parent:
+        if p.is_symlink():
+            raise UrmaError("--out is a dangling symlink or a symlink loop", path=p)
+        p = p.parent
+    if not p.is_dir():
+        raise UrmaError("--out " + ("is a file, not a folder" if p == out_dir else f"cannot be made: {p} is a file"),
+                        path=out_dir)
+    if not os.access(p, os.W_OK | os.X_OK):
+        raise UrmaError(f"--out: no permission to write into {p}", path=out_dir)
+
+
+def _make_dirs(out_dir: Path) -> list[Path]:
+    """Create ``out_dir`` and its missing parents; returns those created (innermost first)."""
+    missing = []
+    p = out_dir
+    while not p.exists():
+        missing.append(p)
+        p = p.parent
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UrmaError(f"cannot create the folder ({exc.strerror})", path=out_dir) from None
+    return missing
+
+
+def _remove_dirs(created: list[Path]) -> None:
+    """Remove the folders :func:`_make_dirs` created, if still empty (a failed run leaves nothing)."""
+    for p in created:
+        with contextlib.suppress(OSError):
+            p.rmdir()
+
+
+def _outside_notes(src) -> list[str]:
+    """A note for every file the source reads from outside its folder or package roots."""
+    out = outside_files(src.path, src.files)
+    if not out:
+        return []
+    return [f"reads {len(out)} file(s) from outside its folder and package roots: "
+            f"{', '.join(out[:4])}" + (" ..." if len(out) > 4 else "")]
+
+
+def _site_feet(src, feet: list[str] | None) -> None:
+    """``--feet`` naming an MJCF site: the site becomes a leaf link with a sphere of its size."""
+    from .source import Joint, Link, Shape
+
+    for f in feet or []:
+        if f in src.links or f not in src.sites:
+            continue
+        link, pose, radius = src.sites[f]
+        src.links[f] = Link(name=f, shapes=[Shape("sphere", np.eye(4), (max(radius, 0.005),))])
+        src.joints.append(Joint(name=f"{f}_weld", kind="fixed", parent=link, child=f, origin=pose,
+                                axis=np.array([1.0, 0, 0])))
 
 
 def _drop_collisions(src, patterns: list[str], notes: list[str]) -> None:
@@ -405,61 +466,82 @@ def _drop_collisions(src, patterns: list[str], notes: list[str]) -> None:
             src.links[n].shapes = []
 
 
-def _stand_note(stand: dict, st: Structure, kp: float) -> str:
-    """robot.yaml ``stand_note``: the 1 s PD hold and, when the robot cannot stand, why."""
-    held = (f"{stand['seconds']:g} s under PD (height {stand['height']} of {stand['start_height']} m, "
-            f"tilt {stand['tilt_deg']} deg)")
-    if stand["stood"]:
-        return f"holds the nominal pose for {held}"
-    if stand.get("line_support"):
-        return (f"point feet: the support is the line between them, statically unstable in pitch (held {held}, "
-                "but a line support tips over within seconds; balancing needs the policy)")
-    point = all(f.geom.kind == "sphere" for f in st.feet) and len(st.feet) < 3
-    why = ("; point feet cannot balance statically" if point
-           else "; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
-           if stand.get("stood_stiff") else "; falls even with 10x stiffer PD")
-    return f"falls under PD at the nominal pose within {held}{why}{_pendulum_note(st, kp)}"
+@dataclass
+class _Folder:
+    """The files of the robot folder being written, with the gains scaled by a factor."""
+
+    path: Path
+    name: str
+    st: Structure
+    dest: Path
+    repairs: list[str]
+    info: dict
+    description: dict
+    control_base: dict
+    scaf: object
+
+    def control(self, factor: float) -> dict:
+        from .scaffold import GRAVITY_KP_MAX, KD_BOUNDS
+
+        c = dict(self.control_base)
+        if factor != 1.0:  # the scaffold's bounds and rounding (apply_gravity_floor)
+            c["kp"] = round(min(float(c.get("kp", 20.0)) * factor, GRAVITY_KP_MAX), 4)
+            c["kd"] = round(min(float(c.get("kd", 0.5)) * factor, KD_BOUNDS[1]), 4)
+        return c
+
+    def write(self, factor: float) -> None:
+        from .mjcf_out import write_mjcf
+
+        c = self.control(factor)
+        scratch = list(self.repairs)  # the inertia repairs are recorded once, by the first write_mjcf
+        (self.path / "model.xml").write_text(
+            write_mjcf(self.name, self.st, float(c.get("kp", 20.0)), float(c.get("kd", 0.5)), self.dest, scratch))
+        (self.path / "robot.yaml").write_text(dump_yaml(self.info))
+        (self.path / "description.yaml").write_text(dump_yaml(self.description))
+        (self.path / "control.yaml").write_text(dump_yaml(c))
+        if self.scaf is not None:
+            (self.path / "rewards.yaml").write_text(dump_yaml(self.scaf.rewards))
+            (self.path / "randomization.yaml").write_text(dump_yaml(self.scaf.randomization))
 
 
-def _pendulum_note(st: Structure, kp: float) -> str:
-    """Why PD alone cannot hold a two-legged robot on its soles: over its ankles it is an
-    inverted pendulum whose gravity stiffness ``m g h_com`` (N m/rad, ``h_com`` the CoM height
-    above the floor) the ankle pitch PD of the stance legs (``n_legs * kp``) must exceed."""
-    if len(st.feet) != 2 or any(f.geom.kind == "sphere" for f in st.feet):
-        return ""
-    m = sum(b.mass for b in st.bodies)
-    com = sum(b.mass * (W[:3, :3] @ b.com + W[:3, 3]) for b, W in zip(st.bodies, st.world)) / m
-    h = float(com[2] + st.nominal_height)
-    need = m * 9.81 * h
-    return (f"; inverted pendulum over the ankles: holding it needs an ankle stiffness of "
-            f"m g h_com = {m:.3g} kg x 9.81 x {h:.3g} m = {need:.0f} N m/rad ({need / 2:.0f} per ankle) "
-            f"but kp is {kp:g} (the paper's uniform gains; the policy must balance)"
-            if need / 2 > kp else "")
+@contextlib.contextmanager
+def _scratch_model(name: str, st: Structure, dest: Path) -> Iterator[Path]:
+    """A meshless model.xml of ``st`` in a temporary folder (gains do not matter here)."""
+    from .mjcf_out import write_mjcf
+
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "model.xml"
+        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
+        yield p
+
+
+def _describe(name: str, file: Path, fmt: str, st: Structure, dest: Path) -> dict:
+    """:func:`.kinematics.describe` on the URDF, or on the model.xml of an MJCF source."""
+    from .kinematics import describe
+
+    if fmt == "urdf":
+        return describe(file, "urdf", st)
+    with _scratch_model(name, st, dest) as p:
+        return describe(p, "model", st)
 
 
 def _leg_stance(name: str, st: Structure, dest: Path):
     """:func:`.pose.leg_stance` on a scratch meshless model.xml of ``st``."""
-    from .mjcf_out import write_mjcf
     from .pose import MIN_LEGS, leg_stance
 
     if len(st.feet) < MIN_LEGS:
         return None
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
+    with _scratch_model(name, st, dest) as p:
         return leg_stance(p, st)
 
 
 def _centre_com(name: str, st: Structure, dest: Path):
     """:func:`.balance.centre_com` on a scratch meshless model.xml of ``st``."""
     from .balance import centre_com
-    from .mjcf_out import write_mjcf
 
     if not st.feet or any(f.geom.kind != "sphere" for f in st.feet):
         return None
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
+    with _scratch_model(name, st, dest) as p:
         return centre_com(p, st)
 
 

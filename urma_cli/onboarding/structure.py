@@ -27,7 +27,14 @@ Choices made here (SPEC is silent):
 * Inertia repairs: body mass below 0.01 kg → 0.01 kg; principal moments below 1e-6 kg m² →
   1e-6; triangle inequality restored by raising the two smaller moments.
 * Defaults for missing data: torque limit ``clip(2.5 N·m/kg × total mass, 5, 300)``,
-  velocity limit 20 rad/s (or m/s), armature 0.01, range ±π (hinge) / ±0.5 m (slide).
+  velocity limit 20 rad/s (or m/s), armature 0.01, range ±π (hinge) / ±0.5 m (slide); a
+  continuous joint keeps ±π in the description only (no range in model.xml).
+* Passive joints (mimic, closed-chain and ball joints of the source) get a body like any joint
+  but are not controlled (``Structure.passive``, the source's own limits and dynamics); the
+  source's equality constraints move to the bodies' frames (``Structure.equalities``). A body
+  of virtual links only (between two joints of one MJCF body) weighs ``VIRTUAL_MASS`` with
+  inertia ``VIRTUAL_INERTIA`` (MuJoCo refuses a massless moving body), not repaired.
+* Every walk over the tree is iterative (any depth).
 """
 
 from __future__ import annotations
@@ -40,12 +47,14 @@ import numpy as np
 from ..errors import UrmaError
 from .geometry import (MeshError, joint_motion, lowest_point, mesh_vertices, oriented_box,
                        shape_points, transform)
-from .source import Joint, SourceRobot, Visual
+from .source import Equality, Joint, SourceRobot, Visual
 
 MIN_MASS = 0.01
 MIN_INERTIA = 1e-6
 DEFAULT_ARMATURE = 0.01
 DEFAULT_VELOCITY = 20.0
+VIRTUAL_MASS = 1e-4  # kg: a massless link between two joints of one MJCF body (MuJoCo needs mass > 0)
+VIRTUAL_INERTIA = 1e-8  # kg m^2
 
 
 @dataclass
@@ -71,6 +80,7 @@ class Body:
     com: np.ndarray = field(default_factory=lambda: np.zeros(3))
     inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
     children: list[int] = field(default_factory=list)
+    virtual: bool = False  # only virtual links (between two joints of one MJCF body): VIRTUAL_MASS
 
 
 @dataclass
@@ -96,6 +106,7 @@ class ControlledJoint:
     friction: float
     armature: float
     stiffness: float
+    continuous: bool = False  # no range in model.xml (lower/upper are the description's +-pi)
 
 
 @dataclass
@@ -111,6 +122,8 @@ class Structure:
     total_mass: float
     repairs: list[str]
     notes: list[str]
+    passive: list[ControlledJoint] = field(default_factory=list)  # simulated, not controlled
+    equalities: list[Equality] = field(default_factory=list)  # names are model.xml joints / bodies
 
     def hinge_chain(self, foot: "Foot") -> list[ControlledJoint]:
         """The controlled hinge joints on the path from the trunk down to ``foot``."""
@@ -133,49 +146,71 @@ def _joint_range(j: Joint) -> tuple[float, float]:
     return (-np.pi, np.pi) if j.kind == "hinge" else (-0.5, 0.5)
 
 
+def _cluster(body: Body, children_of: dict[str, list[Joint]], locked: dict[str, float]) -> list[tuple[str, Joint]]:
+    """Collect the rigid cluster of ``body`` (fixed and locked joints) in file order; returns
+    the movable joints leaving it, with the link they leave from."""
+    stack = [body.top_link]
+    pending: list[tuple[str, Joint]] = []
+    while stack:
+        link = stack.pop(0)
+        for cj in children_of.get(link, []):
+            if cj.kind == "fixed" or cj.name in locked:
+                body.link_T[cj.child] = body.link_T[link] @ cj.origin @ joint_motion(cj.kind, cj.axis, locked.get(cj.name, 0.0))
+                stack.append(cj.child)
+            else:
+                pending.append((link, cj))
+    return pending
+
+
+def _bodies(src: SourceRobot, locked: dict[str, float]) -> list[Body]:
+    """One body per rigid cluster, depth first in file order (iterative: any depth)."""
+    children_of: dict[str, list[Joint]] = {}
+    for j in src.joints:
+        children_of.setdefault(j.parent, []).append(j)
+    bodies: list[Body] = []
+    todo: list[tuple[str, int | None, Joint | None, np.ndarray]] = [(src.root, None, None, np.eye(4))]
+    while todo:
+        top, parent, joint, T_parent = todo.pop()
+        body = Body(name=top, top_link=top, parent=parent, joint=joint, T_parent=T_parent, link_T={top: np.eye(4)})
+        if parent is not None:
+            bodies[parent].children.append(len(bodies))
+        bodies.append(body)
+        pending = _cluster(body, children_of, locked)
+        body.virtual = all(src.links[l].virtual for l in body.link_T)
+        idx = len(bodies) - 1
+        todo.extend((cj.child, idx, cj, body.link_T[link] @ cj.origin) for link, cj in reversed(pending))
+    return bodies
+
+
+def subtree_of(bodies: list[Body], i: int) -> list[int]:
+    """Body ``i`` and its descendants, depth first (iterative)."""
+    out, stack = [], [i]
+    while stack:
+        k = stack.pop()
+        out.append(k)
+        stack.extend(reversed(bodies[k].children))
+    return out
+
+
 def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_override: list[str] | None,
           trunk_override: str | None, morphology_override: str | None) -> Structure:
     notes: list[str] = list(src.notes)
     repairs: list[str] = []
     movable = src.movable()
-    if not movable:
-        raise UrmaError("no movable joints (nothing to control)", path=src.path)
+    if not src.actuated():
+        raise UrmaError("no movable joints (nothing to control)" if not movable else
+                        "no actuated joints (every movable joint is passive: nothing to control)", path=src.path)
     if not sum(l.inertial.mass for l in src.links.values() if l.inertial is not None) > 0:
         raise UrmaError("no link has a positive mass", path=src.path)
     for p in fix:
         if not any(fnmatch.fnmatchcase(j.name, p) for j in movable):
             raise UrmaError(f"--fix pattern '{p}' matches no movable joint", path=src.path)
     locked = {j.name: nominal.get(j.name, 0.0) for j in movable if _glob_any(j.name, fix)}
-    if len(locked) == len(movable):
+    if all(j.name in locked for j in src.actuated()):
         raise UrmaError("--fix locks every joint (nothing left to control)", path=src.path)
 
     # ---- bodies (depth first, file order) -------------------------------------------------
-    children_of: dict[str, list[Joint]] = {}
-    for j in src.joints:
-        children_of.setdefault(j.parent, []).append(j)
-    bodies: list[Body] = []
-
-    def add_body(top: str, parent: int | None, joint: Joint | None, T_parent: np.ndarray) -> int:
-        idx = len(bodies)
-        body = Body(name=top, top_link=top, parent=parent, joint=joint, T_parent=T_parent, link_T={top: np.eye(4)})
-        bodies.append(body)
-        stack = [top]
-        pending: list[tuple[str, Joint]] = []
-        while stack:  # collect the rigid cluster (fixed and locked joints) in file order
-            link = stack.pop(0)
-            for cj in children_of.get(link, []):
-                if cj.kind == "fixed" or cj.name in locked:
-                    T = body.link_T[link] @ cj.origin @ joint_motion(cj.kind, cj.axis, locked.get(cj.name, 0.0))
-                    body.link_T[cj.child] = T
-                    stack.append(cj.child)
-                else:
-                    pending.append((link, cj))
-        for link, cj in pending:
-            child = add_body(cj.child, idx, cj, body.link_T[link] @ cj.origin)
-            body.children.append(child)
-        return idx
-
-    add_body(src.root, None, None, np.eye(4))
+    bodies = _bodies(src, locked)
     used_names: set[str] = set()
     for b in bodies:
         massive = [l for l in b.link_T if src.links[l].inertial is not None and src.links[l].inertial.mass > 0]
@@ -261,10 +296,7 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
 
     # ---- feet --------------------------------------------------------------------------------
     def subtree(i: int) -> list[int]:
-        out = [i]
-        for c in bodies[i].children:
-            out.extend(subtree(c))
-        return out
+        return subtree_of(bodies, i)
 
     has_child = {j.parent for j in src.joints}
 
@@ -406,6 +438,9 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
 
     # ---- inertials -------------------------------------------------------------------------------
     for b in bodies:
+        if b.virtual:
+            b.mass, b.com, b.inertia = VIRTUAL_MASS, np.zeros(3), VIRTUAL_INERTIA * np.eye(3)
+            continue
         m_tot = 0.0
         parts = []
         for l, T in b.link_T.items():
@@ -434,9 +469,10 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
     default_tau = float(np.clip(2.5 * total_mass, 5.0, 300.0))
     joints: list[ControlledJoint] = []
     defaulted_tau, defaulted_vel = [], []
+    passive = [_passive(b.joint, i, nominal) for i, b in enumerate(bodies) if b.joint is not None and not b.joint.actuated]
     for i, b in enumerate(bodies):
         j = b.joint
-        if j is None:
+        if j is None or not j.actuated:
             continue
         lo, hi = _joint_range(j)
         q0 = nominal.get(j.name, 0.0)
@@ -449,7 +485,12 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
         joints.append(ControlledJoint(
             name=j.name, kind=j.kind, body=i, axis=j.axis, lower=lo, upper=hi, nominal=q0,
             torque_limit=tau, velocity_limit=vel, damping=j.damping, friction=j.friction,
-            armature=j.armature if j.armature > 0 else DEFAULT_ARMATURE, stiffness=j.stiffness))
+            armature=j.armature if j.armature > 0 else DEFAULT_ARMATURE, stiffness=j.stiffness,
+            continuous=j.continuous))
+    wheels = [j.name for j in joints if j.continuous]
+    if wheels:
+        notes.append(f"continuous joint(s) {', '.join(wheels[:4])}: no range in model.xml (the description "
+                     "keeps +-pi to scale it); a wheel is not a foot")
     if defaulted_tau:
         notes.append(f"{len(defaulted_tau)} joint(s) without an effort limit get {default_tau:.3g} N·m")
     if defaulted_vel:
@@ -462,15 +503,51 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
         while bodies[i].parent not in (None, 0):
             i = bodies[i].parent
         foot_branches.add(i)
-    other_joints = sum(1 for c in branches if c not in foot_branches for i in subtree(c) if bodies[i].joint is not None)
+    other_joints = sum(1 for c in branches if c not in foot_branches for i in subtree(c)
+                       if bodies[i].joint is not None and bodies[i].joint.actuated)
     n = len(feet)
     detected = {4: "quadruped", 6: "hexapod"}.get(n, "other")
     if n == 2:
         detected = "humanoid" if other_joints >= 3 else "biped"
     morphology = morphology_override or detected
+    equalities = [e for e in (_equality(eq, bodies, locked, notes, src) for eq in src.equalities) if e is not None]
     return Structure(bodies=bodies, joints=joints, feet=feet, trunk=trunk_body.name, morphology=morphology,
                      nominal_height=nominal_height, world=world, locked=locked, total_mass=total_mass,
-                     repairs=repairs, notes=notes)
+                     repairs=repairs, notes=notes, passive=passive, equalities=equalities)
+
+
+def _passive(j: Joint, body: int, nominal: dict[str, float]) -> ControlledJoint:
+    """A joint kept in the simulation without actuator (limits only when the source has them)."""
+    lo, hi = (j.lower, j.upper) if j.lower is not None and j.upper is not None else (0.0, 0.0)
+    return ControlledJoint(name=j.name, kind=j.kind, body=body, axis=j.axis, lower=lo, upper=hi,
+                           nominal=nominal.get(j.name, 0.0) if j.kind != "ball" else 0.0, torque_limit=0.0,
+                           velocity_limit=0.0, damping=j.damping, friction=j.friction, armature=j.armature,
+                           stiffness=j.stiffness, continuous=j.lower is None or j.upper is None)
+
+
+def _equality(eq: Equality, bodies: list[Body], locked: dict[str, float], notes: list[str],
+              src: SourceRobot) -> Equality | None:
+    """``eq`` with the names and frames of the simulation bodies (connect anchors moved from the
+    link frames into the body frames); refuses a coupled joint that ``--fix`` locks."""
+    if eq.kind == "joint":
+        ends = [n for n in eq.names if n]
+        held = [n for n in ends if n in locked]
+        if held and len(held) == len(ends):
+            return None  # both locked at their (coupled) nominal values: nothing left to couple
+        if held:
+            raise UrmaError(f"--fix locks joint '{held[0]}', which {eq.source} couples to a joint that moves",
+                            path=src.path)
+        return eq
+    ends = []
+    for link, a in zip(eq.names, (eq.data[:3], eq.data[3:6])):
+        i = next(k for k, b in enumerate(bodies) if link in b.link_T)
+        T = bodies[i].link_T[link]
+        ends.append((i, T[:3, :3] @ np.asarray(a) + T[:3, 3]))
+    (i1, a1), (i2, a2) = ends
+    if i1 == i2:
+        notes.append(f"{eq.source}: both ends are in the rigid body '{bodies[i1].name}': left out")
+        return None
+    return Equality("connect", (bodies[i1].name, bodies[i2].name), (*a1, *a2), eq.source, eq.solref, eq.solimp)
 
 
 def principal_inertia(I: np.ndarray, body: str, repairs: list[str]) -> tuple[np.ndarray, np.ndarray]:

@@ -1,8 +1,13 @@
 """URDF → :class:`SourceRobot` (yourdfpy on a file that passed the defusedxml check).
 
 Validation (each a one-line UrmaError naming the file): a link with two parents, joints
-naming unknown links, more than one root, unsupported joint types (floating / planar /
-ball inside the tree), NaN/inf or negative masses and inertias, missing mesh files.
+naming unknown links, more than one root, a tree deeper than :data:`.xmlsafe.MAX_DEPTH`,
+unsupported joint types (floating / planar / ball inside the tree), NaN/inf or negative masses
+and inertias, missing mesh files, a ``<mimic>`` naming an unknown joint.
+
+A ``<mimic joint=J multiplier=k offset=c>`` joint becomes a passive joint coupled to J by a
+joint equality ``q = c + k q_J`` (no actuator: it is neither controlled, observed nor
+described). A ``continuous`` joint is an unlimited hinge (no range in model.xml; noted).
 """
 
 from __future__ import annotations
@@ -15,7 +20,8 @@ import numpy as np
 from ..errors import UrmaError
 from ..paths import resolve_uri
 from .geometry import package_uri
-from .source import Inertial, Joint, Link, Shape, SourceRobot, Visual
+from .source import Equality, Inertial, Joint, Link, Shape, SourceRobot, Visual
+from .xmlsafe import check_depth, tree_depth
 
 _KINDS = {"revolute": "hinge", "continuous": "hinge", "prismatic": "slide", "fixed": "fixed"}
 _VISUAL_EXT = (".stl", ".obj")
@@ -27,10 +33,11 @@ def _finite(values, what: str, path: Path) -> None:
         raise UrmaError(f"{what} is NaN or infinite", path=path)
 
 
-def _mesh_file(uri: str, path: Path, what: str) -> Path:
+def _mesh_file(uri: str, path: Path, what: str, files: list[tuple[str, Path]]) -> Path:
     f = resolve_uri(uri, path.parent)
     if not f.is_file():
         raise UrmaError(f"{what} mesh file does not exist: {uri}", path=path)
+    files.append((uri, f))
     return f
 
 
@@ -74,6 +81,7 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
         raise UrmaError(
             f"the links form {len(roots)} separate trees (roots: {', '.join(roots[:4])}) or a cycle",
             path=path)
+    check_depth(tree_depth(parents), "link tree", path)
 
     try:
         u = yourdfpy.URDF.load(
@@ -84,6 +92,7 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
     r = u.robot
 
     links: dict[str, Link] = {}
+    files: list[tuple[str, Path]] = []
     for l in r.links:
         inertial = None
         if l.inertial is not None:
@@ -110,7 +119,7 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             elif g.cylinder is not None:
                 link.shapes.append(Shape("cylinder", T, (float(g.cylinder.radius), float(g.cylinder.length) / 2)))
             elif g.mesh is not None:
-                f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': collision")
+                f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': collision", files)
                 scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
                 if len(scale) == 1:
                     scale = scale * 3
@@ -121,7 +130,7 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             g = v.geometry
             if g is None or g.mesh is None:
                 continue
-            f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual")
+            f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual", files)
             if f.suffix.lower() not in _VISUAL_EXT:
                 continue  # MuJoCo reads STL/OBJ only; .dae visuals are left out
             T = np.asarray(v.origin if v.origin is not None else np.eye(4), dtype=float)
@@ -160,7 +169,31 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             lower=lower, upper=upper, effort=abs(effort), velocity=abs(velocity),
             damping=float(getattr(dyn, "damping", 0.0) or 0.0) if dyn is not None else 0.0,
             friction=float(getattr(dyn, "friction", 0.0) or 0.0) if dyn is not None else 0.0,
+            continuous=j.type == "continuous",
         ))
     for jt in joints:
         _finite([jt.effort, jt.velocity, jt.damping, jt.friction], f"joint '{jt.name}': limits/dynamics", path)
-    return SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=roots[0], links=links, joints=joints)
+    src = SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=roots[0], links=links, joints=joints)
+    src.equalities = _mimics(r, joints, path)
+    src.files = files
+    return src
+
+
+def _mimics(r, joints: list[Joint], path: Path) -> list[Equality]:
+    """``<mimic>`` → a passive joint and a joint equality ``q = offset + multiplier q_J``."""
+    by_name = {j.name: j for j in joints}
+    out = []
+    for j in r.joints:
+        mim = getattr(j, "mimic", None)
+        if mim is None or by_name[j.name].kind == "fixed":
+            continue
+        target = by_name.get(mim.joint)
+        if target is None or target.kind == "fixed":
+            raise UrmaError(f"joint '{j.name}': <mimic> names {'no joint' if target is None else 'the fixed joint'} "
+                            f"'{mim.joint}'", path=path)
+        k = float(mim.multiplier if mim.multiplier is not None else 1.0)
+        c = float(mim.offset if mim.offset is not None else 0.0)
+        _finite([k, c], f"joint '{j.name}': mimic multiplier/offset", path)
+        by_name[j.name].actuated = False
+        out.append(Equality("joint", (j.name, mim.joint), (c, k, 0.0, 0.0, 0.0), f"<mimic> of joint '{j.name}'"))
+    return out
