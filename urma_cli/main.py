@@ -4,12 +4,15 @@ commands so that `urma --help` is instant."""
 
 from __future__ import annotations
 
-import importlib
+import os
 import sys
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
+from .commands import (add_robot, bench, check, distill, evaluate, export, finetune, plot, render, robots,
+                       train)
 from .errors import UrmaError
 
 app = typer.Typer(
@@ -24,22 +27,10 @@ app = typer.Typer(
     rich_markup_mode="rich",
 )
 
-# command modules, in the order `urma --help` lists them
-COMMAND_MODULES: list[str] = [
-    "add_robot",
-    "robots",
-    "train",
-    "check",
-    "bench",
-    "finetune",
-    "evaluate",
-    "plot",
-    "render",
-    "export",
-]
-
-for _mod in COMMAND_MODULES:
-    importlib.import_module(f"urma_cli.commands.{_mod}").register(app)
+# one module per command, in the order `urma --help` lists them; each has register(app)
+COMMANDS = (add_robot, robots, train, distill, check, bench, finetune, evaluate, plot, render, export)
+for _command in COMMANDS:
+    _command.register(app)
 
 err = Console(stderr=True)
 
@@ -48,11 +39,18 @@ def main() -> None:
     try:
         app(prog_name="urma")
     except UrmaError as exc:
-        err.print(f"[bold red]urma: error:[/] {exc}", highlight=False, soft_wrap=True)
+        err.print(f"[bold red]urma: error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
         sys.exit(2)
     except KeyboardInterrupt:
         err.print("[yellow]urma: interrupted[/]")
         sys.exit(130)
+    except OSError as exc:  # a read-only folder, a full disk, a file that vanished: one line, no traceback
+        if os.environ.get("URMA_TRACEBACK"):
+            raise
+        where = f"{exc.filename}: " if exc.filename else ""
+        err.print(f"[bold red]urma: error:[/] {escape(where + str(exc.strerror or exc))}", highlight=False,
+                  soft_wrap=True)
+        sys.exit(2)
 
 
 if __name__ == "__main__":

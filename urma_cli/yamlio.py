@@ -21,6 +21,8 @@ def load_yaml(path: str | Path) -> Any:
         raise UrmaError("file not found", path=path) from None
     except OSError as exc:
         raise UrmaError(f"cannot read ({exc.strerror})", path=path) from None
+    except UnicodeDecodeError as exc:
+        raise UrmaError(f"not UTF-8 text (byte {exc.start})", path=path) from None
     try:
         return yaml.load(text, Loader=_SAFE_LOADER)  # noqa: S506 - a safe loader
     except yaml.YAMLError as exc:
@@ -51,4 +53,21 @@ def dump_yaml(data: Any) -> str:
 
 
 def write_yaml(path: str | Path, data: Any) -> None:
-    Path(path).write_text(dump_yaml(data))
+    """Write atomically: a temporary file beside ``path``, renamed over it once complete (a full
+    disk or a kill never leaves half a file); write errors become one-line UrmaErrors."""
+    atomic_write_text(Path(path), dump_yaml(data))
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    import os
+
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        with open(tmp, "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise UrmaError(f"cannot write ({exc.strerror})", path=path) from None

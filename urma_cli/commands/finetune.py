@@ -51,41 +51,43 @@ def register(app: typer.Typer) -> None:
         from ..errors import UrmaError
         from ..evaluate.finetune import default_finetune_dir, plan_finetune, resume_finetune, start_finetune
         from ..evaluate.runs import resolve_run
+        from ..learn.stop import STOP
         from ..registry import resolve_robot_set
 
         if backend is not None:
             from ..env.mjx_backend import resolve_backend
 
             resolve_backend(backend)  # an unknown name fails before anything is built
-        if resume:
-            if run_dir is None:
-                raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
-            trainer = resume_finetune(run_dir, backend=backend)
-            console.print(f"resuming fine-tuning run {run_dir} at {trainer.steps_per_robot} steps/robot",
-                          highlight=False)
-        else:
-            if not target:
-                raise UrmaError("--target is required (the robot(s) to fine-tune on)")
-            parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
-                                                                       highlight=False))
-            targets = [r.name for r in resolve_robot_set(target)]
-            cfg, record = plan_finetune(parent, targets, steps, envs_per_robot=envs_per_robot,
-                                        rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
-                                        env_threads=threads)
-            run_dir = run_dir or default_finetune_dir(cfg.arch)
-            console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
-                          f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",
-                          highlight=False)
-            unseen = record["unseen_targets"]
-            console.print(f"targets: {', '.join(cfg.robots)}" + (f" (not in the source run: {', '.join(unseen)})"
-                                                                 if unseen else ""), highlight=False)
-            console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
-                          f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
-            trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
-            console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
-                          highlight=False)
-        try:
-            status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
-        finally:
-            trainer.close()
-        finish(console, trainer, status, run_dir, "urma finetune")
+        with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
+            if resume:
+                if run_dir is None:
+                    raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
+                trainer = resume_finetune(run_dir, backend=backend)
+                console.print(f"resuming fine-tuning run {run_dir} at {trainer.steps_per_robot} steps/robot",
+                              highlight=False)
+            else:
+                if not target:
+                    raise UrmaError("--target is required (the robot(s) to fine-tune on)")
+                parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
+                                                                           highlight=False))
+                targets = [r.name for r in resolve_robot_set(target)]
+                cfg, record = plan_finetune(parent, targets, steps, envs_per_robot=envs_per_robot,
+                                            rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
+                                            env_threads=threads)
+                run_dir = run_dir or default_finetune_dir(cfg.arch)
+                console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
+                              f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",
+                              highlight=False)
+                unseen = record["unseen_targets"]
+                console.print(f"targets: {', '.join(cfg.robots)}" + (f" (not in the source run: {', '.join(unseen)})"
+                                                                     if unseen else ""), highlight=False)
+                console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
+                              f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
+                trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
+                console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
+                              highlight=False)
+            try:
+                status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
+            finally:
+                trainer.close()
+            finish(console, trainer, status, run_dir, "urma finetune")

@@ -50,19 +50,22 @@ def _robot_table(trainer, row) -> Table:
 
 
 def _summary_line(row) -> str:
+    nan = float("nan")
+    ppo = (f"KL {row.get('approx_kl', nan):.4f}  clip {row.get('clip_fraction', nan):.2f}  "
+           if "approx_kl" in row else f"imitation {row.get('policy_loss', nan):.4f}  ")  # urma distill
     return (f"iter {row['iteration']}  steps/s {row['steps_per_second']:.0f}  "
-            f"(rollout {row['rollout_seconds']:.1f}s, update {row['update_seconds']:.1f}s)  "
-            f"KL {row['approx_kl']:.4f}  clip {row['clip_fraction']:.2f}  "
-            f"EV {row['explained_variance']:.2f}  std {row['action_std']:.2f}  lr {row['learning_rate']:.2e}")
+            f"(rollout {row['rollout_seconds']:.1f}s, update {row['update_seconds']:.1f}s)  " + ppo +
+            f"EV {row.get('explained_variance', nan):.2f}  std {row.get('action_std', nan):.2f}  "
+            f"lr {row.get('learning_rate', nan):.2e}")
 
 
 def run_training(trainer, quiet: bool = False, max_iterations: int | None = None) -> str:
     """Run ``trainer`` with a rich live view (progress bar + per-robot table) or plain lines."""
-    cfg = trainer.cfg
     progress = Progress(TextColumn("[bold]training[/]"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("steps/robot"), TextColumn("{task.fields[sps]} steps/s"),
                         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), console=console)
-    task = progress.add_task("train", total=cfg.steps, completed=trainer.steps_per_robot, sps="–")
+    budget = trainer.budget
+    task = progress.add_task("train", total=budget, completed=trainer.steps_per_robot, sps="–")
     live_view = console.is_terminal and not quiet
     last_print = [0.0]
 
@@ -70,7 +73,7 @@ def run_training(trainer, quiet: bool = False, max_iterations: int | None = None
         live = Live(Group(progress, ""), console=console, refresh_per_second=4)
 
         def on_iter(tr, row):
-            progress.update(task, completed=min(tr.steps_per_robot, cfg.steps), sps=f"{row['steps_per_second']:.0f}")
+            progress.update(task, completed=min(tr.steps_per_robot, budget), sps=f"{row['steps_per_second']:.0f}")
             live.update(Group(progress, Text(_summary_line(row)), _robot_table(tr, row)))
 
         with live:
@@ -81,22 +84,29 @@ def run_training(trainer, quiet: bool = False, max_iterations: int | None = None
         if quiet or now - last_print[0] < 10.0 and not tr.done:
             return
         last_print[0] = now
-        frac = tr.steps_per_robot / cfg.steps
-        console.print(f"{tr.steps_per_robot}/{cfg.steps} steps/robot ({frac:.1%})  "
+        frac = tr.steps_per_robot / budget
+        console.print(f"{tr.steps_per_robot}/{budget} steps/robot ({frac:.1%})  "
                       f"return {row['mean_return']:.2f}  ep.len {row['mean_episode_length']:.0f}  "
                       f"xy {row['xy_tracking_fraction']:.0%}  " + _summary_line(row), highlight=False)
 
     return trainer.train(on_line, max_iterations=max_iterations)
 
 
-def finish(console: Console, trainer, status: str, run_dir: Path, resume_command: str) -> None:
+def finish(console: Console, trainer, status: str, run_dir: Path, resume_command: str, quiet: bool = False) -> None:
     """Close the trainer's run: say where it stopped and, after Ctrl-C/SIGTERM, how to resume
-    (then exit 130)."""
-    console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
-                  f"checkpoint in {Path(run_dir) / 'checkpoints'}", highlight=False)
+    (then exit 130 after Ctrl-C, 143 after SIGTERM). ``quiet``: say nothing (the processes of a
+    distributed run other than process 0), exit codes unchanged."""
+    from ..learn.stop import STOP
+
+    if not quiet:
+        console.print(f"{status} at {trainer.steps_per_robot} steps/robot (iteration {trainer.iteration}); "
+                      f"checkpoint in {Path(run_dir) / 'checkpoints'}", highlight=False)
     if status == "interrupted":
-        console.print(f"resume with: {resume_command} --resume --run-dir {run_dir}", highlight=False)
-        raise typer.Exit(130)
+        if not quiet:
+            console.print(f"resume with: {resume_command} --resume --run-dir {run_dir}", highlight=False)
+        # a process of a distributed run stopped by another's signal exits as that one does
+        other = getattr(trainer, "stop_signal", 0)
+        raise typer.Exit(STOP.exit_code if STOP.requested else 128 + other if other else 130)
 
 
 def register(app: typer.Typer) -> None:
@@ -128,6 +138,14 @@ def register(app: typer.Typer) -> None:
             None, "--readout/--no-readout",
             help="URMA variant (not the paper's): each joint also reads the core latent through a vector made "
                  "from its description, plus an offset made from it (default: the preset's)"),
+        std_head: Optional[str] = typer.Option(
+            None, "--std-head",
+            help="URMA log-std head: 'paper' (Dense 1 on g_omega(d_j)) or 'scaled' (its input divided by "
+                 "g's width, so the std learns at the baselines' pace; not the paper's)"),
+        desc_contrast: Optional[bool] = typer.Option(
+            None, "--desc-contrast/--no-desc-contrast",
+            help="URMA variant (not the paper's): the description encoders also see each joint's (foot's) "
+                 "description relative to the robot's others, so mirrored legs are told apart"),
         init_temperature: Optional[float] = typer.Option(
             None, "--init-temperature", help="URMA attention temperature at step 0 (learnable; paper 1.0; "
                                              "default: the preset's)"),
@@ -142,14 +160,20 @@ def register(app: typer.Typer) -> None:
                                               help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted, "
                                                    "data-parallel over devices) (default: mjx on a GPU, else cpu)"),
         distributed: bool = typer.Option(False, "--distributed",
-                                         help="multi-host: call jax.distributed.initialize() first (also "
-                                              "URMA_DISTRIBUTED=1); --envs-per-robot is then per host"),
+                                         help="data-parallel over processes/machines (also URMA_DISTRIBUTED=1): "
+                                              "every process runs the same command; jax.distributed finds the "
+                                              "others from JAX_COORDINATOR_ADDRESS/JAX_NUM_PROCESSES/"
+                                              "JAX_PROCESS_ID or SLURM; --envs-per-robot stays the global count, "
+                                              "split over the processes; process 0 writes the run folder "
+                                              "(README: Training on several machines)"),
     ) -> None:
-        from ..learn.distributed import initialize as _init_distributed
+        from ..learn import distributed as dist
 
-        _init_distributed(distributed)  # before JAX touches a device
+        dist.initialize(distributed)  # before JAX touches a device
+        writer = dist.is_writer()  # process 0 (the only one in a one-process run)
         from ..evaluate.runs import refuse_pretrained_output
-        from ..learn.config import default_preset, preset_config, with_overrides
+        from ..learn.config import TrainConfig, default_preset, preset_config, with_overrides
+        from ..learn.runlock import LOCK_NAME
         from ..learn.trainer import Trainer, default_run_dir, load_run_config, newest_run_dir
         from ..registry import resolve_robot_set
 
@@ -159,13 +183,17 @@ def register(app: typer.Typer) -> None:
                          learning_rate=learning_rate, env_threads=threads, randomize_after=randomize_after,
                          entropy_coef=entropy_coef)
         if resume:
-            if run_dir is None:
-                run_dir = newest_run_dir()
-                if run_dir is None:
+            def find_run():  # process 0 reads the run folder; a distributed run's others get its answer
+                found = run_dir if run_dir is not None else newest_run_dir()
+                if found is None:
                     raise UrmaError("--resume: no run with a checkpoint under runs/ (give --run-dir)")
-            if not (run_dir / "config.yaml").is_file():
-                raise UrmaError("--resume: not a run folder (no config.yaml)", path=run_dir)
-            cfg = load_run_config(run_dir)
+                if not (found / "config.yaml").is_file():
+                    raise UrmaError("--resume: not a run folder (no config.yaml)", path=found)
+                return {"run_dir": str(found), "train": load_run_config(found).to_dict()}
+
+            found = dist.agree(find_run)
+            run_dir = Path(found["run_dir"])
+            cfg = TrainConfig.from_dict(found["train"], path=run_dir / "config.yaml")
             if arch is not None and arch != cfg.arch:
                 raise UrmaError(f"--arch {arch} does not match the run's architecture '{cfg.arch}'", path=run_dir)
             cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads)
@@ -174,27 +202,43 @@ def register(app: typer.Typer) -> None:
             arch = arch or "urma"
             cfg = preset_config(preset or default_preset(), names, arch)
             cfg = with_overrides(cfg, layer_norm=False if no_layer_norm else None, decoder_readout=readout,
+                                 std_head=std_head, desc_contrast=desc_contrast,
                                  init_temperature=init_temperature, **overrides)
-            run_dir = run_dir or default_run_dir(arch)
-            if run_dir.exists() and any(run_dir.iterdir()):
-                raise UrmaError("run folder exists; use --resume to continue it or choose another --run-dir",
-                                path=run_dir)
+
+            def new_run_dir():  # process 0 names (date-time) and checks the folder
+                chosen = run_dir or default_run_dir(arch)
+                # (a .lock alone is what a run that failed to start leaves; runlock.py)
+                if chosen.exists() and any(p.name != LOCK_NAME for p in chosen.iterdir()):
+                    raise UrmaError("run folder exists; use --resume to continue it or choose another --run-dir",
+                                    path=chosen)
+                return str(chosen)
+
+            run_dir = Path(dist.agree(new_run_dir))
         from ..env.mjx_backend import resolve_backend
+        from ..learn.stop import STOP
 
-        if resolve_backend(backend) == "mjx":
-            from ..learn.jax_trainer import MjxTrainer
+        with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
+            if resolve_backend(backend) == "mjx":
+                from ..learn.jax_trainer import MjxTrainer
 
-            trainer = MjxTrainer(cfg, run_dir, resume=resume)
-        else:
-            trainer = Trainer(cfg, run_dir, resume=resume)
-        try:
-            console.print(f"[bold]urma train[/] {cfg.arch} on {len(cfg.robots)} robot(s) "
-                          f"({', '.join(cfg.robots)}), preset {cfg.preset}: batch {cfg.batch_size} = "
-                          f"{cfg.num_envs} envs x {cfg.rollout_steps} steps, {cfg.ppo.epochs} epochs x "
-                          f"{cfg.ppo.minibatches} minibatches, policy {trainer.policy_params:,} params", highlight=False)
-            console.print(f"run folder: {run_dir}" + (f" (resumed at {trainer.steps_per_robot} steps/robot)"
-                                                        if resume else ""), highlight=False)
-            status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
-        finally:
-            trainer.close()
-        finish(console, trainer, status, run_dir, "urma train")
+                trainer = MjxTrainer(cfg, run_dir, resume=resume)
+            else:
+                trainer = Trainer(cfg, run_dir, resume=resume)
+            try:
+                procs = dist.process_count()
+                if writer:
+                    console.print(f"[bold]urma train[/] {cfg.arch} on {len(cfg.robots)} robot(s) "
+                                  f"({', '.join(cfg.robots)}), preset {cfg.preset}: batch {cfg.batch_size} = "
+                                  f"{cfg.num_envs} envs x {cfg.rollout_steps} steps, {cfg.ppo.epochs} epochs x "
+                                  f"{cfg.ppo.minibatches} minibatches, policy {trainer.policy_params:,} params"
+                                  + (f", {procs} processes" if procs > 1 else ""), highlight=False)
+                    console.print(f"run folder: {run_dir}" + (f" (resumed at {trainer.steps_per_robot} steps/robot)"
+                                                                if resume else ""), highlight=False)
+                else:
+                    console.print(f"urma train: process {dist.process_index()} of {procs}, "
+                                  f"{cfg.num_envs // procs} of the run's {cfg.num_envs} envs; process 0 writes "
+                                  f"{run_dir}", highlight=False)
+                status = run_training(trainer, quiet=quiet or not writer, max_iterations=max_iterations)
+            finally:
+                trainer.close()
+            finish(console, trainer, status, run_dir, "urma train", quiet=not writer)

@@ -18,9 +18,13 @@ feet are padded to ``J_max`` / ``F_max``. One step:
    are resampled with their per-step probabilities; the observation is assembled (noise,
    dropout) and returned.
 
-All random numbers come from one ``numpy.random.Generator(seed)`` drawn in a fixed order, and
-the physics is independent of thread scheduling, so the same seed and actions give the same
-observations.
+Every random number comes from the stream of the environment row it is for (streams.py:
+counter-based, keyed by the seed, the robot's position in ``robots`` and the environment's
+index among that robot's environments), and the physics of a row depends on nothing but that
+row and is independent of thread scheduling. So the same seed and actions give the same
+observations, and an environment behaves the same in any batch: ``first_env=k * n`` builds
+exactly rows ``[k * n, (k + 1) * n)`` of each robot of the env with ``P * n`` environments per
+robot (process ``k``'s share in a data-parallel run, urma_cli/learn/distributed.py).
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ from .config import MISSING, EnvConfig
 from .cpu_backend import RobotPhysics, Stepper
 from .randomization import RandomizationSpec, sample_parameters
 from .robot_table import RobotTable, build_table
+from .streams import EnvStreams
 
 MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen")
 ACTION_CLIP = 10.0
@@ -81,7 +86,9 @@ class _Slot:
 class MultiRobotEnv:
     """Batched multi-embodiment locomotion environment on MuJoCo's C engine."""
 
-    def __init__(self, robots: list[Robot], cfg: EnvConfig | None = None, seed: int = 0):
+    def __init__(self, robots: list[Robot], cfg: EnvConfig | None = None, seed: int = 0, first_env: int = 0):
+        """``first_env``: the rows of each robot are its environments ``first_env`` ..
+        ``first_env + envs_per_robot - 1`` (their random streams; a process's share of a larger env)."""
         if not robots:
             raise UrmaError("MultiRobotEnv needs at least one robot")
         names = [r.name for r in robots]
@@ -90,11 +97,17 @@ class MultiRobotEnv:
         self.cfg = cfg = cfg or EnvConfig()
         if cfg.envs_per_robot < 1:
             raise UrmaError("envs_per_robot must be >= 1")
+        if first_env < 0:
+            raise UrmaError("first_env must be >= 0")
         self.robots = list(robots)
-        self.rng = np.random.default_rng(seed)
         self.dt = cfg.dt
         n = cfg.envs_per_robot
         self.num_envs = B = n * len(robots)
+        self.first_env = int(first_env)
+        # one random stream per row, keyed by (seed, robot, environment index of that robot)
+        self.streams = EnvStreams(seed, np.repeat(np.arange(len(robots)), n),
+                                  first_env + np.tile(np.arange(n), len(robots)))
+        self._all = self.streams.rows()
         nthread = cfg.num_threads
         self._stepper = Stepper(nthread)
         self.slots: list[_Slot] = []
@@ -303,12 +316,12 @@ class MultiRobotEnv:
         self._push()
         if done.any():
             self._reset_rows(done)
-        u = self.rng.random(B)
-        new = self.rng.random((B, 3))
+        u = self._all.random(B)
+        new = self._all.random((B, 3))
         self.command[:] = task.resample_commands(np, self.command, u, new, cfg.command_resample_prob)
         for s in self.slots:
             if s.model_randomized or s.spec.on("delay"):
-                u = self.rng.random(cfg.envs_per_robot)
+                u = self.streams.rows(np.arange(B)[s.rows]).random(cfg.envs_per_robot)
                 rows = np.nonzero(u < s.spec.resample_probability)[0]
                 if len(rows):
                     self._resample_parameters(s, rows)
@@ -359,8 +372,8 @@ class MultiRobotEnv:
 
     def _push(self) -> None:
         B = self.num_envs
-        u = self.rng.random(B)
-        mode = self.rng.random(B)
+        u = self._all.random(B)
+        mode = self._all.random(B)
         for s in self.slots:
             if not s.spec.on("pushes"):
                 continue
@@ -369,7 +382,7 @@ class MultiRobotEnv:
             if not len(rows):
                 continue
             lo, hi = g["velocity"]
-            v = self.rng.uniform(lo, hi, size=(len(rows), 2))
+            v = self.streams.rows(np.arange(B)[s.rows][rows]).uniform(lo, hi, size=(len(rows), 2))
             modes = list(g.get("modes", ["set", "add"]))
             pick = (mode[s.rows][rows] * len(modes)).astype(int)
             add = np.array([modes[i] == "add" for i in pick])
@@ -382,9 +395,9 @@ class MultiRobotEnv:
     def _resample_parameters(self, s: _Slot, rows: np.ndarray) -> None:
         """Sample new parameters for local rows of robot ``s`` and apply them."""
         t, ph = s.table, s.phys
-        p = sample_parameters(self.rng, len(rows), t.nominal, s.spec)
-        ph.apply_parameters(rows, p)
         g = np.arange(self.num_envs)[s.rows][rows]
+        p = sample_parameters(self.streams.rows(g), len(rows), t.nominal, s.spec)
+        ph.apply_parameters(rows, p)
         J, F = s.J, s.F
         self.q_nominal[g, :J] = p["nominal"]
         self.sigma_a[g] = p["sigma_a"]
@@ -424,6 +437,7 @@ class MultiRobotEnv:
             g = np.arange(self.num_envs)[s.rows][local]
             n = len(local)
             spec = s.spec
+            rng = self.streams.rows(g)
             qpos = np.tile(ph.state0[ph.qpos_i:ph.qpos_i + ph.nq], (n, 1))
             qvel = np.zeros((n, ph.nv))
             f, d = ph.free_qadr, ph.free_dadr
@@ -432,15 +446,15 @@ class MultiRobotEnv:
             q_nom = self.q_nominal[g, :s.J]
             if spec.on("initial_state"):
                 ig = spec.groups["initial_state"]
-                rp = self.rng.uniform(*ig["roll_pitch"], size=(n, 2))
-                yaw = self.rng.uniform(*ig["yaw"], size=n)
+                rp = rng.uniform(*ig["roll_pitch"], size=(n, 2))
+                yaw = rng.uniform(*ig["yaw"], size=n)
                 qpos[:, f + 3:f + 7] = task.quat_from_euler(np, rp[:, 0], rp[:, 1], yaw)
-                qj = q_nom * self.rng.uniform(*ig["joint_position_scale"], size=(n, s.J))
+                qj = q_nom * rng.uniform(*ig["joint_position_scale"], size=(n, s.J))
                 qj = np.clip(qj, self.range_lo[g, :s.J], self.range_hi[g, :s.J])
                 qpos[:, ph.qadr] = qj
-                qvel[:, ph.dadr] = self.rng.uniform(*ig["joint_velocity"], size=(n, s.J))
-                qvel[:, d:d + 3] = self.rng.uniform(*ig["trunk_linear_velocity"], size=(n, 3))
-                qvel[:, d + 3:d + 6] = self.rng.uniform(*ig["trunk_angular_velocity"], size=(n, 3))
+                qvel[:, ph.dadr] = rng.uniform(*ig["joint_velocity"], size=(n, s.J))
+                qvel[:, d:d + 3] = rng.uniform(*ig["trunk_linear_velocity"], size=(n, 3))
+                qvel[:, d + 3:d + 6] = rng.uniform(*ig["trunk_angular_velocity"], size=(n, 3))
             else:
                 qpos[:, f + 3:f + 7] = [1.0, 0.0, 0.0, 0.0]
                 qpos[:, ph.qadr] = q_nom
@@ -461,7 +475,7 @@ class MultiRobotEnv:
         self.air_time[idx] = 0.0
         self.episode_step[idx] = 0
         self.episode_return[idx] = 0.0
-        self.command[idx] = 2.0 * self.rng.random((len(idx), 3)) - 1.0
+        self.command[idx] = 2.0 * self.streams.rows(idx).random((len(idx), 3)) - 1.0
 
     def _observe(self) -> Observation:
         B, J = self.num_envs, self.J_max
@@ -469,7 +483,7 @@ class MultiRobotEnv:
         lin = task.quat_rotate_inverse(np, self.trunk_quat, self.lin_vel_world)
         if self._noise_any:
             sc = self._noise_scale
-            u = self.rng.random((B, 2 * J + 6))
+            u = self._all.random((B, 2 * J + 6))
             q = task.add_uniform_noise(np, q, u[:, :J], sc[:, :1])
             qd = task.add_uniform_noise(np, qd, u[:, J:2 * J], sc[:, 1:2])
             ang = task.add_uniform_noise(np, ang, u[:, 2 * J:2 * J + 3], sc[:, 2:3])
@@ -477,7 +491,7 @@ class MultiRobotEnv:
         joint_obs = task.joint_observation(np, q, qd, self.q_nominal, self.last_action, self.joint_mask)
         foot_obs = task.foot_observation(np, self.contact, self.air_time, self.foot_mask)
         if self._dropout_any:
-            u = self.rng.random((B, J + self.F_max))
+            u = self._all.random((B, J + self.F_max))
             joint_obs = task.dropout(np, joint_obs, u[:, :J], self._drop_prob[:, :1], MISSING)
             foot_obs = task.dropout(np, foot_obs, u[:, J:], self._drop_prob[:, 1:], MISSING)
         general = task.general_observation(np, ang, self.command, grav, self.general_vec)

@@ -198,7 +198,7 @@ class _Robot:
         # --- which model fields the randomisation changes (compared over the K template copies)
         base = ph.model
         models = ph.models if ph.per_env_models else [base]
-        probe = mjx.put_model(model)
+        probe = mjx.put_model(model, device=_local_device())
         varying: dict[str, np.ndarray] = {}
         if len(models) > 1:
             for name in _model_fields(probe):
@@ -214,7 +214,7 @@ class _Robot:
                 varying["opt.gravity"] = g
         if "dof_frictionloss" in varying:
             model.dof_frictionloss[:] = np.maximum(varying["dof_frictionloss"].max(axis=0), model.dof_frictionloss)
-        self.mx = mjx.put_model(model)
+        self.mx = mjx.put_model(model, device=_local_device())
         self.field_bank = {k: jnp.asarray(v, jnp.float32) for k, v in varying.items()}
         if self.field_bank:
             # geom bounding radii follow the (randomised) foot sizes for the broad phase
@@ -326,6 +326,14 @@ class _Robot:
 
         fields = {k: v[pidx] for k, v in self.field_bank.items()}
         return jax.vmap(one_env)(fields, data, ctrl)
+
+
+def _local_device():
+    """This process's first device (MJX's default, ``jax.devices()[0]``, belongs to process 0 in
+    a multi-process run, learn/distributed.py)."""
+    import jax
+
+    return jax.local_devices()[0]
 
 
 def _pad(a: np.ndarray, size: int, fill=0.0) -> np.ndarray:
@@ -507,7 +515,7 @@ class MjxMultiRobotEnv:
         for i, p in enumerate(self.parts):
             kp, ki, kc = keys[3 * i:3 * i + 3]
             pidx = jax.random.randint(kp, (n,), 0, p.K, dtype=jnp.int32) if p.K > 1 else jnp.zeros(n, jnp.int32)
-            d0 = mjx.make_data(p.mx)
+            d0 = mjx.make_data(p.mx, device=_local_device())
             data = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (n,) + x.shape), d0)
             idx = jax.random.randint(ki, (n,), 0, p.K) if p.random_init else jnp.zeros(n, jnp.int32)
             data = data.replace(qpos=p.init_qpos[idx], qvel=p.init_qvel[idx])

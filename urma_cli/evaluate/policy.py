@@ -85,7 +85,19 @@ def load_params(checkpoint, meta: dict | None = None) -> dict:
         raise UrmaError(f"unreadable checkpoint weights ({str(exc).splitlines()[0][:120]})", path=pack) from None
     if not isinstance(state, dict) or "params" not in state:
         raise UrmaError("checkpoint weights hold no parameters", path=pack)
+    bad = _nonfinite_leaves(state["params"])
+    if bad:
+        raise UrmaError(f"checkpoint parameters are not finite ({', '.join(bad[:3])}"
+                        f"{' ...' if len(bad) > 3 else ''})", path=pack)
     return state["params"]
+
+
+def _nonfinite_leaves(tree, prefix: str = "") -> list[str]:
+    """Dotted names of the float arrays of a nested dict that hold NaN or inf."""
+    if isinstance(tree, dict):
+        return [n for k, v in tree.items() for n in _nonfinite_leaves(v, f"{prefix}{k}.")]
+    x = np.asarray(tree)
+    return [prefix.rstrip(".")] if np.issubdtype(x.dtype, np.floating) and not np.isfinite(x).all() else []
 
 
 class Policy:
@@ -120,6 +132,8 @@ class Policy:
             widths["padding_core"] = tuple(int(w) for w in net_rec["padding_core"])
         layer_norm = bool(net_rec.get("layer_norm", self.cfg.layer_norm))
         widths["decoder_readout"] = bool(net_rec.get("decoder_readout", self.cfg.decoder_readout))
+        widths["std_head"] = str(net_rec.get("std_head", self.cfg.std_head))
+        widths["desc_contrast"] = bool(net_rec.get("desc_contrast", self.cfg.desc_contrast))
         self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=layer_norm, **widths),
                                         j_max=self.j_max, num_robots=len(self.train_robots))
         self.params = load_params(run.checkpoint, meta)
@@ -170,5 +184,28 @@ class Policy:
     def __call__(self, obs) -> np.ndarray:
         """Deterministic action (the Gaussian mean, clipped ±10) ``[B, J_env]``, 0 on padding."""
         j = obs.joint_obs.shape[1]
+        self._refuse_nonfinite(obs, "observation")
         mean = np.asarray(self._mean(self.params, self.adapt(obs)))[:, :j]
-        return np.where(np.asarray(obs.joint_mask), mean, 0.0).astype(np.float32)
+        action = np.where(np.asarray(obs.joint_mask), mean, 0.0).astype(np.float32)
+        if not np.isfinite(action).all():
+            self._refuse_nonfinite(obs, "action", ~np.isfinite(action).all(axis=1))
+        return action
+
+    def _refuse_nonfinite(self, obs, what: str, bad_rows: np.ndarray | None = None) -> None:
+        """One error naming the robots whose observation (or action) is NaN or inf: a simulation
+        that blew up (e.g. an extreme --perturb) must not be averaged into a finite-looking result."""
+        if bad_rows is None:
+            bad_rows = np.zeros(obs.joint_obs.shape[0], bool)
+            for x in obs:
+                x = np.asarray(x)
+                if x.ndim >= 1 and np.issubdtype(x.dtype, np.floating):
+                    bad_rows |= ~np.isfinite(x.reshape(x.shape[0], -1)).all(axis=1)
+        if not bad_rows.any():
+            return
+        names = (self._bound or {}).get("robots") or []
+        ids = np.unique(np.asarray(obs.robot_id)[bad_rows])
+        robots = ", ".join(names[i] if i < len(names) else str(i) for i in ids)
+        hint = " (the simulation diverged; check the robot's model and any --perturb values)" \
+            if what == "observation" else " (the policy's output overflowed)"
+        raise UrmaError(f"non-finite {what} for {robots} in {int(bad_rows.sum())} of {len(bad_rows)} "
+                        f"environments{hint}")

@@ -110,7 +110,7 @@ def refuse_pretrained_output(path: Path | str | None, what: str = "output") -> N
 def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=None) -> RunInfo:
     """The run ``--from`` names (a folder, ``runs/NAME``, ``pretrained``, ``pretrained:NAME``),
     or the newest run under ``root`` (``announce(path)`` is told)."""
-    from ..learn.checkpoint import list_checkpoints
+    from ..learn.checkpoint import list_checkpoints, newest_valid_checkpoint
     from ..learn.trainer import newest_run_dir
 
     pretrained = None
@@ -145,7 +145,19 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
     config = load_yaml(cfg_path)
     if not isinstance(config, dict) or not isinstance(config.get("train"), dict) or "robots" not in config["train"]:
         raise UrmaError("not a run configuration (no 'train' section with robots)", path=cfg_path)
-    ckpts = list_checkpoints(path / "checkpoints")
-    if not ckpts:
+    from ..learn.config import TrainConfig
+
+    TrainConfig.from_dict(config["train"], path=cfg_path)  # types, robot names, known keys: one line
+    if not list_checkpoints(path / "checkpoints"):
         raise UrmaError("the run has no checkpoint yet", path=path / "checkpoints")
-    return RunInfo(path=path, config=config, checkpoint=ckpts[-1], pretrained=pretrained)
+    newest = newest_valid_checkpoint(path / "checkpoints", warn=_warn)
+    if newest is None:
+        raise UrmaError("no checkpoint of the run is readable (every one is corrupt or incomplete)",
+                        path=path / "checkpoints")
+    return RunInfo(path=path, config=config, checkpoint=newest, pretrained=pretrained)
+
+
+def _warn(message: str) -> None:
+    import sys
+
+    print(f"urma: warning: {message}", file=sys.stderr)

@@ -162,7 +162,12 @@ def perturb_joint_descriptions(desc: np.ndarray, mask: np.ndarray, bbox_min: np.
     out = np.array(desc, dtype=np.float32, copy=True)
     cols = [c for attr, _ in perturb for c in description_columns(attr)]
     m = np.asarray(mask, bool)[..., None]
-    out[..., cols] = np.where(m, enc[..., cols], out[..., cols]).astype(np.float32)
+    new = np.where(m, enc[..., cols], out[..., cols])
+    if not (np.isfinite(new) & (np.abs(new) < np.finfo(np.float32).max)).all():
+        named = ", ".join(f"{a}={f:g}" for a, f in perturb)
+        raise UrmaError(f"--perturb {named} makes the joint descriptions non-finite (beyond float32); "
+                        "use smaller factors")
+    out[..., cols] = new.astype(np.float32)
     return out
 
 

@@ -6,6 +6,11 @@ numpy bit-generator state), the configuration, the robot list, the architecture 
 SHA-256 of the msgpack file. Both are written to a temporary file in the same folder, flushed
 to disk and renamed (``os.replace``), the JSON last: a checkpoint exists only once its JSON
 exists, so a ``kill -9`` at any moment leaves the previous checkpoint intact.
+
+Readers take the newest checkpoint that is whole (:func:`newest_valid_checkpoint`): an
+unreadable side file, a missing weights file or a checksum mismatch makes them fall back to
+the next older one and say which file they skipped. Each save removes what a killed save can
+leave behind: temporary files and weights whose side file is gone (orphans).
 """
 
 from __future__ import annotations
@@ -29,11 +34,15 @@ _NAME = re.compile(r"^ckpt_(\d+)\.json$")
 
 def _atomic_write(path: Path, data: bytes) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "wb") as fh:
-        fh.write(data)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:  # full disk, read-only folder: nothing half-written stays behind
+        tmp.unlink(missing_ok=True)
+        raise UrmaError(f"cannot write the checkpoint ({exc.strerror})", path=path) from None
 
 
 def key_to_json(key) -> list[int]:
@@ -57,7 +66,19 @@ def save_checkpoint(folder: Path, iteration: int, state: TrainState, meta: dict[
         for old in list_checkpoints(folder)[:-keep]:
             old.unlink(missing_ok=True)
             old.with_suffix(".msgpack").unlink(missing_ok=True)
+    remove_orphans(folder)
     return js
+
+
+def remove_orphans(folder: Path) -> list[Path]:
+    """Delete temporary files of interrupted saves and weights without a side file; returns them."""
+    removed = []
+    for p in folder.iterdir():
+        orphan = p.suffix == ".msgpack" and not p.with_suffix(".json").is_file()
+        if orphan or (p.name.startswith(".ckpt_") and p.name.endswith(".tmp")):
+            p.unlink(missing_ok=True)
+            removed.append(p)
+    return removed
 
 
 def list_checkpoints(folder: Path) -> list[Path]:
@@ -70,9 +91,12 @@ def list_checkpoints(folder: Path) -> list[Path]:
 
 def read_meta(path: Path) -> dict[str, Any]:
     try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError) as exc:
+        meta = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:  # ValueError covers undecodable bytes too
         raise UrmaError(f"unreadable checkpoint side file ({exc})", path=path) from None
+    if not isinstance(meta, dict):
+        raise UrmaError("checkpoint side file is not a JSON object", path=path)
+    return meta
 
 
 def read_weights(path: Path, meta: dict[str, Any]) -> tuple[Path, bytes]:
@@ -86,6 +110,20 @@ def read_weights(path: Path, meta: dict[str, Any]) -> tuple[Path, bytes]:
     if meta.get("sha256") and hashlib.sha256(blob).hexdigest() != meta["sha256"]:
         raise UrmaError("checkpoint weights do not match their checksum (corrupt file)", path=pack)
     return pack, blob
+
+
+def newest_valid_checkpoint(folder: Path, warn=None) -> Path | None:
+    """The newest checkpoint whose side file parses and whose weights match their checksum;
+    ``warn(message)`` is told of every newer one skipped. None when there is no valid one."""
+    for path in reversed(list_checkpoints(folder)):
+        try:
+            read_weights(path, read_meta(path))
+        except UrmaError as exc:
+            if warn is not None:
+                warn(f"skipped checkpoint {path.name}: {exc}")
+            continue
+        return path
+    return None
 
 
 def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[str, Any]]:

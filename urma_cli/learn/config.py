@@ -66,11 +66,14 @@ of short Unitree Go2 runs):
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
 from typing import Any
 
 from ..errors import UrmaError
-from .networks import ARCHS
+from .networks import ARCHS, STD_HEADS
 from .ppo import PPOConfig
 
 PRESETS = ("paper", "cpu")
@@ -101,6 +104,8 @@ class TrainConfig:
     layer_norm: bool = True
     init_temperature: float = 1.0  # URMA's attention temperature at step 0 (learnable; SPEC §4: 1.0)
     decoder_readout: bool = False  # opt-in URMA variant: per-joint readout of the core latent (networks.py)
+    std_head: str = "paper"  # URMA's log-std head: "paper" or the opt-in "scaled" (networks.NetworkConfig)
+    desc_contrast: bool = False  # opt-in URMA variant: contrasted description inputs (networks.NetworkConfig)
     curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
     randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
     env_threads: int = 0  # 0 = all cores
@@ -131,13 +136,74 @@ class TrainConfig:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "TrainConfig":
-        names = {f.name for f in fields(cls)}
-        kw = {k: v for k, v in d.items() if k in names}
-        kw["robots"] = tuple(kw["robots"])
-        ppo_names = {f.name for f in fields(PPOConfig)}
-        kw["ppo"] = PPOConfig(**{k: v for k, v in (d.get("ppo") or {}).items() if k in ppo_names})
-        return cls(**kw)
+    def from_dict(cls, d: Any, path: str | Path = "config.yaml") -> "TrainConfig":
+        """The ``train`` section of a run's config.yaml, checked: every key known, every value of
+        its field's type, the robots registered, then :func:`validate`; each refusal is one line
+        naming ``path`` and the field."""
+        from ..registry import robot_names
+
+        kw = _typed_fields(cls, d, path, "train", ignore=DERIVED_KEYS)
+        robots = kw.get("robots")
+        if not (isinstance(robots, (list, tuple)) and robots and all(isinstance(r, str) for r in robots)):
+            raise UrmaError(f"train.robots: must be a non-empty list of robot names (got {robots!r})", path=path)
+        known = robot_names()
+        unknown = [r for r in robots if r not in known]
+        if unknown:
+            raise UrmaError(f"train.robots: unknown robot '{unknown[0]}' (registered: {', '.join(known)})", path=path)
+        kw["robots"] = tuple(robots)
+        kw["ppo"] = PPOConfig(**_typed_fields(PPOConfig, d.get("ppo") or {}, path, "train.ppo"))
+        for key, choices in (("arch", ARCHS), ("preset", PRESETS), ("std_head", STD_HEADS)):
+            if key in kw and kw[key] not in choices:
+                raise UrmaError(f"train.{key}: must be one of {', '.join(choices)} (got {kw[key]!r})", path=path)
+        cfg = cls(**kw)
+        try:
+            validate(cfg)
+        except UrmaError as exc:
+            raise UrmaError(f"train: {exc}", path=path) from None
+        return cfg
+
+
+DERIVED_KEYS = ("batch_size", "minibatch_size")  # written by to_dict, recomputed on reading
+POSITIVE = ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every", "epochs", "minibatches")
+
+
+def _finite(v: Any) -> bool:
+    """A real number (not a bool) that is finite as a float (YAML .nan, .inf and 1e400 are not)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return math.isfinite(v)
+    except OverflowError:  # an int too large for a float
+        return False
+
+
+_KINDS: dict[str, tuple[Callable[[Any], bool], str]] = {
+    "int": (lambda v: isinstance(v, int) and not isinstance(v, bool), "an integer"),
+    "float": (_finite, "a finite number"),
+    "bool": (lambda v: isinstance(v, bool), "true or false"),
+    "str": (lambda v: isinstance(v, str), "a string"),
+}
+
+
+def _typed_fields(cls: type, d: Any, path: str | Path, section: str, ignore: tuple[str, ...] = ()) -> dict[str, Any]:
+    """The keys of mapping ``d`` that are fields of dataclass ``cls``, each checked against its
+    annotation (``_KINDS``; bool is not an int here, an int is a float); an unknown key is refused."""
+    if not isinstance(d, dict):
+        raise UrmaError(f"{section}: must be a mapping (got {d!r})", path=path)
+    known = {f.name: f for f in fields(cls)}
+    kw: dict[str, Any] = {}
+    for key, value in d.items():
+        if key in ignore:
+            continue
+        if key not in known:
+            raise UrmaError(f"{section}.{key}: unknown key (known: {', '.join(known)})", path=path)
+        kind = known[key].type if isinstance(known[key].type, str) else known[key].type.__name__
+        ok, want = _KINDS.get(kind, (lambda v: True, ""))
+        if not ok(value) or (key in POSITIVE and not value > 0):
+            want = "a positive integer" if key in POSITIVE else want
+            raise UrmaError(f"{section}.{key}: must be {want} (got {value!r})", path=path)
+        kw[key] = float(value) if kind == "float" else value
+    return kw
 
 
 def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = "urma") -> TrainConfig:
@@ -186,6 +252,12 @@ def validate(cfg: TrainConfig) -> None:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
     if not cfg.init_temperature > 0:
         raise UrmaError(f"--init-temperature must be positive (got {cfg.init_temperature})")
+    if cfg.std_head not in STD_HEADS:
+        raise UrmaError(f"unknown --std-head '{cfg.std_head}' (choose from {', '.join(STD_HEADS)})")
+    if cfg.std_head != "paper" and cfg.arch != "urma":
+        raise UrmaError("--std-head is an option of the urma architecture")
+    if cfg.desc_contrast and cfg.arch != "urma":
+        raise UrmaError("--desc-contrast is an option of the urma architecture")
     if cfg.decoder_readout and cfg.arch != "urma":
         raise UrmaError("--readout is an option of the urma architecture")
     if not cfg.curriculum_scale > 0:

@@ -12,6 +12,12 @@ Per iteration the host sends the learning rate and the curriculum step and gets 
 metrics and the per-step episode ends (``done``, return, length; [T, B]) for the episode
 statistics; there is no host round trip per environment step.
 
+Data parallelism (learn/distributed.py, the CPU trainer's design): the environments of every
+robot are split over the devices of the mesh (all devices of all processes), the PPO update is
+the same :func:`ppo.make_update_fn` under ``shard_map`` (per-device gradients and statistics,
+averaged with ``pmean``; minibatches drawn per environment), and
+``--envs-per-robot`` is the global count. Process 0 writes the run folder.
+
 Same choices as the CPU trainer: truncated episodes are bootstrapped with ``V(final_obs)``
 (the observation before the automatic reset; the critic call sits in a ``lax.cond`` so it
 costs nothing in steps without truncation), lr annealing by environment steps per robot, the env state
@@ -33,6 +39,7 @@ import numpy as np
 from ..registry import REWARD_TERMS
 from . import distributed
 from .config import TrainConfig
+from .stop import STOP
 from .trainer import TRACKING_SIGMA, Trainer, adapt_lr_scale
 
 
@@ -53,7 +60,10 @@ class Rollout(NamedTuple):
 
 def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
     """``iteration(train_state, env_state, key, lr, global_step) -> (train_state, env_state, key,
-    metrics, stats)``, jitted (with env-sharded / replicated shardings when ``mesh`` is given)."""
+    metrics, stats)``, jitted (with env-sharded / replicated shardings when ``mesh`` is given).
+
+    ``update_fn(state, batch, lr, key, env_ids)``: the PPO update on the flat ``[T, B]`` batch
+    (``ppo.make_update_fn``, under ``distributed.shard_mapped_update``)."""
     import jax
     import jax.numpy as jnp
 
@@ -93,7 +103,8 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
         batch = ppo.Batch(obs=jax.tree_util.tree_map(flat, tr.obs), actions=flat(tr.actions), logp=flat(tr.logp),
                           advantages=flat(adv), returns=flat(ret), values=flat(tr.values))
         key, k_upd = jax.random.split(key)
-        train_state, metrics = update_fn(train_state, batch, lr, k_upd)
+        env_ids = jnp.arange(tr.rewards.shape[1], dtype=jnp.int32)
+        train_state, metrics = update_fn(train_state, batch, lr, k_upd, env_ids)
         stats = {"done": tr.dones, "episode_return": tr.episode_return, "episode_length": tr.episode_length,
                  "xy_frac": tr.xy_frac.mean(axis=0), "yaw_frac": tr.yaw_frac.mean(axis=0),
                  "xy_term": tr.xy_term.mean(axis=0), "terms": tr.terms.mean(axis=0),
@@ -109,6 +120,8 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
 
 class MjxTrainer(Trainer):
     """The trainer of ``--backend mjx`` (see module docs)."""
+
+    GLOBAL_ENV = True  # every process describes the whole run's env; the mesh shards it
 
     def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, mesh=None, env_cfg=None,
                  mjx_cfg=None):
@@ -127,14 +140,17 @@ class MjxTrainer(Trainer):
             base = env_cfg or EnvConfig()
 
             # every host builds the same (global) env description; each materialises its shard
-            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot * hosts,
+            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot,
                                                     curriculum_scale=c.curriculum_scale), seed=seed,
                                     mjx_cfg=mjx_cfg)
 
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step
         cfg = replace(cfg, randomize_after=0)
         super().__init__(cfg, run_dir, resume=resume, env_factory=factory)
-        update = ppo.make_update_fn(self.net, self.optimizer, cfg.ppo, len(self.robots))  # per-robot advantages
+        # per-robot advantages; per-device gradients and statistics, averaged over the mesh
+        body = ppo.make_update_fn(self.net, self.optimizer, cfg.ppo, len(self.robots), axis_name=distributed.ENV_AXIS)
+        sharded = distributed.shard_mapped_update(body, self.mesh)
+        update = lambda st, b, lr, k, ids: sharded(st, b, lr, jax.random.key_data(k), ids)  # noqa: E731
         self.iteration_fn = make_iteration_fn(self.env, self.net, update, cfg, self.mesh)
         init = jax.jit(self.env.initial_state, out_shardings=distributed.env_sharding(self.mesh))
         self.key, k_env = jax.random.split(self.key)
@@ -164,11 +180,15 @@ class MjxTrainer(Trainer):
         # the CPU trainer's KL-adaptive factor on the annealed rate
         lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * self.lr_scale
         rep = lambda x: distributed.put_replicated(jnp.asarray(x, jnp.float32), self.mesh)  # noqa: E731
-        self.state, self.env_state, self.key, m, stats = self.iteration_fn(
+        state, env_state, key, m, stats = self.iteration_fn(
             self.state, self.env_state, self.key, rep(lr), rep(self.env.global_step))
         m = {name: float(v) for name, v in jax.device_get(m).items()}
+        self._check_finite(m, state, None)
+        self.state, self.env_state, self.key = state, env_state, key
         self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
         m["lr_scale"] = self.lr_scale
+        if self._hosts > 1:  # every process stops after the same iteration
+            self._stop_all = distributed.any_process(STOP.requested)
         stats = jax.device_get(stats)
         t1 = time.perf_counter()
         done = np.asarray(stats["done"])
@@ -191,11 +211,3 @@ class MjxTrainer(Trainer):
         row = super()._row(m, roll, t_roll, t_upd)
         row["steps_per_second"] = self.batch_per_iteration / max(t_roll + t_upd, 1e-9)
         return row
-
-    def save(self):
-        import jax
-
-        if jax.process_index() != 0:  # one writer in multi-host runs
-            self.last_checkpoint_step = self.steps_per_robot
-            return None
-        return super().save()

@@ -11,6 +11,18 @@ Choices where SPEC and paper are silent:
   samples), as the authors' code does (SPEC §5; ``per_robot_advantages``). Without it a robot
   whose returns are large (a tall quadruped that tracks) drowns the signal of one that
   struggles. ``per_robot_advantages=False`` normalises over the whole minibatch.
+- Minibatches are drawn per environment when the update is given ``env_ids`` (both trainers
+  do): the batch is the rollout's ``[T, B]`` flattened (sample ``i`` is step ``i // B`` of
+  environment ``i % B``, ``B = len(env_ids)``), each epoch permutes every environment's ``T``
+  steps with a key folded with the environment's global id, and minibatch ``m`` holds ``T // minibatches`` steps of *every*
+  environment (``T % minibatches`` steps per environment and epoch are left out, as the flat
+  scheme leaves out ``N % minibatches`` samples). Every robot then has the same share of every
+  minibatch, and the minibatches do not depend on how the environments are split over
+  processes: with ``axis_name`` (learn/distributed.py) each process holds the steps of its own
+  environments, computes the gradient of its share, and the gradients, the advantage
+  statistics, the KL and every metric are averaged with ``lax.pmean``/``psum``, which equals the
+  one-process update on the whole batch up to float reassociation. Without ``env_ids`` the
+  batch is one pool permuted as a whole (tests, benchmarks).
 - Adam with ``eps = 1e-5``; gradients clipped to a global norm of 5.0 before Adam.
 - Description tables: when the batch carries ``desc_index`` (learn/descriptions.py) the
   observations hold no per-sample descriptions; every minibatch passes the iteration's table
@@ -58,6 +70,7 @@ from typing import Any, Callable, NamedTuple
 import jax
 import jax.numpy as jnp
 import optax
+from jax.flatten_util import ravel_pytree
 
 LOG_2PI = math.log(2.0 * math.pi)
 
@@ -110,14 +123,22 @@ class Batch(NamedTuple):
         return self.obs._replace(joint_desc=self.joint_desc_table, foot_desc=self.foot_desc_table), self.desc_index
 
 
-def normalize_advantages(adv, robot_id, num_groups: int):
-    """(adv - mean) / std per robot (``robot_id`` [N] in [0, num_groups)); one group: the whole batch."""
+def normalize_advantages(adv, robot_id, num_groups: int, axis_name=None):
+    """(adv - mean) / std per robot (``robot_id`` [N] in [0, num_groups)); one group: the whole batch.
+
+    With ``axis_name`` (inside ``shard_map``) ``adv`` is this shard's part of the minibatch and
+    the counts, means and variances are summed over the axis: the statistics of the whole
+    minibatch, on every shard."""
+    psum = (lambda x: jax.lax.psum(x, axis_name)) if axis_name is not None else (lambda x: x)  # noqa: E731
     if num_groups <= 1:
-        return (adv - adv.mean()) / (adv.std() + 1e-8)
+        count, total = psum(jnp.stack([jnp.asarray(adv.shape[0], adv.dtype), adv.sum()]))
+        centred = adv - total / count
+        return centred / (jnp.sqrt(psum(jnp.sum(centred * centred)) / count) + 1e-8)
     seg = functools.partial(jax.ops.segment_sum, segment_ids=robot_id, num_segments=num_groups)
-    n = jnp.maximum(seg(jnp.ones_like(adv)), 1.0)
-    centred = adv - (seg(adv) / n)[robot_id]
-    std = jnp.sqrt(seg(centred * centred) / n)[robot_id]
+    n, total = psum(jnp.stack([seg(jnp.ones_like(adv)), seg(adv)]))  # one collective for both
+    n = jnp.maximum(n, 1.0)
+    centred = adv - (total / n)[robot_id]
+    std = jnp.sqrt(psum(seg(centred * centred)) / n)[robot_id]
     return centred / (std + 1e-8)
 
 
@@ -169,14 +190,24 @@ def compute_gae(rewards, values, dones, last_value, gamma: float, lam: float):
     return adv, adv + values
 
 
+def action_noise(key, shape, dtype, env_ids=None):
+    """Standard normal noise ``[B, J]``; with ``env_ids`` [B] row ``b`` is drawn from
+    ``fold_in(key, env_ids[b])``, so that an environment's noise does not depend on the batch
+    (a process's share of the environments gets the rows the one-process run gives them)."""
+    if env_ids is None:
+        return jax.random.normal(key, shape, dtype)
+    return jax.vmap(lambda e: jax.random.normal(jax.random.fold_in(key, e), shape[1:], dtype))(env_ids)
+
+
 def make_act_fn(net) -> Callable:
-    """Jitted ``act(params, obs, key, desc_index=None) -> (actions, logp, value)`` sampling the
-    Gaussian policy (``desc_index``: ``obs`` holds description tables, see networks.py)."""
+    """Jitted ``act(params, obs, key, desc_index=None, env_ids=None) -> (actions, logp, value)``
+    sampling the Gaussian policy (``desc_index``: ``obs`` holds description tables, see
+    networks.py; ``env_ids``: per-environment noise, :func:`action_noise`)."""
 
     @jax.jit
-    def act(params, obs, key, desc_index=None):
+    def act(params, obs, key, desc_index=None, env_ids=None):
         mean, log_std, value, _ = net.apply(params, obs, desc_index)
-        noise = jax.random.normal(key, mean.shape, mean.dtype)
+        noise = action_noise(key, mean.shape, mean.dtype, env_ids)
         actions = jnp.where(obs.joint_mask, mean + jnp.exp(log_std) * noise, 0.0)
         return actions, gaussian_logp(mean, log_std, actions, obs.joint_mask), value
 
@@ -188,27 +219,38 @@ def make_value_fn(net) -> Callable:
 
 
 def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
-                   num_robots: int | None = None) -> Callable:
-    """Jitted ``update(state, batch, lr, key) -> (state, metrics)``: all epochs and minibatches.
+                   num_robots: int | None = None, axis_name: str | None = None) -> Callable:
+    """``update(state, batch, lr, key, env_ids=None) -> (state, metrics)``: all epochs and minibatches.
 
     ``num_robots``: how many robot ids the batch's ``obs.robot_id`` spans (the env's robots;
-    default the network's) for the per-robot advantage normalisation."""
+    default the network's) for the per-robot advantage normalisation. ``env_ids`` [B]: the
+    batch is ``[T, B]`` flattened (``T = N // B`` steps of each environment, time-major) and
+    minibatches are drawn per environment (module docs). Jitted; with ``axis_name`` it is the per-shard
+    function to run under ``shard_map`` (learn/distributed.py), not jitted, and every
+    reduction over samples is also taken over the axis."""
     groups = int(num_robots if num_robots is not None else getattr(net, "num_robots", 1))
     groups = groups if cfg.per_robot_advantages else 1
+    if axis_name is None:
+        pmean = pmean_tree = lambda x: x  # noqa: E731
+    else:
+        pmean = lambda x: jax.lax.pmean(x, axis_name)  # noqa: E731
 
-    def loss_fn(params, mb: Batch, tables):
+        def pmean_tree(tree):  # one collective for the whole tree (not one per leaf)
+            flat, unravel = ravel_pytree(tree)
+            return unravel(pmean(flat))
+
+    def loss_fn(params, mb: Batch, adv, tables):
         obs, desc_index = mb._replace(joint_desc_table=tables[0], foot_desc_table=tables[1]).network_inputs()
         mean, log_std, value, temps = net.apply(params, obs, desc_index)
         mask = obs.joint_mask
         logp = gaussian_logp(mean, log_std, mb.actions, mask)
         logratio = logp - mb.logp
         ratio = jnp.exp(logratio)
-        adv = normalize_advantages(mb.advantages, obs.robot_id, groups)
         pg_loss = jnp.maximum(-adv * ratio, -adv * jnp.clip(ratio, 1.0 - cfg.clip, 1.0 + cfg.clip)).mean()
         v_loss = 0.5 * jnp.mean((value - mb.returns) ** 2)
         entropy = gaussian_entropy(log_std, mask).mean()
         loss = pg_loss + cfg.value_coef * v_loss - cfg.entropy_coef * entropy
-        n_real = jnp.maximum(mask.sum(), 1)
+        # this shard's means (every shard holds the same number of samples) and sums
         stats = {
             "loss": loss,
             "policy_loss": pg_loss,
@@ -216,26 +258,38 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
             "entropy": entropy,
             "approx_kl": jnp.mean(ratio - 1.0 - logratio),
             "clip_fraction": jnp.mean((jnp.abs(ratio - 1.0) > cfg.clip).astype(jnp.float32)),
-            "action_std": jnp.sum(jnp.where(mask, jnp.exp(log_std), 0.0)) / n_real,
+            "std_sum": jnp.sum(jnp.where(mask, jnp.exp(log_std), 0.0)),
+            "joint_count": mask.sum().astype(jnp.float32),
         }
         return loss, stats
 
     grad_fn = jax.value_and_grad(loss_fn, has_aux=True)
 
-    @jax.jit
-    def update(state: TrainState, batch: Batch, lr, key):
+    def update(state: TrainState, batch: Batch, lr, key, env_ids=None):
         n = batch.advantages.shape[0]
-        mb_size = n // cfg.minibatches
         opt_state = state.opt_state
         opt_state.hyperparams["learning_rate"] = jnp.asarray(lr, jnp.float32)
         state = TrainState(state.params, opt_state)
         tables = (batch.joint_desc_table, batch.foot_desc_table)
         samples = batch._replace(joint_desc_table=None, foot_desc_table=None)
+        if env_ids is None:  # one pool of n samples, permuted as a whole
+            num_envs, steps = 1, n
+        else:
+            num_envs = env_ids.shape[0]
+            steps = n // num_envs
+        mb_steps = steps // cfg.minibatches
+        per_env = jax.tree_util.tree_map(lambda x: x.reshape((steps, num_envs) + x.shape[1:]).swapaxes(0, 1),
+                                         samples)  # [environment, step, ...]
+        rows = jnp.arange(num_envs)[:, None]
 
-        def minibatch_step(carry, idx):
+        def minibatch_step(carry, idx):  # idx [num_envs, mb_steps]: the steps of each environment
             st, stopped = carry
-            mb = jax.tree_util.tree_map(lambda x: jnp.take(x, idx, axis=0), samples)
-            (_, stats), grads = grad_fn(st.params, mb, tables)
+            mb = jax.tree_util.tree_map(lambda x: x[rows, idx].reshape((-1,) + x.shape[2:]), per_env)
+            adv = normalize_advantages(mb.advantages, mb.obs.robot_id, groups, axis_name)
+            (_, stats), grads = grad_fn(st.params, mb, adv, tables)
+            grads = pmean_tree(grads)  # equal shares: the mean over the whole minibatch
+            stats = pmean_tree(stats)  # (the ratio of the means of sums is the ratio of the sums)
+            stats["action_std"] = stats.pop("std_sum") / jnp.maximum(stats.pop("joint_count"), 1e-6)
             updates, opt_state = optimizer.update(grads, st.opt_state, st.params)
             new = TrainState(optax.apply_updates(st.params, updates), opt_state)
             if cfg.target_kl > 0:
@@ -246,15 +300,20 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
             return (new, stopped), stats
 
         def epoch_step(carry, k):
-            perm = jax.random.permutation(k, n)[: mb_size * cfg.minibatches]
-            return jax.lax.scan(minibatch_step, carry, perm.reshape(cfg.minibatches, mb_size))
+            if env_ids is None:
+                perm = jax.random.permutation(k, n)[None]
+            else:
+                perm = jax.vmap(lambda e: jax.random.permutation(jax.random.fold_in(k, e), steps))(env_ids)
+            idx = perm[:, : mb_steps * cfg.minibatches].reshape(num_envs, cfg.minibatches, mb_steps)
+            return jax.lax.scan(minibatch_step, carry, idx.transpose(1, 0, 2))
 
         (state, _), stats = jax.lax.scan(epoch_step, (state, jnp.asarray(False)), jax.random.split(key, cfg.epochs))
         metrics = jax.tree_util.tree_map(jnp.mean, stats)
-        var_r = jnp.var(batch.returns)
-        metrics["explained_variance"] = jnp.where(var_r > 0, 1.0 - jnp.var(batch.returns - batch.values) / var_r,
-                                                  jnp.nan)
+        resid = batch.returns - batch.values
+        mean_r, mean_e = pmean(jnp.stack([jnp.mean(batch.returns), jnp.mean(resid)]))
+        var_r, var_e = pmean(jnp.stack([jnp.mean((batch.returns - mean_r) ** 2), jnp.mean((resid - mean_e) ** 2)]))
+        metrics["explained_variance"] = jnp.where(var_r > 0, 1.0 - var_e / var_r, jnp.nan)
         metrics["learning_rate"] = jnp.asarray(lr, jnp.float32)
         return state, metrics
 
-    return update
+    return update if axis_name is not None else jax.jit(update)

@@ -56,17 +56,32 @@ class MetricsCSV:
 
 
 def _fmt(v):
+    """Numbers as text; NaN and infinities as ``nan``/``inf``/``-inf`` (an empty cell means
+    "not logged", e.g. a column a run does not have)."""
     if isinstance(v, float):
-        return "" if math.isnan(v) else f"{v:.6g}"
+        return f"{v:.6g}"  # '%g' writes nan, inf, -inf
     return v
 
 
 def read_metrics(path: Path) -> list[dict[str, float]]:
-    with open(path, newline="") as fh:
-        out = []
-        for r in csv.DictReader(fh):
-            out.append({k: (float(v) if v not in ("", None) else math.nan) for k, v in r.items()})
-        return out
+    """Rows of a metrics.csv as floats (empty or unparsable cells: NaN). One clear error for a
+    file that is not text."""
+    from ..errors import UrmaError
+
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            return [{k: _float(v) for k, v in r.items() if k is not None} for r in csv.DictReader(fh)]
+    except UnicodeDecodeError as exc:
+        raise UrmaError(f"metrics file is not UTF-8 text (byte {exc.start})", path=path) from None
+    except csv.Error as exc:
+        raise UrmaError(f"metrics file is not a readable CSV ({exc})", path=path) from None
+
+
+def _float(v) -> float:
+    try:
+        return float(v) if v not in ("", None) else math.nan
+    except (TypeError, ValueError):
+        return math.nan
 
 
 class TensorBoard:

@@ -19,13 +19,19 @@ Choices where SPEC is silent:
   reset, so episodes in flight at the checkpoint restart. Everything the learner owns
   (parameters, Adam moments, counters, RNG keys) continues exactly.
 - Steps are counted per robot; ``env.set_global_step`` receives steps per robot.
+- Data parallelism over processes (``urma train --distributed``, learn/distributed.py):
+  ``cfg.envs_per_robot`` is the global count; process ``k`` of ``P`` simulates its share of
+  every robot's environments (``MultiRobotEnv(first_env=...)``), the update is one
+  ``shard_map`` with averaged gradients and statistics, the rollout statistics are gathered
+  into the one-process row order, and only process 0 writes the run folder. Minibatches are
+  drawn per environment (ppo.py: ``T // minibatches`` steps of every environment), with one
+  process or many.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-import signal
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -37,9 +43,13 @@ import numpy as np
 
 from ..errors import UrmaError
 from ..yamlio import load_yaml, write_yaml
-from .checkpoint import key_from_json, key_to_json, list_checkpoints, load_checkpoint, read_meta, save_checkpoint
+from . import distributed
+from .checkpoint import (key_from_json, key_to_json, list_checkpoints, load_checkpoint, newest_valid_checkpoint,
+                         read_meta, save_checkpoint)
 from .config import TrainConfig
+from .runlock import RunLock
 from .runlog import MetricsCSV, TensorBoard, plot_curves
+from .stop import STOP
 
 EPISODE_WINDOW = 20
 TRACKING_SIGMA = 0.25
@@ -76,12 +86,38 @@ class Trainer:
     def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, env_factory=None):
         import jax
 
-        from ..registry import load_robot
-        from . import networks, ppo
-
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.ckpt_dir = self.run_dir / "checkpoints"
+        self.writer = jax.process_index() == 0
+        # one writer per run folder (runlock.py); only process 0 writes in a multi-process run
+        self.lock = RunLock(self.run_dir) if jax.process_index() == 0 else None
+        try:
+            self._setup(cfg, resume, env_factory)
+        except BaseException:
+            self.close()
+            raise
+
+    def _setup(self, cfg: TrainConfig, resume: bool, env_factory) -> None:
+        import jax
+
+        from ..registry import load_robot
+        from . import networks, ppo
+
+        if cfg.rollout_steps < cfg.ppo.minibatches:
+            raise UrmaError(f"--rollout-steps ({cfg.rollout_steps}) must be at least --minibatches "
+                            f"({cfg.ppo.minibatches}): every minibatch holds steps of every environment")
+        procs = jax.process_count()
+
+        def check_new_run():
+            if list_checkpoints(self.ckpt_dir) or (self.run_dir / "metrics.csv").is_file():
+                raise UrmaError("run folder holds a run already; use --resume to continue it or choose another "
+                                "--run-dir", path=self.run_dir)
+
+        # the same command everywhere (physics threads may follow each machine's cores)
+        distributed.check_same({**cfg.to_dict(), "env_threads": 0}, "training options")
+        if not resume:
+            distributed.agree(check_new_run)  # process 0 reads the folder, every process gets its answer
         self.robot_names = list(cfg.robots)
         self.robots = [load_robot(n) for n in self.robot_names]
         self._env_factory = env_factory or _default_env_factory
@@ -97,17 +133,30 @@ class Trainer:
         meta = None
         latest = None
         if resume:
-            ckpts = list_checkpoints(self.ckpt_dir)
-            if not ckpts:
-                raise UrmaError("no checkpoint to resume from", path=self.ckpt_dir)
-            latest = ckpts[-1]
-            meta = read_meta(latest)
-            if meta.get("arch") != cfg.arch:
-                raise UrmaError(f"checkpoint architecture is '{meta.get('arch')}', not '{cfg.arch}'", path=latest)
-            if list(meta.get("robots", [])) != self.robot_names:
-                raise UrmaError(f"checkpoint was trained on {','.join(meta.get('robots', []))}, "
-                                f"not {','.join(self.robot_names)}", path=latest)
+            def find_checkpoint():
+                if not list_checkpoints(self.ckpt_dir):
+                    raise UrmaError("no checkpoint to resume from", path=self.ckpt_dir)
+                path = newest_valid_checkpoint(self.ckpt_dir, warn=lambda m: print(f"urma: warning: {m}"))
+                if path is None:
+                    raise UrmaError("no checkpoint of the run is readable (every one is corrupt or incomplete)",
+                                    path=self.ckpt_dir)
+                found = read_meta(path)
+                if found.get("arch") != cfg.arch:
+                    raise UrmaError(f"checkpoint architecture is '{found.get('arch')}', not '{cfg.arch}'", path=path)
+                if list(found.get("robots", [])) != self.robot_names:
+                    raise UrmaError(f"checkpoint was trained on {','.join(found.get('robots', []))}, "
+                                    f"not {','.join(self.robot_names)}", path=path)
+                return {"path": str(path), "meta": found}
+
+            # process 0 reads the folder; the others get the checkpoint's metadata (and below its state)
+            found = distributed.agree(find_checkpoint)
+            latest, meta = Path(found["path"]), found["meta"]
             self.np_rng.bit_generator.state = meta["numpy_rng"]
+        # this process's share of every robot's environments (all of them in a one-process run;
+        # a global env, sharded on devices, for subclasses with GLOBAL_ENV)
+        sharded = procs > 1 and not self.GLOBAL_ENV
+        self.shard = distributed.Shard(cfg.envs_per_robot, len(self.robot_names),
+                                       jax.process_index() if sharded else 0, procs if sharded else 1)
 
         # randomisation starts after cfg.randomize_after steps per robot (only the default env
         # factory can leave it out; custom factories, fine-tuning and MJX randomise throughout)
@@ -116,23 +165,42 @@ class Trainer:
             self.randomized = int(meta["global_step"]) // len(self.robot_names) >= cfg.randomize_after
         self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
-        self.robot_index = np.asarray(self.env.robot_index)
+        self.local_robot_index = np.asarray(self.env.robot_index)
+        # robot of each row of the whole run's env (what metrics.csv reports on)
+        self.robot_index = self.shard.global_robot_index if sharded else self.local_robot_index
+        self.env_ids = self.shard.env_ids() if sharded else np.arange(len(self.local_robot_index), dtype=np.int32)
+        self._env_ids_dev = jax.numpy.asarray(self.env_ids)
+        self._stop_all = False  # a stop request of any process (gathered every iteration)
+        self.stop_signal = 0  # its signal number (distributed runs)
         self.episode_steps = int(getattr(getattr(self.env, "cfg", None), "episode_steps", 1000))
 
         self.obs = self.env.reset()
         sample = jax.tree_util.tree_map(lambda x: np.asarray(x)[:2], self.obs)
         self.net_cfg = networks.budget_config(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm,
                                                                      init_temperature=cfg.init_temperature,
-                                                                     decoder_readout=cfg.decoder_readout),
+                                                                     decoder_readout=cfg.decoder_readout,
+                                                                     std_head=cfg.std_head,
+                                                                     desc_contrast=cfg.desc_contrast),
                                               sample, self.j_max, len(self.robots))
         self.net = networks.ActorCritic(self.net_cfg, j_max=self.j_max, num_robots=len(self.robots))
         init_key, self.key = jax.random.split(self.key)
         params = _jitted_init(self.net)(init_key, sample)
-        self.optimizer, self.act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo,
-                                                                                         len(self.robots))
+        self.optimizer, act, self.value, self.update, self.gae = learner_functions(self.net, cfg.ppo,
+                                                                                    len(self.robots))
+        # each environment's action noise from fold_in(key, its id in the whole run): a process's
+        # share of the envs samples what the one-process run samples for them (ppo.action_noise)
+        self.act = functools.partial(act, env_ids=self._env_ids_dev)
         self.state = ppo.TrainState(params, self.optimizer.init(params))
-        if latest is not None:
+        if latest is not None and self.writer:
             self.state, meta = load_checkpoint(latest, self.state)
+        if procs > 1:  # process 0's parameters (initial or resumed) on every process
+            self.state = jax.tree_util.tree_map(jax.numpy.asarray, distributed.broadcast_tree(self.state))
+        self.dp = None
+        if sharded:
+            mesh = distributed.make_mesh()
+            distributed.check_divisible(cfg.envs_per_robot, mesh)
+            self.dp = _data_parallel(self.net, cfg.ppo, len(self.robots), mesh)
+        if latest is not None:
             self.iteration = int(meta["iteration"])
             self.global_step = int(meta["global_step"])
             self.wall_time = float(meta.get("wall_time", 0.0))
@@ -143,23 +211,29 @@ class Trainer:
         self.last_checkpoint_step = self.steps_per_robot
         self.resumed_from = latest
 
-        self.run_dir.mkdir(parents=True, exist_ok=True)
-        # (re)written on resume too: a resumed run may extend --steps or change --checkpoint-every
-        write_yaml(self.run_dir / "config.yaml", self.config_record())
-        self.csv = MetricsCSV(self.run_dir / "metrics.csv", self.robot_names,
-                              resume_iteration=self.iteration if resume else None)
-        self.tb = TensorBoard(self.run_dir / "tensorboard", purge_step=self.steps_per_robot if resume else None)
+        if self.writer:
+            self.run_dir.mkdir(parents=True, exist_ok=True)
+            # (re)written on resume too: a resumed run may extend --steps or change --checkpoint-every
+            write_yaml(self.run_dir / "config.yaml", self.config_record())
+            self.csv = MetricsCSV(self.run_dir / "metrics.csv", self.robot_names,
+                                  resume_iteration=self.iteration if resume else None)
+            self.tb = TensorBoard(self.run_dir / "tensorboard", purge_step=self.steps_per_robot if resume else None)
+        else:  # the other processes of a distributed run never write the run folder
+            self.csv = self.tb = _Discard()
         self.env.set_global_step(self.steps_per_robot)
 
+    GLOBAL_ENV = False  # True: the env is the whole run's on every process (MJX: sharded over devices)
+
     def _make_env(self):
-        seed = int(self.np_rng.integers(2**31 - 1))
+        seed = int(self.np_rng.integers(2**31 - 1))  # the same on every process
+        kw = {} if self.shard.count == 1 else {"shard": self.shard}
         if self.randomized:
-            return self._env_factory(self.robots, self.cfg, seed)
-        return self._env_factory(self.robots, self.cfg, seed, randomize=False)
+            return self._env_factory(self.robots, self.cfg, seed, **kw)
+        return self._env_factory(self.robots, self.cfg, seed, randomize=False, **kw)
 
     def _start_randomization(self) -> None:
         """Rebuild the env with randomisation on (episodes in flight restart)."""
-        self.close()
+        self._close_env()
         self.randomized = True
         self.env = self._make_env()
         self.env.set_global_step(self.steps_per_robot)
@@ -171,8 +245,13 @@ class Trainer:
         return self.global_step // len(self.robot_names)
 
     @property
+    def budget(self) -> int:
+        """Steps per robot at which :meth:`train` stops."""
+        return self.cfg.steps
+
+    @property
     def done(self) -> bool:
-        return self.steps_per_robot >= self.cfg.steps
+        return self.steps_per_robot >= self.budget
 
     def config_record(self) -> dict[str, Any]:
         env_cfg = getattr(self.env, "cfg", None)
@@ -180,13 +259,19 @@ class Trainer:
             "train": self.cfg.to_dict(),
             "robots": [{"name": r.name, "morphology": r.morphology, "joints": len(r.joints)} for r in self.robots],
             "env": env_cfg.to_dict() if hasattr(env_cfg, "to_dict") else {},
+            "parallel": {"processes": distributed.process_count(), "envs_per_robot": self.cfg.envs_per_robot,
+                         "envs_per_robot_per_process": self.shard.local_envs},
             "network": {"arch": self.cfg.arch, "j_max": self.j_max, "f_max": self.f_max,
                         "num_robots": len(self.robots), "policy_params": self.policy_params,
                         "head_width": self.net_cfg.head_width, "padding_core": list(self.net_cfg.padding_core),
-                        "layer_norm": self.net_cfg.layer_norm, "decoder_readout": self.net_cfg.decoder_readout},
+                        "layer_norm": self.net_cfg.layer_norm, "decoder_readout": self.net_cfg.decoder_readout,
+                        "std_head": self.net_cfg.std_head, "desc_contrast": self.net_cfg.desc_contrast},
         }
 
-    def save(self) -> Path:
+    def save(self) -> Path | None:
+        if not self.writer:  # process 0 writes every checkpoint of a distributed run
+            self.last_checkpoint_step = self.steps_per_robot
+            return None
         meta = {
             "arch": self.cfg.arch,
             "robots": self.robot_names,
@@ -216,7 +301,8 @@ class Trainer:
 
     # ------------------------------------------------------------------ one iteration
     def collect(self):
-        """T steps of all envs with the current policy. Returns the flat PPO batch + rollout stats."""
+        """T steps of this process's envs with the current policy. Returns the flat PPO batch
+        ([T, B] time-major) + rollout stats of the whole run's envs."""
         import jax
         import jax.numpy as jnp
 
@@ -231,11 +317,11 @@ class Trainer:
         val_buf = np.empty((T, B), np.float32)
         rew_buf = np.empty((T, B), np.float32)
         done_buf = np.empty((T, B), np.bool_)
+        ends = np.zeros((3, T, B))  # episode ends: done, return, length
         xy_frac = np.zeros(B)
         xy_term = np.zeros(B)
         term_sums: dict[str, float] = {}
         yaw_frac = np.zeros(B)
-        episodes = 0
         obs = self.obs
         for t in range(T):
             self.key, k = jax.random.split(self.key)
@@ -262,29 +348,44 @@ class Trainer:
                 if name == "xy_velocity":
                     xy_term += np.asarray(val)
             if "done" in info:
-                finished = np.flatnonzero(np.asarray(info["done"]))
-                episodes += len(finished)
-                ret, length = np.asarray(info["episode_return"]), np.asarray(info["episode_length"])
-                for i in finished:
-                    s = self.stats[self.robot_names[self.robot_index[i]]]
-                    s.returns.append(float(ret[i]))
-                    s.lengths.append(float(length[i]))
+                ends[0, t] = np.asarray(info["done"])
+                ends[1, t], ends[2, t] = np.asarray(info["episode_return"]), np.asarray(info["episode_length"])
             obs = res.obs
         self.obs = obs
         last_value = self.value(params, obs)
         adv, ret = self.gae(jnp.asarray(rew_buf), jnp.asarray(val_buf), jnp.asarray(done_buf), last_value,
                             float(gamma), float(self.cfg.ppo.gae_lambda))
-        flat = lambda x: x.reshape((T * B,) + x.shape[2:])  # noqa: E731
+        flat = rollout_rows
         batch = Batch(obs=jax.tree_util.tree_map(flat, obs_buf), actions=flat(act_buf), logp=flat(logp_buf),
                       advantages=flat(adv), returns=flat(ret), values=flat(val_buf))
         # the update sees each distinct description once (learn/descriptions.py)
-        batch = jax.tree_util.tree_map(jnp.asarray, tabled_batch(batch))
-        roll = {"xy_frac": xy_frac / T, "yaw_frac": yaw_frac / T, "xy_term": xy_term / T, "episodes": episodes,
-                "terms": {k: v / T for k, v in term_sums.items()}, "reward": float(rew_buf.mean())}
+        batch = tabled_batch(batch)
+        names = sorted(term_sums)
+        per_env = np.concatenate([ends.transpose(2, 0, 1).reshape(B, 3 * T), np.stack([xy_frac, yaw_frac, xy_term], 1)],
+                                 axis=1)
+        scalars = np.array([float(rew_buf.mean()), float(len(batch.joint_desc_table)), float(STOP.signum or 0)]
+                           + [term_sums[n] for n in names])
+        if self.shard.count > 1:  # every process's statistics, in the one-process row order
+            per_env, gathered = distributed.allgather_rows(per_env, scalars, self.shard)
+            scalars = gathered.mean(axis=0)
+            self._stop_all = bool(gathered[:, 2].any())
+            self.stop_signal = int(gathered[:, 2].max())  # the exit code of a process that got none
+            batch = distributed.pad_tables(batch, int(gathered[:, 1].max()))
+        else:
+            self._stop_all = STOP.requested
+        ends = per_env[:, :3 * T].reshape(-1, 3, T).transpose(1, 2, 0)  # [3, T, B of the run]
+        for t, i in zip(*np.nonzero(ends[0])):  # in time, then row order
+            s = self.stats[self.robot_names[self.robot_index[i]]]
+            s.returns.append(float(ends[1, t, i]))
+            s.lengths.append(float(ends[2, t, i]))
+        roll = {"xy_frac": per_env[:, 3 * T] / T, "yaw_frac": per_env[:, 3 * T + 1] / T,
+                "xy_term": per_env[:, 3 * T + 2] / T, "episodes": int(ends[0].sum()),
+                "terms": {n: float(v) / T for n, v in zip(names, scalars[3:])}, "reward": float(scalars[0])}
         return batch, roll
 
     def iterate(self) -> dict[str, Any]:
         import jax
+        import jax.numpy as jnp
 
         from .ppo import learning_rate_at
 
@@ -293,8 +394,12 @@ class Trainer:
         t1 = time.perf_counter()
         lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * self.lr_scale
         self.key, k = jax.random.split(self.key)
-        state, m = self.update(self.state, batch, lr, k)
-        m = {name: float(v) for name, v in jax.device_get(m).items()}
+        if self.dp is not None:  # one shard_map over every process's devices (distributed.py)
+            state, m = self.dp.update(self.state, batch, lr, k, self.env_ids)
+        else:
+            state, m = self.update(self.state, jax.tree_util.tree_map(jnp.asarray, batch), lr, k, self._env_ids_dev)
+            m = {name: float(v) for name, v in jax.device_get(m).items()}
+        self._check_finite(m, state, batch)
         self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
         m["lr_scale"] = self.lr_scale
         self.state = state
@@ -307,6 +412,37 @@ class Trainer:
         if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
             self._start_randomization()
         return row
+
+    def _check_finite(self, m: dict[str, float], state, batch) -> None:
+        """Stop at the first non-finite loss, gradient or parameter, before it is kept: the run
+        folder keeps its last finite checkpoint. Names the robots whose rollout data (rewards,
+        observations) was non-finite, if any."""
+        bad = [k for k in ("loss", "grad_norm") if not math.isfinite(m.get(k, 0.0))]
+        if not bool(_all_finite(state.params)):
+            bad.append("parameters")
+        if not bad:
+            return
+        robots = self._robots_with_nonfinite_data(batch)
+        where = (f"non-finite rollout data from {', '.join(robots)}" if robots else
+                 "the rollout data was finite: the update itself diverged (try a lower --learning-rate)")
+        ckpts = list_checkpoints(self.ckpt_dir)
+        kept = f"the last finite checkpoint is {ckpts[-1]}" if ckpts else "no checkpoint was written"
+        raise UrmaError(f"training stopped: non-finite {', '.join(bad)} in iteration {self.iteration + 1} "
+                        f"({where}); {kept}", path=self.run_dir)
+
+    def _robots_with_nonfinite_data(self, batch) -> list[str]:
+        import jax
+
+        if batch is None:  # the fused MJX iteration keeps its rollout on the device
+            return []
+        rows_ok = np.isfinite(np.asarray(batch.advantages)) & np.isfinite(np.asarray(batch.returns))
+        for x in jax.tree_util.tree_leaves(batch.obs):
+            x = np.asarray(x)
+            if x.ndim >= 1 and x.shape[0] == rows_ok.shape[0] and np.issubdtype(x.dtype, np.floating):
+                rows_ok &= np.isfinite(x.reshape(x.shape[0], -1)).all(axis=1)
+        env_of_row = np.arange(rows_ok.shape[0]) % len(self.local_robot_index)  # rows are [T, B] flattened
+        bad_envs = np.unique(env_of_row[~rows_ok])
+        return sorted({self.robot_names[self.local_robot_index[e]] for e in bad_envs})
 
     def _row(self, m, roll, t_roll, t_upd) -> dict[str, Any]:
         import jax
@@ -346,42 +482,55 @@ class Trainer:
     # ------------------------------------------------------------------ the loop
     def train(self, progress=None, max_iterations: int | None = None) -> str:
         """Run until the step budget; returns "finished" or "interrupted" (a checkpoint is saved
-        either way). ``progress(trainer, row)`` is called after every iteration."""
-        previous = signal.getsignal(signal.SIGTERM)
-
-        def on_term(signum, frame):
-            raise KeyboardInterrupt
-
-        try:
-            signal.signal(signal.SIGTERM, on_term)
-        except ValueError:  # not in the main thread
-            previous = None
+        either way). ``progress(trainer, row)`` is called after every iteration. Ctrl-C and
+        SIGTERM stop after the running iteration (stop.py); ``STOP.exit_code`` says which."""
         status = "finished"
         n = 0
-        try:
-            while not self.done and (max_iterations is None or n < max_iterations):
-                row = self.iterate()
-                n += 1
-                self.csv.append(row)
-                self.tb.log(row, self.steps_per_robot)
-                if progress is not None:
-                    progress(self, row)
-                if self.steps_per_robot - self.last_checkpoint_step >= self.cfg.checkpoint_every and not self.done:
-                    self.save()
-        except KeyboardInterrupt:
-            status = "interrupted"
-        finally:
-            if previous is not None:
-                signal.signal(signal.SIGTERM, previous)
-        if status == "interrupted" or self.done or max_iterations is not None:
-            self.save()
+        start_iteration = self.iteration
+        with STOP.catching():
+            try:
+                # a distributed run stops when any process was asked to, after the same iteration
+                while not self.done and (max_iterations is None or n < max_iterations) and not self._stop_requested():
+                    row = self.iterate()
+                    n += 1
+                    self.csv.append(row)
+                    self.tb.log(row, self.steps_per_robot)
+                    if progress is not None:
+                        progress(self, row)
+                    if self.steps_per_robot - self.last_checkpoint_step >= self.cfg.checkpoint_every and not self.done:
+                        self.save()
+                if self._stop_requested():
+                    status = "interrupted"
+            except KeyboardInterrupt:  # a second Ctrl-C, or a caller without STOP.catching
+                status = "interrupted"
+            except distributed.PeerFailure as exc:  # keep what the run learnt until the last full iteration
+                saved = self.save() if self.writer and self.iteration > start_iteration else None
+                self.tb.close()
+                kept = (f"saved {saved}" if saved is not None else
+                        "the run folder keeps its last checkpoint" if self.writer else "process 0 keeps the run")
+                raise distributed.PeerFailure(f"{exc}; {kept}; resume with --resume") from None
+            if self.writer and (self.iteration > start_iteration or not list_checkpoints(self.ckpt_dir)):
+                self.save()
         self.tb.close()
         return status
 
+    def _stop_requested(self) -> bool:
+        """Ctrl-C / SIGTERM here, or (distributed) on any process as of the last iteration's gather."""
+        return STOP.requested if distributed.process_count() == 1 else self._stop_all
+
     def close(self) -> None:
-        close = getattr(self.env, "close", None)
+        """Close the env and give the run folder's lock back."""
+        self._close_env()
+        self.release()
+
+    def _close_env(self) -> None:
+        close = getattr(getattr(self, "env", None), "close", None)
         if close is not None:
             close()
+
+    def release(self) -> None:
+        if self.lock is not None:
+            self.lock.release()
 
 
 LR_SCALE_MIN = 1e-2
@@ -415,22 +564,63 @@ def learner_functions(net, ppo_cfg, num_robots: int | None = None):
 
 
 @functools.lru_cache(maxsize=8)
+def _data_parallel(net, ppo_cfg, num_robots: int, mesh):
+    """The update as one ``shard_map`` over ``mesh`` (learn/distributed.py), built once per process."""
+    from . import ppo
+
+    body = ppo.make_update_fn(net, ppo.make_optimizer(ppo_cfg), ppo_cfg, num_robots, axis_name=distributed.ENV_AXIS)
+    return distributed.DataParallel(body, mesh)
+
+
+class _Discard:
+    """metrics.csv / tensorboard of the processes that do not write (distributed runs)."""
+
+    def append(self, *args, **kw) -> None:
+        pass
+
+    def log(self, *args, **kw) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def rollout_rows(x):
+    """``[T, B, ...]`` rollout buffer -> ``[T * B, ...]`` PPO batch rows (time-major), the row order
+    of :meth:`Trainer.collect`'s batch."""
+    return np.asarray(x).reshape((-1,) + np.shape(x)[2:])
+
+
+def _all_finite(tree) -> bool:
+    return _jitted_all_finite()(tree)
+
+
+@functools.lru_cache(maxsize=1)
+def _jitted_all_finite():
+    import jax
+    import jax.numpy as jnp
+
+    return jax.jit(lambda tree: jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree_util.tree_leaves(tree)])))
+
+
+@functools.lru_cache(maxsize=8)
 def _jitted_init(net):
     import jax
 
     return jax.jit(net.init)
 
 
-def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True):
+def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None):
     """The training env; ``randomize=False`` switches every randomisation group off
-    (``TrainConfig.randomize_after``)."""
+    (``TrainConfig.randomize_after``); ``shard`` (distributed.Shard): this process's share."""
     try:
         from ..env import EnvConfig, MultiRobotEnv
     except ImportError as exc:
         raise UrmaError(f"the environment is not available ({exc})") from None
     make = EnvConfig if randomize else EnvConfig.unrandomized
-    return MultiRobotEnv(robots, make(envs_per_robot=cfg.envs_per_robot, threads=cfg.env_threads,
-                                      curriculum_scale=cfg.curriculum_scale), seed=seed)
+    n, first = (cfg.envs_per_robot, 0) if shard is None else (shard.local_envs, shard.first_env)
+    return MultiRobotEnv(robots, make(envs_per_robot=n, threads=cfg.env_threads,
+                                      curriculum_scale=cfg.curriculum_scale), seed=seed, first_env=first)
 
 
 def load_run_config(run_dir: Path) -> TrainConfig:
@@ -438,4 +628,4 @@ def load_run_config(run_dir: Path) -> TrainConfig:
     data = load_yaml(path)
     if not isinstance(data, dict) or "train" not in data:
         raise UrmaError("not a run configuration (no 'train' section)", path=path)
-    return TrainConfig.from_dict(data["train"])
+    return TrainConfig.from_dict(data["train"], path=path)
