@@ -15,7 +15,8 @@ gradient steps. The last variant is the baseline of the printed ratios (same run
 Why it exists: URMA's per-joint decoder reads one shared core latent, and on Go2 alone the
 policy learned its joints 3-5x slower than the single MLP (issue 10); the probe measures that
 in two minutes instead of an hour of PPO. Variant syntax: ``urma``, ``single``, or ``urma:``
-followed by ``tau=<initial temperature>`` and/or ``readout`` joined with ``+``.
+followed by ``tau=<initial temperature>``, ``readout`` and/or ``contrast`` (``--desc-contrast``)
+joined with ``+``.
 """
 
 from __future__ import annotations
@@ -64,6 +65,8 @@ def parse_variant(spec: str) -> NetworkConfig:
     for opt in filter(None, opts.split("+")):
         if opt == "readout":
             kw["decoder_readout"] = True
+        elif opt == "contrast":
+            kw["desc_contrast"] = True
         elif opt.startswith("tau="):
             kw["init_temperature"] = float(opt[4:])
         else:

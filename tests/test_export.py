@@ -82,15 +82,17 @@ def test_export_robot_without_foot_observations(policy, tmp_path):
     assert "foot_obs" not in feed
 
 
-def test_export_readout_variant_matches_jax(tmp_path):
-    """URMA's --readout variant (per-joint readout of the core latent) exports exactly too."""
+def test_export_readout_and_contrast_variants_match_jax(tmp_path):
+    """URMA's --readout (per-joint readout of the core latent) and --desc-contrast (contrasted
+    description inputs) variants export exactly too."""
     from urma_cli.evaluate.onnx_export import export_policy
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
     from urma_cli.evaluate.testing import tiny_run
 
-    pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True)))
+    pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True, contrast=True)))
     assert "readout" in pol.actor_params
+    assert pol.actor_params["joint_encoder"]["desc_in"]["kernel"].shape[0] == 2 * 23  # contrasted input
     robot = load_robot("unitree_go1")
     rep = export_policy(pol, robot, tmp_path / "ro.onnx")
     _check_equivalence(pol, robot, rep["onnx"])

@@ -45,13 +45,18 @@ def _pad(obs, j_max, f_max):
         foot_desc=grow(obs.foot_desc, f_max - F, F), foot_mask=grow(obs.foot_mask, f_max - F, F))
 
 
-def test_urma_output_unchanged_by_padding():
+def _urma(j_max: int, contrast: bool):
+    return ActorCritic(NetworkConfig(arch="urma", desc_contrast=contrast), j_max=j_max, num_robots=1)
+
+
+@pytest.mark.parametrize("contrast", [False, True], ids=["paper", "desc_contrast"])
+def test_urma_output_unchanged_by_padding(contrast):
     obs = synthetic_observation(6, 12, 4, joints=[12, 12, 8, 10, 12, 5], feet=[4, 4, 2, 4, 0, 3])
-    net12 = make_network("urma", 12, 1)
+    net12 = _urma(12, contrast)
     params = _init(net12, obs)
     mean, log_std, value, temps = _apply(net12, params, obs)
     padded = _pad(obs, 24, 6)
-    mean_p, log_std_p, value_p, _ = _apply(make_network("urma", 24, 1), params, padded)
+    mean_p, log_std_p, value_p, _ = _apply(_urma(24, contrast), params, padded)
     real = np.asarray(obs.joint_mask)
     np.testing.assert_allclose(np.asarray(mean_p)[:, :12][real], np.asarray(mean)[real], rtol=1e-5, atol=1e-5)
     np.testing.assert_allclose(np.asarray(log_std_p)[:, :12][real], np.asarray(log_std)[real], rtol=1e-5, atol=1e-6)
@@ -119,8 +124,8 @@ def test_description_table_gives_the_same_outputs_and_gradients():
     assert jt.shape[0] == 8 and len(set(index.tolist())) == 3  # rows bucketed to >= 8
     np.testing.assert_array_equal(jt[index], obs.joint_desc)
     np.testing.assert_array_equal(ft[index], obs.foot_desc)
-    for arch in ("urma", "single"):
-        net = make_network(arch, 12, 2)
+    for net in (make_network("urma", 12, 2), make_network("single", 12, 2),
+                ActorCritic(NetworkConfig(arch="urma", desc_contrast=True), j_max=12, num_robots=2)):
         params = _init(net, obs)
         tabled, idx = obs._replace(joint_desc=jt, foot_desc=ft), index
         full = net.apply(params, obs)

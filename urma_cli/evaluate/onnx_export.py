@@ -34,12 +34,15 @@ from typing import Any
 
 import numpy as np
 
+import descriptors
+
 from ..errors import UrmaError
 
 OPSET = 17
 IR_VERSION = 8
 LN_EPS = 1e-6
 MIN_TEMPERATURE = 0.015
+DESC_DIMS = {"joint": descriptors.JOINT_DIM, "foot": descriptors.FOOT_DIM}  # values per description vector
 GENERAL_LAYOUT = [
     "ang_vel_x", "ang_vel_y", "ang_vel_z", "command_vx", "command_vy", "command_yaw_rate",
     "gravity_x", "gravity_y", "gravity_z", "kp", "kd", "sigma_a", "mass", "length", "width", "height",
@@ -84,6 +87,14 @@ class _Graph:
     def elu(self, x: str) -> str:
         return self.op("Elu", [x], alpha=1.0)
 
+    def contrast(self, desc: str, hint: str) -> str:
+        """``networks.contrast_descriptions`` for one robot (every row real): [d, (d - mean) / (std + 0.1)]."""
+        mean = self.op("ReduceMean", [desc], f"{hint}_mean", axes=[1], keepdims=1)  # opset 17: axes attribute
+        c = self.op("Sub", [desc, mean], f"{hint}_centred")
+        std = self.op("Sqrt", [self.op("ReduceMean", [self.op("Mul", [c, c])], axes=[1], keepdims=1)])
+        scaled = self.op("Div", [c, self.op("Add", [std, self.const(np.float32(0.1))])], f"{hint}_contrast")
+        return self.op("Concat", [desc, scaled], f"{hint}_desc_in_x", axis=-1)
+
 
 def _np_tree(tree):
     import jax
@@ -91,7 +102,14 @@ def _np_tree(tree):
     return jax.tree_util.tree_map(lambda a: np.asarray(a, dtype=np.float32), tree)
 
 
+def _contrasted(p: dict, dim: int) -> bool:
+    """Whether a description Dense was trained with ``--desc-contrast`` (it reads 2 x dim values)."""
+    return p["kernel"].shape[0] == 2 * dim
+
+
 def _encoder(g: _Graph, p: dict, obs: str, desc: str, latent: int, emb_dim: int, hint: str, layer_norm: bool):
+    if _contrasted(p["desc_in"], DESC_DIMS[hint]):
+        desc = g.contrast(desc, hint)
     h = g.dense(desc, p["desc_in"], f"{hint}_desc_in")
     if layer_norm:
         h = g.layer_norm(h, p["desc_ln"], f"{hint}_desc_ln")
@@ -129,7 +147,8 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
         x = g.layer_norm(x, p["core_ln"], "core_ln")
     x = g.dense(g.elu(x), p["core_1"], "core_1")
     x = g.dense(g.elu(x), p["core_2"], "core_2")  # [b, 128], linear
-    d = g.dense("joint_desc", p["dec_desc_in"], "dec_desc_in")
+    dec_in = g.contrast("joint_desc", "dec") if _contrasted(p["dec_desc_in"], DESC_DIMS["joint"]) else "joint_desc"
+    d = g.dense(dec_in, p["dec_desc_in"], "dec_desc_in")
     if layer_norm:
         d = g.layer_norm(d, p["dec_desc_ln"], "dec_desc_ln")
     d = g.dense(g.elu(d), p["dec_desc_out"], "dec_desc_out")  # [b, J, 128]

@@ -26,11 +26,11 @@ def _root() -> Path:
 
 
 def tiny_run(robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", iterations: int = 2,
-             train: bool = True, readout: bool = False) -> Path:
+             train: bool = True, readout: bool = False, contrast: bool = False) -> Path:
     """A run folder ``runs/<...>`` with a checkpoint: ``iterations`` PPO iterations of 4 envs per
     robot x 16 steps (``train=False``: the initial parameters, saved without training;
-    ``readout``: URMA's ``--readout`` variant)."""
-    key = (tuple(robots), arch, iterations, train, readout)
+    ``readout``, ``contrast``: URMA's ``--readout`` and ``--desc-contrast`` variants)."""
+    key = (tuple(robots), arch, iterations, train, readout, contrast)
     if key in _CACHE:
         return _CACHE[key]
     from ..learn.config import preset_config, with_overrides
@@ -40,7 +40,7 @@ def tiny_run(robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", ite
     cfg = preset_config("cpu", list(robots), arch)
     cfg = with_overrides(cfg, steps=envs * rollout * iterations, envs_per_robot=envs, rollout_steps=rollout,
                          epochs=1, minibatches=2, env_threads=1, checkpoint_every=10**9,
-                         decoder_readout=readout or None)
+                         decoder_readout=readout or None, desc_contrast=contrast or None)
     run_dir = _root() / f"{len(_CACHE):02d}-{arch}-{'-'.join(robots)}" / "runs" / f"20000101-000000-{arch}"
     trainer = Trainer(cfg, run_dir)
     try:

@@ -43,6 +43,10 @@ def tabled_batch(batch):
     """The same PPO batch (``ppo.Batch``, numpy or jax arrays) with its per-sample descriptions
     moved into a table of distinct ones: ``obs.joint_desc``/``foot_desc`` become None and
     ``desc_index``, ``joint_desc_table``, ``foot_desc_table`` are set."""
-    index, joint_table, foot_table = description_table(batch.obs.joint_desc, batch.obs.foot_desc)
+    o = batch.obs
+    # padding rows zeroed (they are in every env; networks.contrast_descriptions relies on it)
+    joint_desc = np.where(np.asarray(o.joint_mask)[..., None], np.asarray(o.joint_desc), 0.0).astype(o.joint_desc.dtype)
+    foot_desc = np.where(np.asarray(o.foot_mask)[..., None], np.asarray(o.foot_desc), 0.0).astype(o.foot_desc.dtype)
+    index, joint_table, foot_table = description_table(joint_desc, foot_desc)
     return batch._replace(obs=batch.obs._replace(joint_desc=None, foot_desc=None), desc_index=index,
                           joint_desc_table=joint_table, foot_desc_table=foot_table)

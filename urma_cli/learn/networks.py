@@ -55,6 +55,7 @@ import jax
 import jax.numpy as jnp
 
 ARCHS = ("urma", "multi_head", "padding", "single")
+STD_HEADS = ("paper", "scaled")
 
 MEAN_CLIP = 10.0
 LOG_STD_MIN = float(jnp.log(1e-8))
@@ -79,6 +80,15 @@ class NetworkConfig:
     # latent through its own description-made vector and gets a description-made offset,
     # mean_j += <core / rms(core), W_r g_j + b_r> / C + (w_o . g_j + b_o)  (see URMAActor)
     decoder_readout: bool = False
+    # log-std head (SPEC §4: Dense 1 on g_omega(d_j)). "scaled" (opt-in, ``urma train --std-head
+    # scaled``) divides its input by g's width: Adam moves each of the Dense's G weights by ~lr per
+    # step, so the paper head's log-std moves up to ~lr * sum_k |g_k| (~100 lr) per step, where the
+    # baselines' free log-std vector moves by ~lr; scaled, it moves by ~lr * mean_k |g_k|
+    std_head: str = "paper"
+    # opt-in (``urma train --desc-contrast``): the description inputs of f_phi and g_omega are
+    # [d_j, (d_j - mean_R d) / (std_R d + 0.1)], the robot's joints' (feet's) mean and spread per
+    # value (see contrast_descriptions)
+    desc_contrast: bool = False
     # baselines
     head_width: int = 256  # multi-head: per-group encoder width
     head_decoder: int = 104  # multi-head: per-group decoder width
@@ -114,6 +124,27 @@ def flat_obs(obs, critic: bool = False) -> jnp.ndarray:
     return jnp.concatenate([jo, fo, g], axis=-1)
 
 
+def contrast_descriptions(desc, mask=None):
+    """``[d_j, (d_j - mean d) / (std d + 0.1)]`` over the robot's real rows of ``desc``
+    [..., N, D] -> [..., N, 2 D]. Real rows: ``mask`` [..., N] when given (rows outside it are
+    zeroed first), else the rows that are not all zero (the envs zero padding rows, and
+    ``descriptions.tabled_batch`` zeroes them by the mask before building a table).
+
+    Why: the description vectors of one robot's joints share most of their values (gains, mass,
+    size, and for mirrored legs all but a sign): on Go2 FL_hip and FR_hip have cosine 0.986, and
+    the paper's f_phi (Dense -> LayerNorm, which removes the scale) gives them attention
+    weights with cosine 0.996 at tau 1 (0.93 at 0.1), so the core sees little more than the sum
+    of mirrored joints' states. The contrast part is what tells the robot's joints apart."""
+    if mask is not None:
+        desc = jnp.where(mask[..., None], desc, 0.0)
+    real = jnp.any(desc != 0, axis=-1, keepdims=True)
+    n = jnp.maximum(jnp.sum(real, axis=-2, keepdims=True), 1)
+    mean = jnp.sum(jnp.where(real, desc, 0.0), axis=-2, keepdims=True) / n
+    c = jnp.where(real, desc - mean, 0.0)
+    std = jnp.sqrt(jnp.sum(c * c, axis=-2, keepdims=True) / n)
+    return jnp.concatenate([desc, c / (std + 0.1)], axis=-1)
+
+
 class AttentionEncoder(nn.Module):
     """z = Σ_j mask_j · softmax(f_phi(d_j) / (tau + tau_min)) ⊗ f_psi(o_j)  (paper eq. 2)."""
 
@@ -122,9 +153,12 @@ class AttentionEncoder(nn.Module):
     layer_norm: bool
     init_temperature: float
     min_temperature: float
+    desc_contrast: bool = False
 
     @nn.compact
     def __call__(self, obs, desc, mask, desc_index=None):
+        if self.desc_contrast:  # a description table (desc_index) has its padding rows zeroed
+            desc = contrast_descriptions(desc, mask if desc_index is None else None)
         h = nn.Dense(self.latent, name="desc_in")(desc)
         h = nn.elu(_norm(h, self.layer_norm, "desc_ln"))
         h = jnp.tanh(nn.Dense(self.latent, name="desc_out")(h))
@@ -165,10 +199,10 @@ def _encoders(c: "NetworkConfig", obs, desc_index=None):
     compact ``__call__``, so the submodules are that module's ``joint_encoder`` and
     ``foot_encoder``): ((z_joints, f_psi(o_j), tau_j), (z_feet, f_psi(o_f), tau_f))."""
     joints = AttentionEncoder(c.joint_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                              c.min_temperature, name="joint_encoder")(
+                              c.min_temperature, c.desc_contrast, name="joint_encoder")(
         obs.joint_obs, obs.joint_desc, obs.joint_mask, desc_index)
     feet = AttentionEncoder(c.foot_latent, c.obs_embed, c.layer_norm, c.init_temperature,
-                            c.min_temperature, name="foot_encoder")(
+                            c.min_temperature, c.desc_contrast, name="foot_encoder")(
         obs.foot_obs, obs.foot_desc, obs.foot_mask, desc_index)
     return joints, feet
 
@@ -188,7 +222,10 @@ class URMAActor(nn.Module):
             if i < len(c.core) - 1:
                 x = nn.elu(x)
         # universal morphology decoder, per joint (g on the description table, gathered below)
-        g = _dense(c.decoder, "dec_desc_in")(obs.joint_desc)
+        d = obs.joint_desc
+        if c.desc_contrast:
+            d = contrast_descriptions(d, obs.joint_mask if desc_index is None else None)
+        g = _dense(c.decoder, "dec_desc_in")(d)
         g = nn.elu(_norm(g, c.layer_norm, "dec_desc_ln"))
         g = _dense(c.decoder, "dec_desc_out")(g)  # [U or B, J, 128]
         h = ConcatDense(c.decoder, name="mean_in")(x, jax.lax.stop_gradient(emb_j), g, desc_index)
@@ -203,7 +240,8 @@ class URMAActor(nn.Module):
             # and a per-joint offset straight from the description, learned as fast as the log-std
             mean = mean + _gather(_dense(1, "offset", MEAN_OUT_INIT)(g)[..., 0], desc_index)
         mean = jnp.clip(mean, -MEAN_CLIP, MEAN_CLIP)
-        log_std = _gather(_dense(1, "log_std", LOG_STD_INIT)(g)[..., 0], desc_index)
+        g_std = g / g.shape[-1] if c.std_head == "scaled" else g
+        log_std = _gather(_dense(1, "log_std", LOG_STD_INIT)(g_std)[..., 0], desc_index)
         log_std = jnp.clip(log_std, LOG_STD_MIN, LOG_STD_MAX)
         return mean, log_std, jnp.stack([tau_j, tau_f])
 

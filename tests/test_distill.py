@@ -1,0 +1,99 @@
+"""`urma distill`: an URMA student learns its single-robot teacher's actions (DAgger) in an
+ordinary run folder, which `urma train --resume` continues with PPO; bad teachers are refused."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import shutil
+
+import flax.serialization
+import numpy as np
+import pytest
+
+from clitools import run_cli
+from urma_cli.registry import robot_names
+
+pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()), reason="registry robot unitree_a1 not onboarded")
+
+SMALL = ["--envs-per-robot", "4", "--rollout-steps", "8", "--threads", "1", "--quiet"]
+
+
+def _teacher():
+    from urma_cli.evaluate.testing import tiny_run
+
+    return tiny_run(("unitree_a1",), "single", iterations=2)
+
+
+def _imitation_error(run, teacher_run) -> tuple[float, float]:
+    """(mean squared gap between the student's and the teacher's mean actions, mean squared
+    teacher action) on real A1 states the teacher visits."""
+    from urma_cli.env import EnvConfig, MultiRobotEnv
+    from urma_cli.evaluate.policy import Policy
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.registry import load_robot
+
+    robot = load_robot("unitree_a1")
+    student, teacher = Policy(resolve_run(run)), Policy(resolve_run(teacher_run))
+    with MultiRobotEnv([robot], EnvConfig.unrandomized(envs_per_robot=8, threads=1), seed=3) as env:
+        for p in (student, teacher):
+            p.bind([robot.name], int(env.J_max), int(env.F_max))
+        obs, gaps, energy = env.reset(), [], []
+        for _ in range(20):
+            a_t = teacher(obs)
+            gaps.append(np.mean((student(obs) - a_t) ** 2))
+            energy.append(np.mean(a_t ** 2))
+            obs = env.step(a_t).obs
+    return float(np.mean(gaps)), float(np.mean(energy))
+
+
+def test_distilled_student_imitates_its_teacher_and_ppo_continues(tmp_path, monkeypatch, capsys):
+    teacher = _teacher()
+    # the teacher's actions, made clearly non-zero so that imitating them is measurable
+    from urma_cli.learn.checkpoint import list_checkpoints
+
+    loud = tmp_path / "teacher"
+    shutil.copytree(teacher, loud)
+    js = list_checkpoints(loud / "checkpoints")[-1]
+    state = flax.serialization.msgpack_restore(js.with_suffix(".msgpack").read_bytes())
+    out = state["params"]["params"]["actor"]["mlp_out"]
+    out["kernel"] = np.asarray(out["kernel"]) * 60.0
+    out["bias"] = np.linspace(-0.8, 0.8, np.size(out["bias"])).astype(np.float32)
+    blob = flax.serialization.msgpack_serialize(state)
+    js.with_suffix(".msgpack").write_bytes(blob)
+    js.write_text(json.dumps(dict(json.loads(js.read_text()), sha256=hashlib.sha256(blob).hexdigest())))
+
+    code, o, e = run_cli(["distill", "--teacher", str(loud), "--steps", "320", "--run-dir", str(tmp_path / "s2"),
+                          *SMALL], monkeypatch, capsys)
+    assert code == 0, o + e
+    # a fresh student's means are ~0 (the mean head starts at gain 0.01): its gap is the teacher's
+    # action energy; after 10 iterations the student explains more than half of it
+    gap, energy = _imitation_error(tmp_path / "s2", loud)
+    assert energy > 0.1 and gap < 0.5 * energy, (gap, energy)
+    assert (tmp_path / "s2" / "distill.yaml").is_file()
+
+    # PPO continues the same run folder
+    code, o, e = run_cli(["train", "--resume", "--run-dir", str(tmp_path / "s2"), "--steps", "352", "--threads", "1",
+                          "--quiet"], monkeypatch, capsys)
+    assert code == 0, o + e
+    rows = list(csv.DictReader(open(tmp_path / "s2" / "metrics.csv")))
+    assert rows[-1]["approx_kl"] not in ("", "nan") and rows[0]["approx_kl"] == ""  # distillation logs no KL
+    assert int(rows[-1]["steps_per_robot"]) >= 352
+
+
+def test_bad_teachers_are_refused_in_one_line(tmp_path, monkeypatch, capsys):
+    from urma_cli.evaluate.testing import tiny_run
+
+    urma_run = tiny_run(("unitree_a1",))
+    teacher = _teacher()
+    for args, msg in [
+        (["--teacher", str(urma_run)], "has no state-independent log-std"),
+        (["--teacher", str(teacher), "--teacher", str(teacher)], "two teachers for unitree_a1"),
+        (["--teacher", str(tmp_path / "nowhere")], "run folder not found"),
+        (["--teacher", str(teacher), "--teacher-decay", "2"], "--teacher-decay must be in [0, 1]"),
+    ]:
+        code, o, e = run_cli(["distill", *args, "--steps", "32", "--run-dir", str(tmp_path / "r"), *SMALL],
+                             monkeypatch, capsys)
+        assert code == 2 and msg in e and "Traceback" not in e + o, (args, o, e)
+    assert not (tmp_path / "r").exists() or not any((tmp_path / "r").glob("checkpoints/*"))

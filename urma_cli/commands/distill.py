@@ -1,0 +1,84 @@
+"""`urma distill`: teach an URMA policy its per-robot teachers' actions (DAgger), then let PPO continue."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+from rich.console import Console
+
+console = Console()
+
+HELP = """Distil single-robot teacher runs into one URMA policy (DAgger), in an ordinary run folder that PPO continues.
+
+Each --teacher is a finished single-robot run (e.g. `urma train --robots unitree_go2 --arch single`); the student is URMA on all the teachers' robots. Every iteration the multi-robot env runs for --rollout-steps steps, each environment acting with its teacher with probability beta (1 at the start, linearly to 0 over the first --teacher-decay of --steps) and with the student otherwise; the student regresses its teachers' mean actions on every visited state, its critic the rollout's GAE returns and its log-std the teachers' (urma_cli/learn/distill.py). Not the paper's method (the paper trains URMA with PPO from scratch): on a 2-core CPU URMA from scratch stands but does not learn to track within a session, while each single MLP walks in about 15 minutes.
+
+Afterwards: `urma train --resume --run-dir RUN --steps N` continues the same run with PPO (the preset's settings), and eval/render/export/finetune take the run like any other.
+"""
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("distill", help=HELP)
+    def distill(
+        teacher: List[str] = typer.Option(..., "--teacher", "-t",
+                                          help="a single-robot run to imitate (repeat: one per robot)"),
+        steps: int = typer.Option(1_000_000, "--steps", help="distillation budget, env steps per robot"),
+        teacher_decay: float = typer.Option(0.5, "--teacher-decay",
+                                            help="fraction of --steps over which teacher-driven envs go 1 -> 0"),
+        ppo_steps: int = typer.Option(20_000_000, "--ppo-steps",
+                                      help="the step budget config.yaml records for the PPO continuation "
+                                           "(its lr anneals over it; `train --resume --steps` changes it)"),
+        epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
+        minibatches: int = typer.Option(4, "--minibatches", help="regression minibatches per epoch"),
+        envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
+        rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="default: the preset's"),
+        readout: bool = typer.Option(False, "--readout", help="the student uses URMA's --readout variant"),
+        desc_contrast: bool = typer.Option(False, "--desc-contrast",
+                                           help="the student uses URMA's --desc-contrast variant"),
+        preset: Optional[str] = typer.Option(None, "--preset", help="paper | cpu (default: by jax backend)"),
+        run_dir: Optional[Path] = typer.Option(None, "--run-dir",
+                                               help="run folder (default: runs/<YYYYmmdd-HHMMSS>-urma-distill)"),
+        seed: int = typer.Option(0, "--seed"),
+        threads: Optional[int] = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
+        checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every",
+                                                       help="steps per robot between checkpoints"),
+        max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
+    ) -> None:
+        from datetime import datetime
+
+        from ..commands.train import finish, run_training
+        from ..errors import UrmaError
+        from ..evaluate.runs import refuse_pretrained_output
+        from ..learn.config import default_preset, preset_config, with_overrides
+        from ..learn.distill import DistillTrainer, load_teachers
+        from ..learn.stop import STOP
+
+        if not 0.0 <= teacher_decay <= 1.0:
+            raise UrmaError(f"--teacher-decay must be in [0, 1] (got {teacher_decay})")
+        if steps <= 0 or epochs <= 0 or minibatches <= 0:
+            raise UrmaError("--steps, --epochs and --minibatches must be positive")
+        refuse_pretrained_output(run_dir, "run")
+        teachers = load_teachers(teacher)
+        names = list(teachers)
+        cfg = preset_config(preset or default_preset(), names, "urma")
+        cfg = with_overrides(cfg, steps=max(ppo_steps, steps), envs_per_robot=envs_per_robot,
+                             rollout_steps=rollout_steps, seed=seed, env_threads=threads,
+                             checkpoint_every=checkpoint_every, decoder_readout=readout or None,
+                             desc_contrast=desc_contrast or None)
+        run_dir = run_dir or Path("runs") / f"{datetime.now().strftime('%Y%m%d-%H%M%S')}-urma-distill"
+        if run_dir.exists() and any(run_dir.iterdir()):
+            raise UrmaError("run folder exists; choose another --run-dir", path=run_dir)
+        with STOP.catching():
+            trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches)
+            try:
+                console.print(f"[bold]urma distill[/] {len(names)} teacher(s) -> urma on {', '.join(names)}: "
+                              f"{steps} steps/robot, batch {cfg.batch_size}, {epochs} epochs x {minibatches} "
+                              f"minibatches, policy {trainer.policy_params:,} params", highlight=False)
+                console.print(f"run folder: {run_dir}", highlight=False)
+                status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
+            finally:
+                trainer.close()
+            finish(console, trainer, status, run_dir, "urma train")
+            console.print(f"continue with PPO: urma train --resume --run-dir {run_dir} --steps N", highlight=False)
