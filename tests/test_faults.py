@@ -213,7 +213,7 @@ def test_full_disk_during_a_save_keeps_the_previous_checkpoint(tmp_path, monkeyp
     def no_space(fd):
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
 
-    monkeypatch.setattr(ckpt.os, "fsync", no_space)
+    monkeypatch.setattr(os, "fsync", no_space)  # every atomic write (yamlio.atomic_write)
     with pytest.raises(UrmaError, match="No space left on device"):
         ckpt.save_checkpoint(folder, 2, state, {"global_step": 2})
     monkeypatch.undo()

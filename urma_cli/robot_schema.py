@@ -26,7 +26,7 @@ TERMINATIONS = ("trunk_contact", "height")
 
 # ---- rules ----------------------------------------------------------------------------------
 
-def _finite(v: Any) -> bool:
+def finite_number(v: Any) -> bool:
     """A real number (bool is not one) that is finite; .nan and .inf are not."""
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         return False
@@ -41,7 +41,7 @@ def number(gt: float | None = None, ge: float | None = None, le: float | None = 
     want = " ".join(["must be a finite number", " and ".join(bounds)]).strip()
 
     def rule(v: Any) -> str | None:
-        ok = _finite(v) and (gt is None or v > gt) and (ge is None or v >= ge) and (le is None or v <= le)
+        ok = finite_number(v) and (gt is None or v > gt) and (ge is None or v >= ge) and (le is None or v <= le)
         return None if ok else want
     return rule
 
@@ -219,7 +219,7 @@ def check_robot_yaml(info: Any, path: Path) -> None:
     foot_names = [f["name"] for f in feet]
     pose = info["nominal_pose"]
     for j in joints:
-        if not _finite(pose.get(j)):
+        if not finite_number(pose.get(j)):
             raise fail(f"nominal_pose.{j}", "must be a finite number for every joint", pose.get(j), path)
     if info.get("termination") is not None:
         check_table(info["termination"], TERMINATION, path, "termination.")

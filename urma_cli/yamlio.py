@@ -53,21 +53,22 @@ def dump_yaml(data: Any) -> str:
 
 
 def write_yaml(path: str | Path, data: Any) -> None:
-    """Write atomically: a temporary file beside ``path``, renamed over it once complete (a full
-    disk or a kill never leaves half a file); write errors become one-line UrmaErrors."""
-    atomic_write_text(Path(path), dump_yaml(data))
+    atomic_write(Path(path), dump_yaml(data).encode())
 
 
-def atomic_write_text(path: Path, text: str) -> None:
+def atomic_write(path: Path, data: bytes, what: str = "") -> None:
+    """Write ``data`` to a temporary file beside ``path``, flushed to disk, then renamed over it:
+    a full disk or a kill never leaves half a file, and a write error is one UrmaError naming
+    ``path`` (``what``: e.g. "the checkpoint", for the message)."""
     import os
 
     tmp = path.with_name(f".{path.name}.tmp")
     try:
-        with open(tmp, "w") as fh:
-            fh.write(text)
+        with open(tmp, "wb") as fh:
+            fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
-    except OSError as exc:
+    except OSError as exc:  # full disk, read-only folder: nothing half-written stays behind
         tmp.unlink(missing_ok=True)
-        raise UrmaError(f"cannot write ({exc.strerror})", path=path) from None
+        raise UrmaError(f"cannot write{' ' + what if what else ''} ({exc.strerror})", path=path) from None

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import re
 from pathlib import Path
 from typing import Any
@@ -27,22 +26,14 @@ import jax
 import numpy as np
 
 from ..errors import UrmaError
+from ..yamlio import atomic_write
 from .ppo import TrainState
 
 _NAME = re.compile(r"^ckpt_(\d+)\.json$")
 
 
 def _atomic_write(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        with open(tmp, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except OSError as exc:  # full disk, read-only folder: nothing half-written stays behind
-        tmp.unlink(missing_ok=True)
-        raise UrmaError(f"cannot write the checkpoint ({exc.strerror})", path=path) from None
+    atomic_write(path, data, "the checkpoint")
 
 
 def key_to_json(key) -> list[int]:

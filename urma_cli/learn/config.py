@@ -66,13 +66,13 @@ of short Unitree Go2 runs):
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
 from ..errors import UrmaError
+from ..robot_schema import finite_number
 from .networks import ARCHS, STD_HEADS
 from .ppo import PPOConfig
 
@@ -167,19 +167,9 @@ DERIVED_KEYS = ("batch_size", "minibatch_size")  # written by to_dict, recompute
 POSITIVE = ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every", "epochs", "minibatches")
 
 
-def _finite(v: Any) -> bool:
-    """A real number (not a bool) that is finite as a float (YAML .nan, .inf and 1e400 are not)."""
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        return False
-    try:
-        return math.isfinite(v)
-    except OverflowError:  # an int too large for a float
-        return False
-
-
 _KINDS: dict[str, tuple[Callable[[Any], bool], str]] = {
     "int": (lambda v: isinstance(v, int) and not isinstance(v, bool), "an integer"),
-    "float": (_finite, "a finite number"),
+    "float": (finite_number, "a finite number"),
     "bool": (lambda v: isinstance(v, bool), "true or false"),
     "str": (lambda v: isinstance(v, str), "a string"),
 }

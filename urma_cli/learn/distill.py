@@ -182,13 +182,7 @@ class DistillTrainer(Trainer):
         self.key, k = jax.random.split(self.key)
         state, m = self.distill_update(self.state, batch, target, target_log_std, lr, k)
         m = {name: float(v) for name, v in jax.device_get(m).items()}
-        self._check_finite(m, state, batch)
-        self.state = state
-        t2 = time.perf_counter()
-        self.iteration += 1
-        self.global_step += self.cfg.batch_size
-        self.wall_time += t2 - t0
-        self.env.set_global_step(self.steps_per_robot)
+        t2 = self._keep_update(state, m, batch, t0)
         m["lr_scale"] = self.lr_scale
         return self._row(m, roll, t1 - t0, t2 - t1)
 

@@ -399,19 +399,25 @@ class Trainer:
         else:
             state, m = self.update(self.state, jax.tree_util.tree_map(jnp.asarray, batch), lr, k, self._env_ids_dev)
             m = {name: float(v) for name, v in jax.device_get(m).items()}
-        self._check_finite(m, state, batch)
+        t2 = self._keep_update(state, m, batch, t0)
         self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
         m["lr_scale"] = self.lr_scale
+        row = self._row(m, roll, t1 - t0, t2 - t1)
+        if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
+            self._start_randomization()
+        return row
+
+    def _keep_update(self, state, m: dict[str, float], batch, t0: float) -> float:
+        """Keep an iteration's updated state (after :meth:`_check_finite`) and count its samples
+        and time; returns the iteration's end time."""
+        self._check_finite(m, state, batch)
         self.state = state
         t2 = time.perf_counter()
         self.iteration += 1
         self.global_step += self.cfg.batch_size
         self.wall_time += t2 - t0
         self.env.set_global_step(self.steps_per_robot)
-        row = self._row(m, roll, t1 - t0, t2 - t1)
-        if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
-            self._start_randomization()
-        return row
+        return t2
 
     def _check_finite(self, m: dict[str, float], state, batch) -> None:
         """Stop at the first non-finite loss, gradient or parameter, before it is kept: the run
