@@ -45,7 +45,7 @@ import jax
 from urma_cli.learn.config import preset_config, with_overrides
 from urma_cli.learn.distributed import make_mesh
 from urma_cli.learn.jax_trainer import MjxTrainer
-from urma_cli.env.mjx_backend import MjxConfig
+from urma_cli.env.mjx_env import MjxConfig
 
 assert len(jax.devices()) == 2, jax.devices()
 cfg = with_overrides(preset_config("cpu", ["unitree_a1"], "single"), envs_per_robot=2, rollout_steps=4,

@@ -38,7 +38,7 @@ def _need(name: str):
 @pytest.fixture(scope="module")
 def envs():
     from urma_cli.env import EnvConfig, MultiRobotEnv
-    from urma_cli.env.mjx_backend import MjxMultiRobotEnv
+    from urma_cli.env.mjx_env import MjxMultiRobotEnv
 
     robot = _need(ROBOT)
     # episodes of STEPS + 1 steps: the step after the compared ones truncates (final_obs check)
@@ -137,7 +137,7 @@ def test_randomised_model_fields_are_batched():
     import jax
 
     from urma_cli.env import EnvConfig
-    from urma_cli.env.mjx_backend import MjxConfig, MjxMultiRobotEnv
+    from urma_cli.env.mjx_env import MjxConfig, MjxMultiRobotEnv
 
     robot = _need(ROBOT)
     env = MjxMultiRobotEnv([robot], EnvConfig(envs_per_robot=2), seed=1, mjx_cfg=MjxConfig(bank_size=8))

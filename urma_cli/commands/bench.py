@@ -38,8 +38,8 @@ def bench_env_cmd(
                                      "steps, all randomisation on; compile time reported apart); auto: mjx when "
                                      "JAX runs on a GPU, else cpu."),
 ) -> None:
-    from ..env.bench import bench_env
-    from ..env.mjx_backend import resolve_backend
+    from ..bench.env_speed import bench_env
+    from ..env.factory import resolve_backend
     from ..registry import resolve_robot_set
 
     robot_list = resolve_robot_set(robots)
@@ -68,7 +68,7 @@ def bench_env_cmd(
 
 
 def _bench_mjx(robot_list, envs_per_robot: int, seconds: float, seed: int, json_out: bool) -> None:
-    from ..env.mjx_bench import bench_mjx_env
+    from ..bench.mjx_speed import bench_mjx_env
 
     err = Console(stderr=True)
     progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))

@@ -104,7 +104,7 @@ def register(app: typer.Typer) -> None:
         from ..evaluate.policy import Policy
         from ..evaluate.runs import refuse_pretrained_output, resolve_run
         from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
-        from ..env.mjx_backend import resolve_backend
+        from ..env.factory import resolve_backend
         from ..registry import resolve_robot_set
 
         note = err if as_json else console

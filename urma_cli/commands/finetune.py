@@ -55,7 +55,7 @@ def register(app: typer.Typer) -> None:
         from ..registry import resolve_robot_set
 
         if backend is not None:
-            from ..env.mjx_backend import resolve_backend
+            from ..env.factory import resolve_backend
 
             resolve_backend(backend)  # an unknown name fails before anything is built
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)

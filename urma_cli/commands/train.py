@@ -214,7 +214,7 @@ def register(app: typer.Typer) -> None:
                 return str(chosen)
 
             run_dir = Path(dist.agree(new_run_dir))
-        from ..env.mjx_backend import resolve_backend
+        from ..env.factory import resolve_backend
         from ..learn.stop import STOP
 
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)

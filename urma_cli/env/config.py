@@ -11,6 +11,8 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, fields, replace
 
+from urma_cli.errors import UrmaError
+
 # Observation value used for dropped (missing) observations: "set to 0" (paper, SPEC §7).
 # `urma eval --drop feet` writes this into the foot observations.
 MISSING = 0.0
@@ -29,6 +31,9 @@ GROUPS = (
     "observation_noise",
     "observation_dropout",
 )
+
+# The groups that change MjModel parameters (every environment then has its own model copy).
+MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen")
 
 
 @dataclass(frozen=True)
@@ -86,3 +91,17 @@ class EnvConfig:
 
     def to_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
+    """The arguments of a batched env (either backend): one or more distinct robots, at least
+    one environment per robot, a non-negative first environment index."""
+    if not robots:
+        raise UrmaError("the environment needs at least one robot")
+    names = [r.name for r in robots]
+    if len(set(names)) != len(names):
+        raise UrmaError(f"robot listed twice: {', '.join(sorted(n for n in set(names) if names.count(n) > 1))}")
+    if cfg.envs_per_robot < 1:
+        raise UrmaError("envs_per_robot must be >= 1")
+    if first_env < 0:
+        raise UrmaError("first_env must be >= 0")

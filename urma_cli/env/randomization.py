@@ -223,3 +223,21 @@ def sample_parameters(rng: np.random.Generator, n: int, nom: Nominal, spec: Rand
     else:
         p["delay"] = np.zeros(n, dtype=np.int64)
     return p
+
+
+def observation_noise_rows(specs: list[RandomizationSpec], envs_per_robot: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per-row observation noise scales [B, 4] (q, qdot, angular velocity, gravity) and dropout
+    probabilities [B, 2] (joint, foot) of ``envs_per_robot`` rows per robot; 0 where off."""
+    n = envs_per_robot
+    scale = np.zeros((n * len(specs), 4))
+    prob = np.zeros((n * len(specs), 2))
+    for i, spec in enumerate(specs):
+        rows = slice(i * n, (i + 1) * n)
+        if spec.on("observation_noise"):
+            g = spec.groups["observation_noise"]
+            scale[rows] = [float(g["joint_position"]), float(g["joint_velocity"]),
+                           float(g["angular_velocity"]), float(g["gravity"])]
+        if spec.on("observation_dropout"):
+            g = spec.groups["observation_dropout"]
+            prob[rows] = [float(g["joint_probability"]), float(g["foot_probability"])]
+    return scale, prob

@@ -14,6 +14,7 @@ from urma_cli.errors import UrmaError
 from urma_cli.registry import REWARD_TERMS, Robot
 
 from .randomization import Nominal
+from .task import TaskStatic
 
 MORPH_GROUP = {"quadruped": 0, "biped": 1, "humanoid": 1, "hexapod": 2, "other": 2}
 
@@ -135,3 +136,38 @@ def build_table(robot: Robot, physics) -> RobotTable:
         nominal_height=h_nom, height_termination=kind == "height", min_height=float(min_h),
         pairs=_pairs(robot, feet),
     )
+
+
+def padded_sizes(tables: list[RobotTable]) -> tuple[int, int, int]:
+    """(J_max, F_max, P_max) of a batch: most joints, feet (at least 1) and foot pairs (at least 1)."""
+    return (max(t.J for t in tables), max(max(t.F for t in tables), 1), max(max(len(t.pairs) for t in tables), 1))
+
+
+def batch_static(tables: list[RobotTable], envs_per_robot: int, curriculum_scale: float = 1.0) -> TaskStatic:
+    """The per-robot constants of ``envs_per_robot`` rows per robot (rows grouped by robot, in
+    the order of ``tables``), padded to :func:`padded_sizes` (numpy)."""
+    J, F, P = padded_sizes(tables)
+    n = envs_per_robot
+    B = n * len(tables)
+    s = TaskStatic(
+        joint_mask=np.zeros((B, J), bool), foot_real=np.zeros((B, F), bool), foot_mask=np.zeros((B, F), bool),
+        pair_left=np.zeros((B, P), np.int64), pair_right=np.zeros((B, P), np.int64),
+        pair_mask=np.zeros((B, P), bool), coefficients=np.zeros((B, len(REWARD_TERMS))),
+        curriculum_steps=np.zeros(B), nominal_height=np.zeros(B), height_kind=np.zeros(B, bool),
+        min_height=np.zeros(B))
+    for i, t in enumerate(tables):
+        rows = slice(i * n, (i + 1) * n)
+        s.joint_mask[rows, :t.J] = True
+        s.foot_real[rows, :t.F] = True
+        s.foot_mask[rows, :t.F] = t.foot_observations
+        p = len(t.pairs)
+        if p:
+            s.pair_left[rows, :p] = t.pairs[:, 0]
+            s.pair_right[rows, :p] = t.pairs[:, 1]
+            s.pair_mask[rows, :p] = True
+        s.coefficients[rows] = t.coefficients
+        s.curriculum_steps[rows] = t.curriculum_steps * curriculum_scale
+        s.nominal_height[rows] = t.nominal_height
+        s.height_kind[rows] = t.height_termination
+        s.min_height[rows] = t.min_height
+    return s

@@ -2,8 +2,17 @@
 
 Every function takes the array module ``xp`` (``numpy`` or ``jax.numpy``) first and uses only
 operations both provide (no in-place writes, no Python loops over environments), so the CPU
-backend and a later MJX backend share exactly this code. Random numbers are never drawn here:
-callers pass uniform samples in, which keeps the functions deterministic and jit-friendly.
+env (cpu_env.py) and the MJX env (mjx_env.py) share exactly this code. Random numbers are never
+drawn here: callers pass uniform samples in, which keeps the functions deterministic and
+jit-friendly.
+
+A policy step is composed here once for both backends: :func:`actions_to_targets` (actions ->
+PD targets, before the physics) and :func:`step_outcome` (after the physics: rewards,
+terminations, unstable masking, truncation, episode bookkeeping); :func:`observe` assembles the
+observation. Their inputs are small typed structs of ``[B, ...]`` arrays: :class:`TaskStatic`
+(per-robot constants, padded), :class:`SampledParams` (the randomised values the step reads),
+:class:`PhysicsResult` (what the physics produced) and :class:`TaskState` (what the task carries
+from step to step).
 
 Shapes: ``B`` environments, ``J`` joints (padded to J_max), ``F`` feet (padded to F_max),
 ``P`` left/right foot pairs. Quaternions are MuJoCo's (w, x, y, z). Velocities of the trunk are
@@ -43,7 +52,7 @@ the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 from urma_cli.registry import REWARD_TERMS
 
@@ -53,6 +62,7 @@ TRACKING_SIGMA = 0.25
 SOFT_LIMIT = 0.9
 AIR_TIME_TARGET = 0.5
 AIR_TIME_OBS_CLIP = 1.0
+ACTION_CLIP = 10.0   # actions are clipped to +-ACTION_CLIP (NaN -> 0) before they reach the PD targets
 
 OBS_SCALES = {
     "joint_pos": 1.0,
@@ -264,3 +274,190 @@ def terminations(xp, *, height_kind, trunk_contact, height, min_height):
 
 def truncations(xp, episode_step, episode_steps):
     return episode_step >= episode_steps
+
+
+def curriculum(xp, enabled: bool, global_step, curriculum_steps):
+    """The penalty factor per environment: :func:`curriculum_factor`, or 1 when the curriculum is off."""
+    if not enabled:
+        return xp.ones(curriculum_steps.shape[0])
+    return curriculum_factor(xp, global_step, curriculum_steps)
+
+
+# --------------------------------------------------------------------------- one policy step
+
+class TaskStatic(NamedTuple):
+    """Per-robot constants repeated over each robot's rows, padded to J_max / F_max / P_max."""
+
+    joint_mask: Any         # [B, J] bool, real joints
+    foot_real: Any          # [B, F] bool, feet that exist (rewards)
+    foot_mask: Any          # [B, F] bool, feet that are observed
+    pair_left: Any          # [B, P] int foot indices of the left/right pairs (T14)
+    pair_right: Any         # [B, P]
+    pair_mask: Any          # [B, P] bool
+    coefficients: Any       # [B, 14] REWARD_TERMS order
+    curriculum_steps: Any   # [B] ramp length T (rewards.yaml x EnvConfig.curriculum_scale)
+    nominal_height: Any     # [B]
+    height_kind: Any        # [B] bool, height termination (else trunk contact)
+    min_height: Any         # [B]
+
+
+class SampledParams(NamedTuple):
+    """The randomised per-environment values a step reads ([B, J] padded, or [B])."""
+
+    q_nominal: Any          # [B, J] seen nominal pose
+    sigma_a: Any            # [B] seen action scale
+    joint_offset: Any       # [B, J] unseen offset of the PD target
+    range_lo: Any           # [B, J] sampled joint range
+    range_hi: Any           # [B, J]
+    delay: Any              # [B] bool, hold the previous action for one step
+
+
+class PhysicsResult(NamedTuple):
+    """What a backend's physics produced for one policy step (unstable rows already reset to
+    their nominal state, joint velocities already clipped to the sampled limits)."""
+
+    q: Any                  # [B, J]
+    qd: Any                 # [B, J]
+    qd_prev: Any            # [B, J] joint velocities before the step
+    trunk_pos: Any          # [B, 3] world
+    trunk_quat: Any         # [B, 4] (w, x, y, z)
+    lin_vel_world: Any      # [B, 3]
+    ang_vel: Any            # [B, 3] trunk frame
+    contact: Any            # [B, F] bool, foot touched the floor during the step
+    trunk_contact: Any      # [B] bool
+    n_collisions: Any       # [B] bodies whose non-foot geoms touched the floor
+    tau_sq: Any             # [B, J] mean squared actuator force over the substeps
+    unstable: Any           # [B] bool
+
+
+class TaskState(NamedTuple):
+    """What the task carries from one policy step to the next."""
+
+    command: Any            # [B, 3]
+    last_action: Any        # [B, J]
+    air_time: Any           # [B, F] time since the last contact
+    episode_step: Any       # [B] int
+    episode_return: Any     # [B]
+
+
+class StepOutcome(NamedTuple):
+    """The task's verdict on one policy step (before any automatic reset)."""
+
+    reward: Any             # [B] (0 for unstable rows)
+    weighted: Any           # [B, 14] weighted terms in REWARD_TERMS order (0 for unstable rows)
+    terminated: Any         # [B] bool (unstable rows included)
+    truncated: Any          # [B] bool
+    done: Any               # [B] bool
+    xy_error: Any           # [B]
+    yaw_error: Any          # [B]
+    contact: Any            # [B, F] bool, real feet of stable rows
+    air_time: Any           # [B, F] after this step
+    episode_step: Any       # [B] steps of the episode including this one
+    episode_return: Any     # [B] return of the episode including this step
+    curriculum: Any         # [B] penalty factor used
+
+
+def actions_to_targets(xp, actions, joint_mask, params: SampledParams, last_action):
+    """Policy actions [B, J] -> (the action the task records, the PD position target).
+
+    NaN -> 0, +-inf and everything else clipped to +-ACTION_CLIP, padding joints 0; a delayed
+    row applies its previous action; target = q_nominal + sigma_a * applied + joint_offset."""
+    a = xp.clip(xp.nan_to_num(actions, nan=0.0, posinf=ACTION_CLIP, neginf=-ACTION_CLIP), -ACTION_CLIP, ACTION_CLIP)
+    a = xp.where(joint_mask, a, 0.0)
+    applied = xp.where(params.delay[:, None], last_action, a)
+    target = params.q_nominal + params.sigma_a[:, None] * applied + params.joint_offset
+    return a, target
+
+
+def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsResult, prev: TaskState,
+                 action, curriculum, dt: float, episode_steps: int) -> StepOutcome:
+    """Rewards, terminations and truncations of one policy step (paper table 2, SPEC §6).
+
+    Unstable rows count as terminated with reward 0 and zero weighted terms and errors; their
+    contacts, torques and previous velocities are ignored. ``action`` is the recorded action of
+    :func:`actions_to_targets`, ``curriculum`` [B] the penalty factor (:func:`curriculum`)."""
+    bad = phys.unstable
+    contact = phys.contact & ~bad[:, None] & static.foot_real
+    qd_prev = xp.where(bad[:, None], 0.0, phys.qd_prev)
+    tau_sq = xp.where(bad[:, None], 0.0, phys.tau_sq)
+    n_col = xp.where(bad, 0.0, phys.n_collisions)
+    lin_vel = quat_rotate_inverse(xp, phys.trunk_quat, phys.lin_vel_world)
+    height = phys.trunk_pos[:, 2]
+    new_air, air_prev = update_air_time(xp, contact, prev.air_time, dt)
+    terms = reward_terms(
+        xp, lin_vel=lin_vel, ang_vel=phys.ang_vel, command=prev.command, rp=roll_pitch(xp, phys.trunk_quat),
+        q=phys.q, q_nominal=params.q_nominal, range_lo=params.range_lo, range_hi=params.range_hi,
+        qd=phys.qd, qd_prev=qd_prev, tau_sq=tau_sq, action=action, last_action=prev.last_action,
+        joint_mask=static.joint_mask, height=height, nominal_height=static.nominal_height,
+        n_collisions=n_col, contact=contact, air_time_prev=air_prev, foot_mask=static.foot_real,
+        pair_left=static.pair_left, pair_right=static.pair_right, pair_mask=static.pair_mask, dt=dt)
+    reward, weighted = combine_rewards(xp, terms, static.coefficients, curriculum, dt)
+    xy_err, yaw_err = tracking_errors(xp, lin_vel, phys.ang_vel, prev.command)
+    terminated = terminations(xp, height_kind=static.height_kind, trunk_contact=phys.trunk_contact & ~bad,
+                              height=height, min_height=static.min_height) | bad
+    reward = xp.where(bad, 0.0, reward)
+    episode_step = prev.episode_step + 1
+    truncated = truncations(xp, episode_step, episode_steps) & ~terminated
+    return StepOutcome(
+        reward=reward, weighted=xp.where(bad[:, None], 0.0, weighted), terminated=terminated,
+        truncated=truncated, done=terminated | truncated, xy_error=xp.where(bad, 0.0, xy_err),
+        yaw_error=xp.where(bad, 0.0, yaw_err), contact=contact, air_time=new_air, episode_step=episode_step,
+        episode_return=prev.episode_return + reward, curriculum=curriculum)
+
+
+# --------------------------------------------------------------------------- one observation
+
+class ObservationInputs(NamedTuple):
+    """The state an observation is made of ([B, ...] padded)."""
+
+    q: Any                  # [B, J]
+    qd: Any                 # [B, J]
+    trunk_pos: Any          # [B, 3]
+    trunk_quat: Any         # [B, 4]
+    lin_vel_world: Any      # [B, 3]
+    ang_vel: Any            # [B, 3]
+    command: Any            # [B, 3]
+    last_action: Any        # [B, J]
+    contact: Any            # [B, F] bool
+    air_time: Any           # [B, F]
+    q_nominal: Any          # [B, J] seen nominal pose
+    general_vector: Any     # [B, 7] descriptors.general_vector
+
+
+class ObservationNoise(NamedTuple):
+    """Uniform samples in [0, 1) and per-row scales of the observation noise."""
+
+    u: Any                  # [B, 2 J + 6]: q (J), qdot (J), angular velocity (3), gravity (3)
+    scale: Any              # [B, 4] q, qdot, angular velocity, gravity
+
+
+class ObservationDropout(NamedTuple):
+    """Uniform samples in [0, 1) and per-row probabilities of dropping an entity's observation."""
+
+    u_joint: Any            # [B, J]
+    u_foot: Any             # [B, F]
+    p_joint: Any            # [B, 1]
+    p_foot: Any             # [B, 1]
+
+
+def observe(xp, s: ObservationInputs, static: TaskStatic, noise: ObservationNoise | None,
+            dropout_: ObservationDropout | None, missing: float):
+    """(joint_obs [B, J, 3], foot_obs [B, F, 2], general [B, 16], critic_general [B, 20]) with the
+    noise added and entities dropped (to ``missing``) where given; not yet cast or made finite."""
+    q, qd, ang = s.q, s.qd, s.ang_vel
+    grav = projected_gravity(xp, s.trunk_quat)
+    lin = quat_rotate_inverse(xp, s.trunk_quat, s.lin_vel_world)
+    if noise is not None:
+        J, u, sc = q.shape[1], noise.u, noise.scale
+        q = add_uniform_noise(xp, q, u[:, :J], sc[:, :1])
+        qd = add_uniform_noise(xp, qd, u[:, J:2 * J], sc[:, 1:2])
+        ang = add_uniform_noise(xp, ang, u[:, 2 * J:2 * J + 3], sc[:, 2:3])
+        grav = add_uniform_noise(xp, grav, u[:, 2 * J + 3:], sc[:, 3:4])
+    joint_obs = joint_observation(xp, q, qd, s.q_nominal, s.last_action, static.joint_mask)
+    foot_obs = foot_observation(xp, s.contact, s.air_time, static.foot_mask)
+    if dropout_ is not None:
+        joint_obs = dropout(xp, joint_obs, dropout_.u_joint, dropout_.p_joint, missing)
+        foot_obs = dropout(xp, foot_obs, dropout_.u_foot, dropout_.p_foot, missing)
+    general = general_observation(xp, ang, s.command, grav, s.general_vector)
+    critic = critic_observation(xp, lin, general, s.trunk_pos[:, 2], static.nominal_height)
+    return joint_obs, foot_obs, general, critic

@@ -22,12 +22,12 @@ Protocol (choices where SPEC is silent):
   into the env before each step and into the observation, so two runs (or two robots) are
   compared on exactly the same commands.
 - Backend (``EvalConfig.backend``): ``cpu`` (MuJoCo's C engine, float64) or ``mjx``
-  (:class:`~urma_cli.env.mjx_backend.MjxMultiRobotEnv`, float32, one jitted step; the first
+  (:class:`~urma_cli.env.mjx_env.MjxMultiRobotEnv`, float32, one jitted step; the first
   step compiles, 30-120 s on a CPU); ``auto``: mjx when JAX sees a GPU. The library default is
   ``cpu`` (``urma eval``'s is ``auto``). The loop is the same for both: commands are written
   with the envs' shared ``set_commands`` and the episode statistics come from the step info.
   With randomisation on, the MJX env draws from its bank of sampled parameter sets (see
-  mjx_backend), so ``--randomize`` numbers are comparable within one backend only.
+  mjx_env), so ``--randomize`` numbers are comparable within one backend only.
 - Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
   episode length (steps), fall rate (fraction of episodes that terminated before the cap),
   xy and yaw tracking errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env,
@@ -72,7 +72,7 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
-        from ..env.mjx_backend import resolve_backend
+        from ..env.factory import resolve_backend
 
         resolve_backend(self.backend)  # an unknown name is the user's error
 
@@ -93,12 +93,13 @@ def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float 
 def with_command(obs, command: np.ndarray):
     """``obs`` with the command columns of the actor and critic general observations replaced."""
     from ..env.task import OBS_SCALES
+    from ..env.types import critic_columns, general_columns
 
     c = (np.asarray(command) * OBS_SCALES["command"]).astype(np.float32)
     general = np.array(obs.general, copy=True)
-    general[:, 3:6] = c
+    general[:, general_columns("command")] = c
     critic = np.array(obs.critic_general, copy=True)
-    critic[:, 6:9] = c  # lin_vel(3) then the actor's 16 values
+    critic[:, critic_columns("command")] = c
     return obs._replace(general=general, critic_general=critic)
 
 
@@ -134,7 +135,7 @@ class RobotResult:
 def make_env(robots, cfg: EvalConfig):
     """The evaluation env of ``cfg.backend`` (CPU ``MultiRobotEnv`` or ``MjxMultiRobotEnv``)."""
     from ..env import EnvConfig
-    from ..env.mjx_backend import make_env as make_backend_env
+    from ..env.factory import make_env as make_backend_env
 
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
@@ -158,7 +159,7 @@ def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int,
 
 
 def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
-    from ..env.mjx_backend import resolve_backend
+    from ..env.factory import resolve_backend
 
     names = [r.name for r in robots]
     policy.bind(names, env.J_max, env.F_max)

@@ -163,7 +163,7 @@ def run_backend(config: dict[str, Any] | None) -> str:
 
 def _make_trainer(cfg, run_dir: Path, record: dict[str, Any], resume: bool, backend: str):
     """The trainer of ``backend`` whose env continues the parent's curriculum (and pads, on cpu)."""
-    from ..env.mjx_backend import resolve_backend
+    from ..env.factory import resolve_backend
     from ..learn.trainer import Trainer
 
     if resolve_backend(backend) == "cpu":

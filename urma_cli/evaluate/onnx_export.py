@@ -36,6 +36,7 @@ import numpy as np
 
 import descriptors
 
+from ..env.types import FOOT_DESC_DIM, FOOT_OBS_DIM, GENERAL_DIM, JOINT_DESC_DIM, JOINT_OBS_DIM, general_columns
 from ..errors import UrmaError
 
 OPSET = 17
@@ -47,6 +48,7 @@ GENERAL_LAYOUT = [
     "ang_vel_x", "ang_vel_y", "ang_vel_z", "command_vx", "command_vy", "command_yaw_rate",
     "gravity_x", "gravity_y", "gravity_z", "kp", "kd", "sigma_a", "mass", "length", "width", "height",
 ]
+assert len(GENERAL_LAYOUT) == GENERAL_DIM
 
 
 class _Graph:
@@ -131,16 +133,17 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
 
     p = _np_tree(actor)
     g = _Graph()
-    inputs = [helper.make_tensor_value_info("joint_obs", TensorProto.FLOAT, ["batch", J, 3]),
-              helper.make_tensor_value_info("joint_desc", TensorProto.FLOAT, ["batch", J, 23])]
+    inputs = [helper.make_tensor_value_info("joint_obs", TensorProto.FLOAT, ["batch", J, JOINT_OBS_DIM]),
+              helper.make_tensor_value_info("joint_desc", TensorProto.FLOAT, ["batch", J, JOINT_DESC_DIM])]
     zj, emb_j = _encoder(g, p["joint_encoder"], "joint_obs", "joint_desc", latent_j, emb_dim, "joint", layer_norm)
     if feet_observed and F > 0:
-        inputs += [helper.make_tensor_value_info("foot_obs", TensorProto.FLOAT, ["batch", F, 2]),
-                   helper.make_tensor_value_info("foot_desc", TensorProto.FLOAT, ["batch", F, 10])]
+        inputs += [helper.make_tensor_value_info("foot_obs", TensorProto.FLOAT, ["batch", F, FOOT_OBS_DIM]),
+                   helper.make_tensor_value_info("foot_desc", TensorProto.FLOAT, ["batch", F, FOOT_DESC_DIM])]
         zf, _ = _encoder(g, p["foot_encoder"], "foot_obs", "foot_desc", latent_f, emb_dim, "foot", layer_norm)
     else:  # all-false foot mask: the foot latent is zero (batch-sized through a zero MatMul)
-        zf = g.op("MatMul", ["general", g.const(np.zeros((16, latent_f * emb_dim), np.float32), "zero_feet")], "foot_z")
-    inputs.append(helper.make_tensor_value_info("general", TensorProto.FLOAT, ["batch", 16]))
+        zf = g.op("MatMul", ["general", g.const(np.zeros((GENERAL_DIM, latent_f * emb_dim), np.float32), "zero_feet")],
+                  "foot_z")
+    inputs.append(helper.make_tensor_value_info("general", TensorProto.FLOAT, ["batch", GENERAL_DIM]))
     x = g.op("Concat", ["general", zj, zf], "core_in", axis=1)
     x = g.dense(x, p["core_0"], "core_0")
     if layer_norm:
@@ -197,7 +200,8 @@ def robot_descriptions(robot) -> dict[str, np.ndarray]:
         obs = env.reset()
         J, F = len(robot.joints), len(robot.feet)
         return {"joint_desc": np.asarray(obs.joint_desc[0, :J]), "foot_desc": np.asarray(obs.foot_desc[0, :F]),
-                "general_vector": np.asarray(obs.general[0, 9:16]), "feet_observed": bool(obs.foot_mask[0, :F].any())}
+                "general_vector": np.asarray(obs.general[0, general_columns("general_vector")]),
+                "feet_observed": bool(obs.foot_mask[0, :F].any())}
     finally:
         env.close()
 
@@ -237,13 +241,16 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
     dj = {j["name"]: j for j in robot.description["joints"]}
     J, F = len(robot.joints), len(robot.feet)
     inputs = [
-        {"name": "joint_obs", "shape": ["batch", J, 3], "content": "per joint [q - q_nominal, qdot, previous action]"},
-        {"name": "joint_desc", "shape": ["batch", J, 23], "content": "descriptions.joint_desc (constant)"},
+        {"name": "joint_obs", "shape": ["batch", J, JOINT_OBS_DIM],
+         "content": "per joint [q - q_nominal, qdot, previous action]"},
+        {"name": "joint_desc", "shape": ["batch", J, JOINT_DESC_DIM], "content": "descriptions.joint_desc (constant)"},
     ]
     if desc["feet_observed"] and F:
-        inputs += [{"name": "foot_obs", "shape": ["batch", F, 2], "content": "per foot [contact, time since last contact]"},
-                   {"name": "foot_desc", "shape": ["batch", F, 10], "content": "descriptions.foot_desc (constant)"}]
-    inputs.append({"name": "general", "shape": ["batch", 16], "content": "observation.general.layout"})
+        inputs += [{"name": "foot_obs", "shape": ["batch", F, FOOT_OBS_DIM],
+                    "content": "per foot [contact, time since last contact]"},
+                   {"name": "foot_desc", "shape": ["batch", F, FOOT_DESC_DIM],
+                    "content": "descriptions.foot_desc (constant)"}]
+    inputs.append({"name": "general", "shape": ["batch", GENERAL_DIM], "content": "observation.general.layout"})
     return {
         "robot": robot.name,
         "display_name": robot.info.get("display_name", robot.name),
@@ -276,9 +283,10 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
                          "scales": [1.0, 1.0], "clip": [None, AIR_TIME_OBS_CLIP]},
             "general": {"layout": GENERAL_LAYOUT,
                         "scales": [OBS_SCALES["ang_vel"]] * 3 + [OBS_SCALES["command"]] * 3
-                        + [OBS_SCALES["gravity"]] * 3 + [1.0] * 7,
+                        + [OBS_SCALES["gravity"]] * 3 + [1.0] * descriptors.GENERAL_DIM,
                         "frames": "angular velocity and gravity (unit vector) in the trunk frame; command in "
-                                  "m/s, m/s, rad/s; the last 7 values are constant (descriptions.general_vector)"},
+                                  f"m/s, m/s, rad/s; the last {descriptors.GENERAL_DIM} values are constant "
+                                  "(descriptions.general_vector)"},
         },
         "descriptions": {
             "joint_layout": [[n, k] for n, k in descriptors.JOINT_COLUMNS],

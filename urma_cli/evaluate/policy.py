@@ -25,27 +25,14 @@ import numpy as np
 from ..errors import UrmaError
 from .runs import RunInfo
 
-ACTOR_GENERAL_DIM = 16   # ang_vel 3, command 3, gravity 3, general vector 7 (ARCHITECTURE.md)
-CRITIC_GENERAL_DIM = 20  # lin_vel 3 + actor general 16 + trunk height 1
-
-
 def zero_observation(batch: int, j: int, f: int):
     """An all-zero ``Observation`` of the given padded sizes (network initialisation)."""
-    import descriptors
-    from ..env import Observation
+    from ..env.types import Observation, observation_shapes
 
-    return Observation(
-        joint_obs=np.zeros((batch, j, 3), np.float32),
-        joint_desc=np.zeros((batch, j, descriptors.JOINT_DIM), np.float32),
-        joint_mask=np.ones((batch, j), bool),
-        foot_obs=np.zeros((batch, f, 2), np.float32),
-        foot_desc=np.zeros((batch, f, descriptors.FOOT_DIM), np.float32),
-        foot_mask=np.ones((batch, f), bool),
-        general=np.zeros((batch, ACTOR_GENERAL_DIM), np.float32),
-        critic_general=np.zeros((batch, CRITIC_GENERAL_DIM), np.float32),
-        robot_id=np.zeros(batch, np.int32),
-        morph_group=np.zeros(batch, np.int32),
-    )
+    shape = observation_shapes(batch, j, f)
+    masks = {"joint_mask": np.ones(shape["joint_mask"], bool), "foot_mask": np.ones(shape["foot_mask"], bool),
+             "robot_id": np.zeros(batch, np.int32), "morph_group": np.zeros(batch, np.int32)}
+    return Observation(**{k: masks[k] if k in masks else np.zeros(shape[k], np.float32) for k in Observation._fields})
 
 
 def pad_observation(obs, j_max: int, f_max: int, robot_id: np.ndarray | None = None):

@@ -3,7 +3,7 @@ jitted function on the accelerator, data-parallel over devices (``urma train --b
 
 :class:`MjxTrainer` is :class:`urma_cli.learn.trainer.Trainer` (run folder, config.yaml,
 metrics.csv, tensorboard, checkpoints, resume, Ctrl-C handling are all inherited) with the
-environment replaced by :class:`urma_cli.env.mjx_backend.MjxMultiRobotEnv` and ``iterate``
+environment replaced by :class:`urma_cli.env.mjx_env.MjxMultiRobotEnv` and ``iterate``
 replaced by one call of :func:`make_iteration_fn`'s function. Nothing of PPO is rewritten:
 the policy sampling and log-probabilities are :func:`ppo.gaussian_logp`, the advantages
 :func:`ppo.compute_gae`, the update :func:`ppo.make_update_fn` (traced inside the iteration).
@@ -128,7 +128,7 @@ class MjxTrainer(Trainer):
         import jax
 
         from ..env import EnvConfig
-        from ..env.mjx_backend import MjxMultiRobotEnv
+        from ..env.mjx_env import MjxMultiRobotEnv
         from . import ppo
 
         self.mesh = mesh if mesh is not None else distributed.make_mesh()

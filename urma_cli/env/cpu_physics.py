@@ -1,4 +1,5 @@
-"""MuJoCo C-engine physics of one robot's environments, stepped in batches by ``mujoco.rollout``.
+"""MuJoCo C-engine physics of one robot's environments, stepped in batches by ``mujoco.rollout``
+(the physics of the CPU env, cpu_env.py; the MJX bank, mjx_env.py, samples its models here too).
 
 Per robot: the model of ``model.xml`` (meshes dropped) plus sensors this module adds to the
 MjSpec, so that everything the task needs per substep is computed in C inside the rollout:
@@ -73,6 +74,33 @@ class RobotPhysics:
             base = spec.compile()
         except Exception as exc:
             raise UrmaError(f"MuJoCo cannot compile the model: {str(exc).splitlines()[0]}", path=path) from None
+        floor_name = self._find_floor(base)
+        self._find_joints(base)
+        self._find_trunk_and_feet(base)
+        self.model = model = self._compile_with_sensors(spec, base, floor_name)
+        self._state_layout(model)
+        # buffers
+        self.models: list[mujoco.MjModel] = [model] * n_envs  # rollout wants one per env
+        self.per_env_models = False
+        self.nthread = max(int(nthread), 1)
+        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
+        self.state = np.tile(self.state0, (n_envs, 1))
+        self.control = np.zeros((n_envs, substeps, self.nu))
+        self.out_state = np.zeros((n_envs, substeps, self.nstate))
+        self.out_sens = np.zeros((n_envs, substeps, self.nsens))
+        self.warmstart = np.zeros((n_envs, self.nv))
+        # nominal values read from the model (for randomisation)
+        self.trunk_mass0 = float(model.body_mass[self.trunk_body])
+        self.trunk_inertia0 = model.body_inertia[self.trunk_body].copy()
+        self.trunk_ipos0 = model.body_ipos[self.trunk_body].copy()
+        self.foot_size0 = model.geom_size[self.foot_geoms].copy()
+        self.geom_friction0 = model.geom_friction.copy()
+        self.geom_solref0 = model.geom_solref.copy()
+        self.total_mass0 = float(model.body_mass[1:].sum())
+
+    def _find_floor(self, base: mujoco.MjModel) -> str:
+        """``floor_geom`` (the first plane of the worldbody); returns its name."""
+        path = self.robot.model_path
         floors = _floor_geoms(base)
         if not floors:
             raise UrmaError("the model has no floor (a plane geom in the worldbody)", path=path)
@@ -80,7 +108,11 @@ class RobotPhysics:
         if not floor_name:
             raise UrmaError("the floor geom must be named", path=path)
         self.floor_geom = floors[0]
-        # joints / actuators in robot.yaml order
+        return floor_name
+
+    def _find_joints(self, base: mujoco.MjModel) -> None:
+        """Joint ids, qpos/dof addresses and actuators in robot.yaml order."""
+        robot, path = self.robot, self.robot.model_path
         self.joint_ids = np.array([self._id(base, mujoco.mjtObj.mjOBJ_JOINT, j) for j in robot.joints])
         self.qadr = base.jnt_qposadr[self.joint_ids].astype(np.int64)
         self.dadr = base.jnt_dofadr[self.joint_ids].astype(np.int64)
@@ -96,11 +128,15 @@ class RobotPhysics:
         self.act_ids = np.array(act, dtype=np.int64)
         if base.nu != len(act):
             raise UrmaError(f"model has {base.nu} actuators but robot.yaml lists {len(act)} joints", path=path)
+
+    def _find_trunk_and_feet(self, base: mujoco.MjModel) -> None:
+        """The trunk body and its free joint, foot geoms, collision geoms and collision bodies."""
+        robot = self.robot
         trunk_name = robot.info.get("trunk") or mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, 1)
         self.trunk_body = self._id(base, mujoco.mjtObj.mjOBJ_BODY, trunk_name)
         free = [j for j in range(base.njnt) if base.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         if not free or base.jnt_bodyid[free[0]] != self.trunk_body:
-            raise UrmaError(f"the trunk body '{trunk_name}' must carry the free joint", path=path)
+            raise UrmaError(f"the trunk body '{trunk_name}' must carry the free joint", path=robot.model_path)
         self.free_qadr = int(base.jnt_qposadr[free[0]])
         self.free_dadr = int(base.jnt_dofadr[free[0]])
         self.foot_geoms = np.array([self._id(base, mujoco.mjtObj.mjOBJ_GEOM, f["geom"]) for f in robot.feet], dtype=np.int64)
@@ -114,7 +150,11 @@ class RobotPhysics:
         # feet_on_body[k, f] = 1 if foot geom f belongs to collision body k (its contacts are subtracted)
         self.feet_on_body = np.array([[1.0 if int(base.geom_bodyid[g]) == b else 0.0 for g in self.foot_geoms]
                                       for b in bodies]).reshape(len(bodies), len(self.foot_geoms))
-        # sensors
+
+    def _compile_with_sensors(self, spec, base: mujoco.MjModel, floor_name: str) -> mujoco.MjModel:
+        """The model with the env's sensors (module docs) instead of the file's; sets ``sensors``."""
+        path = self.robot.model_path
+        bodies = [int(b) for b in self.collision_bodies]
         for sen in list(spec.sensors):
             spec.delete(sen)
         names = [mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_GEOM, int(g)) for g in self.foot_geoms]
@@ -142,7 +182,6 @@ class RobotPhysics:
         except Exception as exc:
             raise UrmaError(f"MuJoCo cannot compile the model with the env's sensors: {str(exc).splitlines()[0]}",
                             path=path) from None
-        self.model = model
         sid = lambda name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)  # noqa: E731
         adr = lambda name: int(model.sensor_adr[sid(name)])  # noqa: E731
         for i, b in enumerate(bodies):  # the sensors watch the bodies meant
@@ -153,7 +192,11 @@ class RobotPhysics:
             body=np.array([adr(f"_urma_body{i}") for i in range(len(bodies))], dtype=np.int64),
             actuator=np.array([adr(f"_urma_frc{i}") for i in range(len(self.act_ids))], dtype=np.int64),
         )
-        # state layout (mjSTATE_FULLPHYSICS = time, qpos, qvel, act, ...)
+        return model
+
+    def _state_layout(self, model: mujoco.MjModel) -> None:
+        """Indices into the mjSTATE_FULLPHYSICS vector (time, qpos, qvel, act, ...) and the
+        nominal state ``state0`` (qpos0: the nominal pose)."""
         spec_full = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
         self.nstate = mujoco.mj_stateSize(model, spec_full)
         self.time_i = 0
@@ -166,28 +209,9 @@ class RobotPhysics:
         self.qd_idx = self.qvel_i + self.dadr
         self.trunk_qpos_idx = slice(self.qpos_i + self.free_qadr, self.qpos_i + self.free_qadr + 7)
         self.trunk_qvel_idx = slice(self.qvel_i + self.free_dadr, self.qvel_i + self.free_dadr + 6)
-        # nominal state (qpos0 with the nominal pose)
         self.data0 = mujoco.MjData(model)
         self.state0 = np.empty(self.nstate)
         mujoco.mj_getState(model, self.data0, self.state0, spec_full)
-        # buffers
-        self.models: list[mujoco.MjModel] = [model] * n_envs  # rollout wants one per env
-        self.per_env_models = False
-        self.nthread = max(int(nthread), 1)
-        self.datas = [mujoco.MjData(model) for _ in range(self.nthread)]
-        self.state = np.tile(self.state0, (n_envs, 1))
-        self.control = np.zeros((n_envs, substeps, self.nu))
-        self.out_state = np.zeros((n_envs, substeps, self.nstate))
-        self.out_sens = np.zeros((n_envs, substeps, self.nsens))
-        self.warmstart = np.zeros((n_envs, self.nv))
-        # nominal values read from the model (for randomisation)
-        self.trunk_mass0 = float(model.body_mass[self.trunk_body])
-        self.trunk_inertia0 = model.body_inertia[self.trunk_body].copy()
-        self.trunk_ipos0 = model.body_ipos[self.trunk_body].copy()
-        self.foot_size0 = model.geom_size[self.foot_geoms].copy()
-        self.geom_friction0 = model.geom_friction.copy()
-        self.geom_solref0 = model.geom_solref.copy()
-        self.total_mass0 = float(model.body_mass[1:].sum())
 
     def _id(self, model, objtype, name) -> int:
         i = mujoco.mj_name2id(model, objtype, name)

@@ -25,10 +25,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from urma_cli.env import EnvConfig, MultiRobotEnv
 from urma_cli.registry import load_model
-
-from .config import EnvConfig
-from .env import MultiRobotEnv
 
 FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
 
@@ -127,7 +125,7 @@ def bench_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, threads: i
             k[0] += 1
             for b in batches:
                 b.prepare(i)
-            env._stepper.run(batches, cfg.substeps)
+            env.stepper.run(batches, cfg.substeps)
             for b in batches:
                 b.finish()
 

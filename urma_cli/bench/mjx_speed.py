@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from .config import EnvConfig
+from urma_cli.env import EnvConfig
 
 
 @dataclass
@@ -37,7 +37,7 @@ def bench_mjx_env(robots, envs_per_robot: int = 32, seconds: float = 5.0, seed: 
     import jax
     import jax.numpy as jnp
 
-    from .mjx_backend import MjxConfig, MjxMultiRobotEnv
+    from urma_cli.env.mjx_env import MjxConfig, MjxMultiRobotEnv
 
     env = MjxMultiRobotEnv(robots, EnvConfig(envs_per_robot=envs_per_robot), seed=seed,
                            mjx_cfg=MjxConfig(bank_size=bank_size))
