@@ -207,7 +207,7 @@ def test_com_centring_is_generic():
     """The centring acts on any point-foot robot whose CoM is off the support (a Solo12 leaning
     forward), on its hip pitch joints only, and leaves a centred robot alone."""
     from urma_cli.onboarding.balance import centre_com, hip_pitch_joints, hull_distance
-    from urma_cli.onboarding.mjcf_out import write_mjcf
+    from urma_cli.onboarding.models import structure_pinocchio
     from urma_cli.onboarding.pipeline import AddRobotOptions, nominal_pose
     from urma_cli.onboarding.structure import build
 
@@ -217,22 +217,16 @@ def test_com_centring_is_generic():
     q, _ = nominal_pose(src, AddRobotOptions(path=""), [])
     st = build(src, q, [], None, None, None)
     assert sorted(hip_pitch_joints(st)) == ["FL_HFE", "FR_HFE", "HL_HFE", "HR_HFE"]
-    import tempfile
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        p.write_text(write_mjcf("solo12", st, 3.0, 0.2, Path(tmp), []))
-        assert centre_com(p, st) is None  # the standing pose is already balanced
+    here = Path(".")
+    assert centre_com(structure_pinocchio("solo12", st, here), st) is None  # the standing pose is already balanced
     # Bolt (two point feet): the SRDF pose with the hips offset either way is brought back
     src = _source("package://bolt_description/robots/bolt.urdf")
     q, _ = nominal_pose(src, AddRobotOptions(path=""), [])
     results = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        for off in (-0.15, 0.15):
-            q2 = {**q, "FL_HFE": q["FL_HFE"] + off, "FR_HFE": q["FR_HFE"] + off}
-            st2 = build(src, q2, [], None, None, None)
-            p.write_text(write_mjcf("bolt", st2, 3.0, 0.2, Path(tmp), []))
-            results[off] = centre_com(p, st2)
+    for off in (-0.15, 0.15):
+        q2 = {**q, "FL_HFE": q["FL_HFE"] + off, "FR_HFE": q["FR_HFE"] + off}
+        st2 = build(src, q2, [], None, None, None)
+        results[off] = centre_com(structure_pinocchio("bolt", st2, here), st2)
     for off, c in results.items():
         assert c is not None and set(c.joints) == {"FL_HFE", "FR_HFE"}
         assert c.after < c.before and c.after <= 0.002

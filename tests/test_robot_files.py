@@ -174,10 +174,11 @@ def test_closed_chain_with_passive_ball_and_slide(tmp_path, monkeypatch, capsys)
     assert m.jnt_type[m.joint("FL_strut_slide").id] == mujoco.mjtJoint.mjJNT_SLIDE
     assert any("stay passive" in n for n in report["notes"])
     # at the nominal pose the loops are closed
-    from urma_cli.check import nominal_qpos
+    from urma_cli.check import robot_stance
+    from urma_cli.physics.stance import nominal_qpos
 
     d = mujoco.MjData(m)
-    d.qpos[:] = nominal_qpos(m, r)
+    d.qpos[:] = nominal_qpos(m, robot_stance(r))
     mujoco.mj_forward(m, d)
     eq_rows = d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY
     assert np.abs(d.efc_pos[eq_rows]).max() < 1e-5
@@ -218,9 +219,10 @@ def test_mimic_and_continuous_joints(tmp_path, monkeypatch, capsys):
     assert m.neq == 1 and m.eq_type[0] == mujoco.mjtEq.mjEQ_JOINT
     # the coupling holds in simulation: q_tail2 = 0.1 + 0.5 q_tail1 after moving the tail
     d = mujoco.MjData(m)
-    from urma_cli.check import nominal_qpos
+    from urma_cli.check import robot_stance
+    from urma_cli.physics.stance import nominal_qpos
 
-    d.qpos[:] = nominal_qpos(m, r)
+    d.qpos[:] = nominal_qpos(m, robot_stance(r))
     assert d.qpos[m.jnt_qposadr[tail2]] == pytest.approx(0.1)  # starts coupled
     ctrl = np.array(r.nominal_qpos)
     ctrl[r.joints.index("tail1_joint")] = 0.4

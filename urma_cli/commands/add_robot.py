@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shlex
 import time
 from typing import Optional
@@ -60,6 +61,8 @@ def add_robot(
     compiles in MuJoCo and MJX, and runs `urma check`'s own tests on it: can_stand in robot.yaml
     is their verdict (with higher gains tried where ours to choose), so the two commands agree.
     """
+    # the pipeline imports MuJoCo, Pinocchio and trimesh (measured: importing mujoco alone takes
+    # about 1 s): deferred so that `urma --help` and the other commands do not pay for it
     from ..onboarding.pipeline import AddRobotOptions
     from ..onboarding.pipeline import add_robot as run
 
@@ -76,20 +79,29 @@ def add_robot(
     with console.status("onboarding") as status:
         res = run(opts, progress=lambda msg: status.update(msg))
     seconds = time.perf_counter() - t0
-    st, info, desc = res.structure, res.info, res.description
     if json_out:
-        import json
+        typer.echo(json.dumps(_report(res, seconds), indent=2))
+    else:
+        console.print(_table(res, seconds))
 
-        typer.echo(json.dumps({
-            "name": res.name, "path": str(res.path), "morphology": st.morphology, "trunk": st.trunk,
-            "joints": info["joints"], "feet": [f["name"] for f in info["feet"]],
-            "foot_observations": info["foot_observations"], "mass": round(float(desc["mass"]), 4),
-            "size": [round(float(x), 4) for x in desc["size"]], "nominal_height": round(st.nominal_height, 4),
-            "pose": res.pose_source, "locked": sorted(st.locked), "control": res.control,
-            "scaffold": {"chosen": res.scaffold_chosen, "distance": res.scaffold_distance},
-            "can_stand": info["can_stand"], "stand": res.stand, "repairs": info["repairs"],
-            "notes": res.notes, "seconds": round(seconds, 3)}, indent=2))
-        return
+
+def _report(res, seconds: float) -> dict:
+    """The ``--json`` report of an add-robot result."""
+    st, info, desc = res.structure, res.info, res.description
+    return {
+        "name": res.name, "path": str(res.path), "morphology": st.morphology, "trunk": st.trunk,
+        "joints": info["joints"], "feet": [f["name"] for f in info["feet"]],
+        "foot_observations": info["foot_observations"], "mass": round(float(desc["mass"]), 4),
+        "size": [round(float(x), 4) for x in desc["size"]], "nominal_height": round(st.nominal_height, 4),
+        "pose": res.pose_source, "locked": sorted(st.locked), "control": res.control,
+        "scaffold": {"chosen": res.scaffold_chosen, "distance": res.scaffold_distance},
+        "can_stand": info["can_stand"], "stand": res.stand, "repairs": info["repairs"],
+        "notes": res.notes, "seconds": round(seconds, 3)}
+
+
+def _table(res, seconds: float) -> Table:
+    """The human-readable report of an add-robot result."""
+    st, info, desc = res.structure, res.info, res.description
     t = Table(title=f"{res.name}  →  {res.path}", show_header=False)
     t.add_column(style="bold")
     t.add_column()
@@ -115,7 +127,7 @@ def add_robot(
     for n in res.notes:
         t.add_row("[cyan]note[/]", n)
     t.add_row("time", f"{seconds:.2f} s")
-    console.print(t)
+    return t
 
 
 def register(app: typer.Typer) -> None:

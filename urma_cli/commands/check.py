@@ -99,7 +99,7 @@ def register(app: typer.Typer) -> None:
 
         Every test starts from the nominal pose at robot.yaml nominal_height. Exits 1 when any robot fails.
         """
-        from ..check import CheckConfig, check_robot
+        from ..check import CheckConfig, check_robot  # imports MuJoCo (about 1 s): only when run
 
         selected = _robots(robots, exclude)
         cfg = CheckConfig(seconds=seconds, mjx_step=mjx_step)

@@ -14,7 +14,7 @@ the trunk, which stays level. Chosen here (SPEC is silent):
   ``distance(CoM_xy, hull) + 1e-3 m/rad * |delta|`` (the small term picks the smallest turn
   when a whole interval reaches the hull), joint ranges respected;
 * CoM and foot frames from Pinocchio on the meshless model.xml (the same reader as
-  ``urma check``'s feed-forward, :func:`urma_cli.check.pinocchio_model`).
+  ``urma check``'s feed-forward, :func:`urma_cli.physics.statics.pinocchio_model`).
 
 Robots with a flat foot (box sole) or a CoM already inside the support are left unchanged.
 """
@@ -22,7 +22,6 @@ Robots with a flat foot (box sole) or a CoM already inside the support are left 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -83,9 +82,10 @@ def hip_pitch_joints(st: Structure) -> dict[str, float]:
     return out
 
 
-def centre_com(model_path: Path, st: Structure) -> Centring | None:
-    """The hip-pitch adjustment of :mod:`this module <.balance>` for the robot whose meshless
-    model.xml (written from ``st``) is ``model_path``; None when nothing is to be done."""
+def centre_com(pm, st: Structure) -> Centring | None:
+    """The hip-pitch adjustment of :mod:`this module <.balance>` for the robot whose Pinocchio
+    model (of the meshless model.xml written from ``st``, :func:`.models.structure_pinocchio`) is
+    ``pm``; None when nothing is to be done."""
     if not st.feet or any(f.geom.kind != "sphere" for f in st.feet):
         return None
     hips = hip_pitch_joints(st)
@@ -94,9 +94,6 @@ def centre_com(model_path: Path, st: Structure) -> Centring | None:
     import pinocchio as pin
     from scipy.optimize import minimize_scalar
 
-    from ..check import pinocchio_model
-
-    pm = pinocchio_model(model_path)
     pd = pm.createData()
     q0 = pin.neutral(pm)
     lo = {cj.name: cj.lower for cj in st.joints}

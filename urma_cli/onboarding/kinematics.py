@@ -1,8 +1,8 @@
 """The raw description data (SPEC §3) computed with Pinocchio in the nominal pose.
 
-The model is built from the source URDF with a free-flyer root, or (``fmt="model"``, MJCF
-sources) from the meshless model.xml written from the structure, the same reader as ``urma
-check`` (:func:`urma_cli.check.pinocchio_model`): MuJoCo resolves what the source file uses
+The model is built from the source URDF with a free-flyer root (:func:`urdf_pinocchio`), or
+(MJCF sources) from the meshless model.xml written from the structure, in memory, the same reader
+as ``urma check`` (:func:`.models.structure_pinocchio`): MuJoCo resolves what the source file uses
 (includes, classes, degrees, several joints in one body) and the description is that of the
 simulated model. Joints locked with ``--fix``
 are removed with ``pin.buildReducedModel`` at their nominal value. The trunk sits at the
@@ -21,22 +21,12 @@ from ..errors import UrmaError
 from .structure import Structure
 
 
-def _load(path: Path, fmt: str):
+def urdf_pinocchio(path: Path):
+    """Pinocchio's model of a URDF with a free-flyer root (one-line error when it cannot)."""
     import pinocchio as pin
 
     try:
-        if fmt == "urdf":
-            return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
-        if fmt == "model":
-            from ..check import pinocchio_model
-
-            return pinocchio_model(path)
-        model = pin.buildModelFromMJCF(str(path))
-        if model.njoints < 2 or model.joints[1].shortname() != "JointModelFreeFlyer":
-            model = pin.buildModelFromMJCF(str(path), pin.JointModelFreeFlyer(), "root")
-            if isinstance(model, tuple):
-                model = model[0]
-        return model
+        return pin.buildModelFromUrdf(str(path), pin.JointModelFreeFlyer())
     except Exception as exc:
         raise UrmaError(f"Pinocchio cannot read the model ({str(exc).splitlines()[0]})", path=path) from None
 
@@ -63,12 +53,13 @@ def _child_joints(model, names: list[str], controlled: set[str]) -> dict[str, in
     return count
 
 
-def describe(path: Path, fmt: str, st: Structure) -> dict:
-    """``joints`` (position, axis, child_joints) and ``feet`` (position) in the trunk frame;
-    ``fmt``: ``urdf`` (the source) or ``model`` (a model.xml written from ``st``)."""
+def describe(full, st: Structure, frames: str, path: Path) -> dict:
+    """``joints`` (position, axis, child_joints) and ``feet`` (position) in the trunk frame, from
+    the Pinocchio model ``full`` of the source URDF (``frames="urdf"``: :func:`urdf_pinocchio`)
+    or of the model.xml written from ``st`` (``frames="model"``); ``path`` is the source named in
+    errors."""
     import pinocchio as pin
 
-    full = _load(path, fmt)
     names = list(full.names)
     q_ref = pin.neutral(full)
     nominal = {j.name: j.nominal for j in [*st.passive, *st.joints]} | st.locked
@@ -109,7 +100,7 @@ def describe(path: Path, fmt: str, st: Structure) -> dict:
     out_feet = []
     for f in st.feet:
         # the foot geom is posed in the body frame: the top link's frame (URDF), the body (model)
-        top = st.bodies[f.body].top_link if fmt == "urdf" else st.bodies[f.body].name
+        top = st.bodies[f.body].top_link if frames == "urdf" else st.bodies[f.body].name
         if not model.existFrame(top):
             raise UrmaError(f"Pinocchio has no frame for link '{top}' (foot {f.name})", path=path)
         M = data.oMf[model.getFrameId(top)]

@@ -30,9 +30,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import mujoco
 import numpy as np
 
 from ..errors import UrmaError
+from ..registry import load_spec
 from .geometry import joint_motion, quat_to_mat, transform
 from .source import Equality, Inertial, Joint, Link, Shape, SourceRobot
 from .xmlsafe import check_depth, included_files, read_xml, xml_depth
@@ -44,8 +46,6 @@ VIRTUAL_SUFFIX = "_link"
 def read_velocity_limits(m, path: Path) -> dict[str, float]:
     """Joint velocity limits from ``<custom><numeric name="velocity_limit/<joint>" data="v"/>``
     (rad/s for hinges, m/s for slides; this project's convention, MJCF has no such field)."""
-    import mujoco
-
     out: dict[str, float] = {}
     for i in range(m.nnumeric):
         name = m.numeric(i).name
@@ -63,8 +63,6 @@ def read_velocity_limits(m, path: Path) -> dict[str, float]:
 
 
 def _compile(path: Path):
-    from ..registry import load_spec
-
     spec = load_spec(path, visual=True)  # meshes resolved against meshdir, package:// too
     try:
         return spec, spec.compile()
@@ -74,8 +72,6 @@ def _compile(path: Path):
 
 
 def _jtype(m, j: int) -> str:
-    import mujoco
-
     J = mujoco.mjtJoint
     return {int(J.mjJNT_FREE): "free", int(J.mjJNT_BALL): "ball", int(J.mjJNT_SLIDE): "slide"}.get(
         int(m.jnt_type[j]), "hinge")
@@ -90,7 +86,8 @@ def _check_tree(m, joints_of: dict[int, list[int]], path: Path) -> int:
     free joints inside the robot."""
     roots = [b for b in range(1, m.nbody) if m.body_parentid[b] == 0]
     if len(roots) != 1:
-        raise UrmaError(f"expected one robot under <worldbody>, found {len(roots)} bodies", path=path)
+        names = ", ".join(m.body(b).name or f"body {b}" for b in roots[:4]) + (" ..." if len(roots) > 4 else "")
+        raise UrmaError(f"expected one robot under <worldbody>, found {len(roots)} bodies ({names})", path=path)
     root = roots[0]
     for b, js in joints_of.items():
         free = [j for j in js if _jtype(m, j) == "free"]
@@ -105,8 +102,6 @@ def _check_tree(m, joints_of: dict[int, list[int]], path: Path) -> int:
 
 def _actuator_effort(m, a: int) -> float:
     """Largest joint torque actuator ``a`` can apply (0 when unbounded)."""
-    import mujoco
-
     gear = abs(float(m.actuator_gear[a, 0]))
     if m.actuator_forcelimited[a]:
         return float(np.abs(m.actuator_forcerange[a]).max()) * gear
@@ -117,8 +112,6 @@ def _actuator_effort(m, a: int) -> float:
 
 def _actuated(m, path: Path) -> dict[int, float]:
     """{joint id: torque limit (0 = none given)} of the joints joint actuators drive."""
-    import mujoco
-
     T = mujoco.mjtTrn
     out: dict[int, float] = {}
     for a in range(m.nu):
@@ -141,8 +134,6 @@ def _effort(m, j: int, actuator: float) -> float:
 
 
 def _shape(m, g: int, offset: np.ndarray) -> Shape | None:
-    import mujoco
-
     G = mujoco.mjtGeom
     T = transform(m.geom_pos[g] - offset, quat_to_mat(m.geom_quat[g]))
     t, s = int(m.geom_type[g]), m.geom_size[g]
@@ -246,8 +237,6 @@ def _chain(m, b: int, js: list[int], parent: str, child: str, origin: np.ndarray
 
 
 def _keyframes(m, joints: list[Joint]) -> dict[str, dict[str, float]]:
-    import mujoco
-
     out = {}
     for k in range(m.nkey):
         values = {}
@@ -262,8 +251,6 @@ def _keyframes(m, joints: list[Joint]) -> dict[str, dict[str, float]]:
 
 def _equalities(m, names: list[str], offsets: dict[int, np.ndarray], notes: list[str], path: Path) -> list[Equality]:
     """Joint couplings and connect (ball-socket) constraints; anything else refused."""
-    import mujoco
-
     E, O = mujoco.mjtEq, mujoco.mjtObj
     out = []
     for e in range(m.neq):

@@ -27,8 +27,9 @@ from xml.etree.ElementTree import Element, SubElement, indent, tostring
 
 import numpy as np
 
+from .bodies import VIRTUAL_INERTIA, Geom, principal_inertia
 from .geometry import joint_motion, mat_to_quat
-from .structure import VIRTUAL_INERTIA, ControlledJoint, Structure, principal_inertia
+from .structure import ControlledJoint, Structure
 
 TIMESTEP = 0.005
 CONE = "elliptic"
@@ -58,90 +59,111 @@ def _pose(el: Element, T: np.ndarray) -> None:
         el.set("quat", _v(q))
 
 
+class _MeshAssets:
+    """The ``<asset>`` meshes: one per (uri, scale), named after the file's stem (made unique);
+    a file outside a package is referenced relative to the robot folder ``dest_dir``."""
+
+    def __init__(self, asset: Element, dest_dir: Path):
+        self.asset, self.dest_dir = asset, dest_dir
+        self.names: dict[tuple[str, tuple], str] = {}
+
+    def name(self, uri: str, file: Path, scale) -> str:
+        key = (uri, tuple(scale))
+        if key not in self.names:
+            stem = "".join(c if c.isalnum() or c in "_-" else "_" for c in Path(uri).stem)
+            mname = stem
+            k = 1
+            while mname in self.names.values():
+                k += 1
+                mname = f"{stem}_{k}"
+            self.names[key] = mname
+            ref = uri
+            if not uri.startswith("package://"):
+                ref = os.path.relpath(file.resolve(), self.dest_dir.resolve())
+            attrs = {"name": mname, "file": ref, "inertia": "shell"}
+            if any(abs(s - 1) > 1e-12 for s in scale):
+                attrs["scale"] = _v(scale)
+            SubElement(self.asset, "mesh", **attrs)
+        return self.names[key]
+
+
+def _collision_geom(el: Element, g: Geom, foot: bool) -> None:
+    """A collision primitive (group 3; collides with the floor only; foot friction)."""
+    attrs = {}
+    if g.name:
+        attrs["name"] = g.name
+    attrs["type"] = g.kind
+    attrs["size"] = _v(g.size)
+    gel = SubElement(el, "geom", **attrs)
+    _pose(gel, g.pose)
+    gel.set("contype", "0")
+    gel.set("conaffinity", "1")
+    if foot:
+        for k, v in (POINT_FOOT if g.kind == "sphere" else SOLE_FOOT).items():
+            gel.set(k, v)
+    gel.set("group", "3")
+
+
+def _visual_geom(el: Element, mesh: str, T: np.ndarray) -> None:
+    """A visual mesh (group 2; no contacts, no mass)."""
+    gel = SubElement(el, "geom", type="mesh", mesh=mesh)
+    _pose(gel, T)
+    gel.set("contype", "0")
+    gel.set("conaffinity", "0")
+    gel.set("group", "2")
+    gel.set("mass", "0")
+
+
+def _body(st: Structure, i: int, parent_el: Element, cj: ControlledJoint | None, sites: list[tuple[str, np.ndarray]],
+          meshes: _MeshAssets, foot_geoms: set[int], repairs: list[str]) -> Element:
+    """Body ``i``: its pose (the trunk at the nominal height on a free joint), inertial, joint,
+    connect sites, collision and visual geoms."""
+    b = st.bodies[i]
+    el = SubElement(parent_el, "body", name=b.name)
+    if b.parent is None:
+        el.set("pos", _v([0, 0, st.nominal_height]))
+        SubElement(el, "freejoint", name="root")
+    else:
+        motion = _ref_motion(cj, st)
+        _pose(el, b.T_parent if motion is None else b.T_parent @ motion)
+    if b.virtual:
+        diag, V = np.full(3, VIRTUAL_INERTIA), np.eye(3)
+    else:
+        diag, V = principal_inertia(b.inertia, b.name, repairs)
+    ine = SubElement(el, "inertial", pos=_v(b.com), mass=_f(b.mass), diaginertia=_v(diag))
+    q = mat_to_quat(V)
+    if np.abs(q - [1, 0, 0, 0]).max() > 1e-9:
+        ine.set("quat", _v(q))
+    if cj is not None:
+        SubElement(el, "joint", **_joint_attrs(cj, st))
+    for name, pos in sites:
+        SubElement(el, "site", name=name, pos=_v(pos))
+    for g in b.geoms:
+        _collision_geom(el, g, id(g) in foot_geoms)
+    for v, T in b.visuals:
+        _visual_geom(el, meshes.name(v.uri, v.file, v.scale), T)
+    return el
+
+
 def write_mjcf(name: str, st: Structure, kp: float, kd: float, dest_dir: Path, repairs: list[str]) -> str:
-    """MJCF text. ``dest_dir`` (the final robot folder) is where relative mesh paths start."""
+    """MJCF text. ``dest_dir`` (the final robot folder) is where relative mesh paths start;
+    inertia repairs are appended to ``repairs``."""
     root = Element("mujoco", model=name)
     SubElement(root, "compiler", angle="radian", autolimits="true", inertiafromgeom="false")
     SubElement(root, "option", timestep=_f(TIMESTEP), integrator="implicitfast", cone=CONE,
                impratio=_f(IMPRATIO))
     foot_geoms = {id(f.geom) for f in st.feet}
     asset = SubElement(root, "asset")
-    meshes: dict[tuple[str, tuple], str] = {}
+    meshes = _MeshAssets(asset, dest_dir)
     world = SubElement(root, "worldbody")
     SubElement(world, "geom", name="floor", type="plane", size="0 0 0.05", contype="1", conaffinity="0",
                rgba="0.8 0.8 0.8 1")
-
-    def mesh_name(uri: str, file: Path, scale) -> str:
-        key = (uri, tuple(scale))
-        if key not in meshes:
-            stem = "".join(c if c.isalnum() or c in "_-" else "_" for c in Path(uri).stem)
-            mname = stem
-            k = 1
-            while mname in meshes.values():
-                k += 1
-                mname = f"{stem}_{k}"
-            meshes[key] = mname
-            ref = uri
-            if not uri.startswith("package://"):
-                ref = os.path.relpath(file.resolve(), dest_dir.resolve())
-            attrs = {"name": mname, "file": ref, "inertia": "shell"}
-            if any(abs(s - 1) > 1e-12 for s in scale):
-                attrs["scale"] = _v(scale)
-            SubElement(asset, "mesh", **attrs)
-        return meshes[key]
-
     joint_of = {j.body: j for j in [*st.joints, *st.passive]}
     sites = _connect_sites(st)
-
-    def emit(i: int, parent_el: Element) -> Element:
-        b = st.bodies[i]
-        el = SubElement(parent_el, "body", name=b.name)
-        cj = joint_of.get(i)
-        if b.parent is None:
-            el.set("pos", _v([0, 0, st.nominal_height]))
-            SubElement(el, "freejoint", name="root")
-        else:
-            motion = _ref_motion(cj, st)
-            _pose(el, b.T_parent if motion is None else b.T_parent @ motion)
-        if b.virtual:
-            diag, V = np.full(3, VIRTUAL_INERTIA), np.eye(3)
-        else:
-            diag, V = principal_inertia(b.inertia, b.name, repairs)
-        ine = SubElement(el, "inertial", pos=_v(b.com), mass=_f(b.mass), diaginertia=_v(diag))
-        q = mat_to_quat(V)
-        if np.abs(q - [1, 0, 0, 0]).max() > 1e-9:
-            ine.set("quat", _v(q))
-        if cj is not None:
-            SubElement(el, "joint", **_joint_attrs(cj, st))
-        for name, pos in sites.get(i, []):
-            SubElement(el, "site", name=name, pos=_v(pos))
-        for g in b.geoms:
-            attrs = {}
-            if g.name:
-                attrs["name"] = g.name
-            attrs["type"] = g.kind
-            attrs["size"] = _v(g.size)
-            gel = SubElement(el, "geom", **attrs)
-            _pose(gel, g.pose)
-            gel.set("contype", "0")
-            gel.set("conaffinity", "1")
-            if id(g) in foot_geoms:
-                for k, v in (POINT_FOOT if g.kind == "sphere" else SOLE_FOOT).items():
-                    gel.set(k, v)
-            gel.set("group", "3")
-        for v, T in b.visuals:
-            gel = SubElement(el, "geom", type="mesh", mesh=mesh_name(v.uri, v.file, v.scale))
-            _pose(gel, T)
-            gel.set("contype", "0")
-            gel.set("conaffinity", "0")
-            gel.set("group", "2")
-            gel.set("mass", "0")
-        return el
-
     todo = [(0, world)]
     while todo:  # depth first, children in order (iterative: any depth)
         i, parent_el = todo.pop()
-        el = emit(i, parent_el)
+        el = _body(st, i, parent_el, joint_of.get(i), sites.get(i, []), meshes, foot_geoms, repairs)
         todo.extend((c, el) for c in reversed(st.bodies[i].children))
     if not len(asset):
         root.remove(asset)

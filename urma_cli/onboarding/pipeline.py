@@ -25,31 +25,48 @@ structure again → for point-foot
 robots whose CoM is outside the support, the hip-pitch centring of :mod:`.balance` and the
 structure again → description (Pinocchio) → scaffold (:mod:`.scaffold`) → model.xml → for
 robots not in the paper's table (and without ``--kp``) the gravity floor on kp (scaffold
-module docstring; the model is written again with the raised gains) → MuJoCo/MJX compile →
+module docstring; the model is written with the raised gains) → MuJoCo/MJX compile →
 the verdict (``urma check``) → robot.yaml.
+
+The steps before the verdict measure the structure in memory (:mod:`.models`: MuJoCo's and
+Pinocchio's models of the model.xml text; the gravity floor's feed-forward reads the robot
+record as its YAML files will hold it); the staged folder (:mod:`.folder_write`) receives the
+robot's files only, which the verdict checks as ``urma check`` will.
 """
 
 from __future__ import annotations
 
 import contextlib
-import os
+import fnmatch
+import io
 import re
-import shutil
-import tempfile
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from ..errors import UrmaError
-from ..paths import registry_dir, resolve_uri
-from ..yamlio import dump_yaml
+from ..paths import registry_dir, resolve_uri, templates_dir
+from ..physics.stance import Stance
+from ..physics.statics import feedforward, meshless_spec, read_pinocchio
+from ..registry import MORPHOLOGIES, load_model, robot_names
+from ..yamlio import dump_yaml, load_yaml
+from .balance import centre_com
+from .folder_write import RobotFiles, check_out_dir, publish, staged
 from .geometry import package_uri, shape_points
-from .pose import clip_into, find_srdf, has_group_states, read_group_state
+from .kinematics import describe, urdf_pinocchio
+from .mjcf_in import read_mjcf
+from .mjcf_out import write_mjcf
+from .models import structure_pinocchio
+from .pose import MIN_LEGS, clip_into, find_srdf, has_group_states, leg_stance, read_group_state
+from .scaffold import SAG_MAX, ScaffoldResult, apply_gravity_floor, scaffold
+from .source import Joint, Link, Shape
 from .structure import Structure, build
+from .urdf import read_urdf
 from .verdict import decide, run_check
 from .xmlsafe import check_file, detect_format, outside_files, read_xml
+
 
 @dataclass
 class AddRobotOptions:
@@ -170,9 +187,6 @@ def _bbox(st: Structure) -> tuple[np.ndarray, np.ndarray]:
 
 def _display_name(name: str) -> str:
     """The paper's name for its robots (templates/paper_robots.yaml), else the registry name."""
-    from ..paths import templates_dir
-    from ..yamlio import load_yaml
-
     f = templates_dir() / "paper_robots.yaml"
     try:
         entry = (load_yaml(f).get("robots") or {}).get(name) or {} if f.is_file() else {}
@@ -197,186 +211,160 @@ def _symmetry_pairs(feet: list[dict]) -> list[list[str]]:
     return pairs
 
 
-def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
-    say = progress or (lambda msg: None)
+@dataclass
+class _Target:
+    """Where the robot goes, decided (and refused) before any work."""
+
+    file: Path
+    recorded: str  # how the source is recorded in robot.yaml
+    root_el: object  # the source's checked XML root
+    fmt: str  # "urdf" | "mjcf"
+    name: str
+    out_dir: Path
+    dest: Path
+
+
+def _target(opts: AddRobotOptions) -> _Target:
+    """The source read safely and the destination checked: refused early, one line each."""
     file, recorded = resolve_source(opts.path)
     root_el = read_xml(file, "URDF/MJCF")
     fmt = detect_format(file, root_el)
     name = _robot_name(opts.name, file)
     out_dir = Path(opts.out).expanduser() if opts.out else registry_dir()
-    _check_out_dir(out_dir)
+    check_out_dir(out_dir)
     dest = out_dir / name
-    # refuse early, before any work
-    from ..registry import robot_names
-
     if dest.exists() and not opts.force:
         raise UrmaError(f"robot '{name}' already exists (use --force to overwrite)", path=dest)
     if not opts.force and name in robot_names() and dest.resolve() != (registry_dir() / name).resolve():
         raise UrmaError(f"a robot named '{name}' is already in the registry (choose --name or use --force)")
-    if opts.morphology is not None:
-        from ..registry import MORPHOLOGIES
+    if opts.morphology is not None and opts.morphology not in MORPHOLOGIES:
+        raise UrmaError(f"--morphology must be one of {', '.join(MORPHOLOGIES)}")
+    return _Target(file, recorded, root_el, fmt, name, out_dir, dest)
 
-        if opts.morphology not in MORPHOLOGIES:
-            raise UrmaError(f"--morphology must be one of {', '.join(MORPHOLOGIES)}")
 
-    say(f"reading {fmt.upper()} {recorded}")
-    if fmt == "urdf":
-        from .urdf import read_urdf
-
-        src = read_urdf(file, root_el)
-    else:
-        from .mjcf_in import read_mjcf
-
-        src = read_mjcf(file, root_el)
-    notes: list[str] = _outside_notes(src)
-    _drop_collisions(src, opts.no_collision, notes)
-    _site_feet(src, opts.feet)
+def _structure(src, opts: AddRobotOptions, t: _Target, notes: list[str]) -> tuple[Structure, str]:
+    """The structure in its nominal pose, and where that pose came from: the source's pose, the
+    IK leg stance without one (4+ legs), the CoM centred over point feet (module docstring)."""
     nominal, pose_source = nominal_pose(src, opts, notes)
-    st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
-    if pose_source.startswith("heuristic"):  # no SRDF/keyframe: crouched IK stance for 4+ legs
-        stance = _leg_stance(name, st, dest)
+
+    def structure(q: dict[str, float]) -> Structure:
+        return build(src, q, opts.fix, opts.feet, opts.trunk, opts.morphology)
+
+    st = structure(nominal)
+    if pose_source.startswith("heuristic") and len(st.feet) >= MIN_LEGS:  # crouched IK stance for 4+ legs
+        stance = leg_stance(structure_pinocchio(t.name, st, t.dest), st)
         if stance is not None:
             nominal = _coupled({**nominal, **stance.joints}, src)
-            st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
+            st = structure(nominal)
             pose_source = (f"heuristic: legs by IK, feet below the hips at {stance.fraction:g} of the "
                            f"stretched depth")
             notes.append(f"nominal pose: {len(stance.depth)} legs solved by IK (feet below the hips at "
                          f"{stance.fraction:g} of the stretched depth, largest foot error "
                          f"{stance.residual * 1000:.1f} mm)")
-    centring = _centre_com(name, st, dest)
-    if centring is not None:
-        nominal = _coupled({**nominal, **centring.joints}, src)
-        st = build(src, nominal, opts.fix, opts.feet, opts.trunk, opts.morphology)
-        pose_source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
-        notes.append(f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put the "
-                     f"centre of mass over the point-foot support ({centring.before * 1000:.1f} mm outside "
-                     f"before, {centring.after * 1000:.1f} mm after)")
-    notes = st.notes + notes
-    if not st.total_mass > 0:
-        raise UrmaError("the robot has no mass", path=file)
+    if st.feet and all(f.geom.kind == "sphere" for f in st.feet):  # point feet: CoM over the support
+        centring = centre_com(structure_pinocchio(t.name, st, t.dest), st)
+        if centring is not None:
+            nominal = _coupled({**nominal, **centring.joints}, src)
+            st = structure(nominal)
+            pose_source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
+            notes.append(f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put "
+                         f"the centre of mass over the point-foot support ({centring.before * 1000:.1f} mm outside "
+                         f"before, {centring.after * 1000:.1f} mm after)")
+    return st, pose_source
 
-    say("computing the description with Pinocchio")
-    kin = _describe(name, file, fmt, st, dest)
-    lo, hi = _bbox(st)
-    size = hi - lo
-    mass = float(st.total_mass)
 
-    # ---- scaffold (a colleague's module; absent → control/rewards/randomization not written)
-    features = {"name": name, "morphology": st.morphology, "joints": len(st.joints), "mass": mass,
-                "size": [float(x) for x in size], "nominal_height": float(st.nominal_height)}
-    scaf = None
+def _kinematics(st: Structure, t: _Target) -> dict:
+    """:func:`.kinematics.describe` on the source URDF, or on the model.xml of an MJCF source."""
+    if t.fmt == "urdf":
+        return describe(urdf_pinocchio(t.file), st, "urdf", t.file)
     try:
-        from .scaffold import scaffold
-    except ImportError:
-        notes.append("scaffold module not available: control/rewards/randomization not written")
-    else:
-        scaf = scaffold(features, like=opts.like)
-    control = dict(scaf.control) if scaf is not None else {}
+        pm = structure_pinocchio(t.name, st, t.dest)
+    except Exception as exc:  # Pinocchio's reader: one line naming the source
+        raise UrmaError(f"Pinocchio cannot read the model ({str(exc).splitlines()[0]})", path=t.file) from None
+    return describe(pm, st, "model", t.file)
+
+
+def _description(st: Structure, kin: dict) -> dict:
+    """description.yaml: bounding box, mass, size, the joints and the feet (trunk frame)."""
+    lo, hi = _bbox(st)
+    joints = [{"name": cj.name, "position": kj["position"], "axis": kj["axis"], "child_joints": kj["child_joints"],
+               "nominal": cj.nominal, "torque_limit": cj.torque_limit, "velocity_limit": cj.velocity_limit,
+               "damping": cj.damping, "armature": cj.armature, "stiffness": cj.stiffness,
+               "friction": cj.friction, "range": [cj.lower, cj.upper]}
+              for cj, kj in zip(st.joints, kin["joints"])]
+    return {"bbox": {"min": lo, "max": hi}, "mass": float(st.total_mass), "size": hi - lo, "joints": joints,
+            "feet": [{"name": f["name"], "position": f["position"]} for f in kin["feet"]]}
+
+
+def _control(scaf: ScaffoldResult, opts: AddRobotOptions) -> dict:
+    """control.yaml: the scaffold's gains with ``--kp/--kd/--sigma-a`` applied."""
+    control = dict(scaf.control)
     for key, val in (("kp", opts.kp), ("kd", opts.kd), ("sigma_a", opts.sigma_a)):
         if val is not None:
             if not (np.isfinite(val) and val >= 0):
                 raise UrmaError(f"--{key.replace('_', '-')} must be a finite number >= 0")
             control[key] = float(val)
-    kp = float(control.get("kp", 20.0))
-    kd = float(control.get("kd", 0.5))
+    return control
 
-    joints_desc = []
-    for cj, kj in zip(st.joints, kin["joints"]):
-        joints_desc.append({
-            "name": cj.name, "position": kj["position"], "axis": kj["axis"], "child_joints": kj["child_joints"],
-            "nominal": cj.nominal, "torque_limit": cj.torque_limit, "velocity_limit": cj.velocity_limit,
-            "damping": cj.damping, "armature": cj.armature, "stiffness": cj.stiffness,
-            "friction": cj.friction, "range": [cj.lower, cj.upper],
-        })
-    description = {
-        "bbox": {"min": lo, "max": hi},
-        "mass": mass,
-        "size": size,
-        "joints": joints_desc,
-        "feet": [{"name": f["name"], "position": f["position"]} for f in kin["feet"]],
-    }
 
-    repairs = list(st.repairs)
-    from .mjcf_out import write_mjcf
-
-    xml = write_mjcf(name, st, kp, kd, dest, repairs)
-
-    feet_info = [{"name": f.name, "body": st.bodies[f.body].name, "geom": f.geom.name} for f in st.feet]
-    termination = dict(scaf.termination) if scaf is not None else None
-    info = {
-        "name": name,
-        "display_name": _display_name(name),
+def _robot_info(st: Structure, t: _Target, opts: AddRobotOptions, pose_source: str, description: dict,
+                scaf: ScaffoldResult) -> dict:
+    """robot.yaml up to the verdict (``can_stand``, ``stand_note``, ``repairs``, ``notes`` follow)."""
+    return {
+        "name": t.name,
+        "display_name": _display_name(t.name),
         "morphology": st.morphology,
         "held_out": bool(opts.held_out),
-        "source": {"file": recorded, "format": fmt, "pose": pose_source, "command": opts.command},
+        "source": {"file": t.recorded, "format": t.fmt, "pose": pose_source, "command": opts.command},
         "trunk": st.trunk,
         "joints": [j.name for j in st.joints],
-        "feet": feet_info,
+        "feet": [{"name": f.name, "body": st.bodies[f.body].name, "geom": f.geom.name} for f in st.feet],
         "foot_observations": bool(opts.foot_observations),
         "symmetry_pairs": _symmetry_pairs(description["feet"]),
         "nominal_pose": {j.name: j.nominal for j in st.joints},
         "nominal_height": float(st.nominal_height),
         "locked": dict(st.locked),
+        "termination": dict(scaf.termination),
     }
-    if termination is not None:
-        info["termination"] = termination
 
-    # ---- write into a temporary folder, check, rename into place -----------------------------
-    created = _make_dirs(out_dir)
-    try:
-        tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out_dir))
-    except OSError as exc:
-        _remove_dirs(created)
-        raise UrmaError(f"cannot write into the folder ({exc.strerror})", path=out_dir) from None
-    try:
-        (tmp / "model.xml").write_text(xml)
-        floor_applies = scaf is not None and not scaf.exact and opts.kp is None
-        if floor_applies:  # gravity floor on kp (scaffold module docstring)
-            say("gravity floor on kp (Pinocchio feed-forward)")
-            from .scaffold import SAG_MAX, apply_gravity_floor
 
-            tau_max = _max_feedforward_torque(tmp, info, description, control, scaf)
-            raised, factor = apply_gravity_floor(control, tau_max)
-            if factor > 1.0:
-                notes.append(f"kp raised from {control['kp']:g} to {raised['kp']:g} (kd {control['kd']:g} -> "
-                             f"{raised['kd']:g}): the nominal stance needs up to {tau_max:.3g} N m, "
-                             f"static sag <= {SAG_MAX:g} rad")
-                control = raised
-                kp, kd = float(control["kp"]), float(control["kd"])
-                xml = write_mjcf(name, st, kp, kd, dest, list(repairs))
-                (tmp / "model.xml").write_text(xml)
+def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
+    """The whole ``urma add-robot`` run (module docstring); returns what was written."""
+    say = progress or (lambda msg: None)
+    t = _target(opts)
+    say(f"reading {t.fmt.upper()} {t.recorded}")
+    src = read_urdf(t.file, t.root_el) if t.fmt == "urdf" else read_mjcf(t.file, t.root_el)
+    notes: list[str] = _outside_notes(src)
+    _drop_collisions(src, opts.no_collision, notes)
+    _site_feet(src, opts.feet)
+    st, pose_source = _structure(src, opts, t, notes)
+    notes = st.notes + notes
+    if not st.total_mass > 0:
+        raise UrmaError("the robot has no mass", path=t.file)
+    say("computing the description with Pinocchio")
+    description = _description(st, _kinematics(st, t))
+    scaf = scaffold({"name": t.name, "morphology": st.morphology, "joints": len(st.joints),
+                     "mass": float(st.total_mass), "size": [float(x) for x in description["size"]],
+                     "nominal_height": float(st.nominal_height)}, like=opts.like)
+    control = _control(scaf, opts)
+    repairs = list(st.repairs)
+    xml = write_mjcf(t.name, st, float(control.get("kp", 20.0)), float(control.get("kd", 0.5)), t.dest, repairs)
+    info = _robot_info(st, t, opts, pose_source, description, scaf)
+    floor_applies = not scaf.exact and opts.kp is None
+    if floor_applies:  # gravity floor on kp (scaffold module docstring)
+        say("gravity floor on kp (Pinocchio feed-forward)")
+        control = _gravity_floor(xml, info, description, control, t.dest, notes)
+    with staged(t.out_dir, t.name) as tmp:
+        files = RobotFiles(tmp, t.name, st, t.dest, repairs, info, description, control, scaf)
+        files.write(1.0)
         say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
         _compile_checks(tmp / "model.xml", opts.check_mjx)
         say("urma check (the same hold and zero-action tests)")
-        info.update(can_stand=True, stand_note="", repairs=repairs, notes=notes)  # the order of robot.yaml
-        files = _Folder(tmp, name, st, dest, repairs, info, description, control, scaf)
-        files.write(1.0)
-        verdict = decide(tmp, st, kp, tune=floor_applies, regain=files.write)
-        if verdict.kp_factor != 1.0:
-            control = files.control(verdict.kp_factor)
-            kp, kd = float(control["kp"]), float(control["kd"])
-            notes.append(f"kp raised x{verdict.kp_factor:g} to {kp:g} (kd {kd:g}) so that urma check's hold passes")
-        info["can_stand"] = verdict.can_stand
-        info["stand_note"] = verdict.note
-        files.write(verdict.kp_factor)
-        if not verdict.can_stand:  # what `urma check` will report for the folder as written
-            verdict.check = run_check(tmp)
-        stand = verdict.summary()
-        os.chmod(tmp, 0o755)
-        if dest.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{name}.old.", dir=out_dir))
-            os.replace(dest, old / name)
-            os.replace(tmp, dest)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, dest)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        _remove_dirs(created)
-        raise
+        stand, control = _verdict(files, st, floor_applies, notes)
+        publish(tmp, t.dest)
     return AddRobotResult(
-        name=name, path=dest, structure=st, description=description, control=control or None,
-        scaffold_chosen=scaf.chosen if scaf else None, scaffold_distance=scaf.distance if scaf else None,
+        name=t.name, path=t.dest, structure=st, description=description, control=control or None,
+        scaffold_chosen=scaf.chosen, scaffold_distance=scaf.distance,
         pose_source=pose_source, stand=stand, info=info, notes=notes)
 
 
@@ -394,41 +382,6 @@ def _robot_name(given: str | None, file: Path) -> str:
     return given
 
 
-def _check_out_dir(out_dir: Path) -> None:
-    """``--out`` must be a folder or a path that can become one (refused before any work)."""
-    p = out_dir
-    while not p.exists() and p != p.parent:
-        if p.is_symlink():
-            raise UrmaError("--out is a dangling symlink or a symlink loop", path=p)
-        p = p.parent
-    if not p.is_dir():
-        raise UrmaError("--out " + ("is a file, not a folder" if p == out_dir else f"cannot be made: {p} is a file"),
-                        path=out_dir)
-    if not os.access(p, os.W_OK | os.X_OK):
-        raise UrmaError(f"--out: no permission to write into {p}", path=out_dir)
-
-
-def _make_dirs(out_dir: Path) -> list[Path]:
-    """Create ``out_dir`` and its missing parents; returns those created (innermost first)."""
-    missing = []
-    p = out_dir
-    while not p.exists():
-        missing.append(p)
-        p = p.parent
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UrmaError(f"cannot create the folder ({exc.strerror})", path=out_dir) from None
-    return missing
-
-
-def _remove_dirs(created: list[Path]) -> None:
-    """Remove the folders :func:`_make_dirs` created, if still empty (a failed run leaves nothing)."""
-    for p in created:
-        with contextlib.suppress(OSError):
-            p.rmdir()
-
-
 def _outside_notes(src) -> list[str]:
     """A note for every file the source reads from outside its folder or package roots."""
     out = outside_files(src.path, src.files)
@@ -440,8 +393,6 @@ def _outside_notes(src) -> list[str]:
 
 def _site_feet(src, feet: list[str] | None) -> None:
     """``--feet`` naming an MJCF site: the site becomes a leaf link with a sphere of its size."""
-    from .source import Joint, Link, Shape
-
     for f in feet or []:
         if f in src.links or f not in src.sites:
             continue
@@ -454,8 +405,6 @@ def _site_feet(src, feet: list[str] | None) -> None:
 def _drop_collisions(src, patterns: list[str], notes: list[str]) -> None:
     """``--no-collision``: links matching a glob lose their collision shapes (mass, inertia and
     visuals stay), e.g. the 2 m test cylinder and box on simple_humanoid's pelvis."""
-    import fnmatch
-
     for p in patterns:
         hits = [n for n in src.links if fnmatch.fnmatchcase(n, p)]
         if not hits:
@@ -466,109 +415,53 @@ def _drop_collisions(src, patterns: list[str], notes: list[str]) -> None:
             src.links[n].shapes = []
 
 
-@dataclass
-class _Folder:
-    """The files of the robot folder being written, with the gains scaled by a factor."""
-
-    path: Path
-    name: str
-    st: Structure
-    dest: Path
-    repairs: list[str]
-    info: dict
-    description: dict
-    control_base: dict
-    scaf: object
-
-    def control(self, factor: float) -> dict:
-        from .scaffold import GRAVITY_KP_MAX, KD_BOUNDS
-
-        c = dict(self.control_base)
-        if factor != 1.0:  # the scaffold's bounds and rounding (apply_gravity_floor)
-            c["kp"] = round(min(float(c.get("kp", 20.0)) * factor, GRAVITY_KP_MAX), 4)
-            c["kd"] = round(min(float(c.get("kd", 0.5)) * factor, KD_BOUNDS[1]), 4)
-        return c
-
-    def write(self, factor: float) -> None:
-        from .mjcf_out import write_mjcf
-
-        c = self.control(factor)
-        scratch = list(self.repairs)  # the inertia repairs are recorded once, by the first write_mjcf
-        (self.path / "model.xml").write_text(
-            write_mjcf(self.name, self.st, float(c.get("kp", 20.0)), float(c.get("kd", 0.5)), self.dest, scratch))
-        (self.path / "robot.yaml").write_text(dump_yaml(self.info))
-        (self.path / "description.yaml").write_text(dump_yaml(self.description))
-        (self.path / "control.yaml").write_text(dump_yaml(c))
-        if self.scaf is not None:
-            (self.path / "rewards.yaml").write_text(dump_yaml(self.scaf.rewards))
-            (self.path / "randomization.yaml").write_text(dump_yaml(self.scaf.randomization))
+def _as_written(data):
+    """``data`` as its YAML file will hold it (numbers rounded as ``dump_yaml`` writes them), in
+    memory: what ``urma check`` reads back."""
+    return yaml.safe_load(dump_yaml(data))
 
 
-@contextlib.contextmanager
-def _scratch_model(name: str, st: Structure, dest: Path) -> Iterator[Path]:
-    """A meshless model.xml of ``st`` in a temporary folder (gains do not matter here)."""
-    from .mjcf_out import write_mjcf
-
-    with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "model.xml"
-        p.write_text(write_mjcf(name, st, 20.0, 0.5, dest, []))
-        yield p
-
-
-def _describe(name: str, file: Path, fmt: str, st: Structure, dest: Path) -> dict:
-    """:func:`.kinematics.describe` on the URDF, or on the model.xml of an MJCF source."""
-    from .kinematics import describe
-
-    if fmt == "urdf":
-        return describe(file, "urdf", st)
-    with _scratch_model(name, st, dest) as p:
-        return describe(p, "model", st)
+def _gravity_floor(xml: str, info: dict, description: dict, control: dict, dest: Path, notes: list[str]) -> dict:
+    """control.yaml with kp raised to the scaffold's gravity floor: the largest |joint torque|
+    holding the nominal stance (``urma check``'s feed-forward, on the model.xml text ``xml`` and
+    the robot record as written, in memory) over ``SAG_MAX``; a note when it is raised."""
+    spec = meshless_spec(xml)
+    model = spec.compile()
+    stance = Stance.from_record(_as_written(info), _as_written(description), dest)
+    ff = feedforward(model, stance, read_pinocchio(spec))
+    tau_max = float(np.max(np.abs(ff.tau))) if len(ff.tau) else 0.0
+    raised, factor = apply_gravity_floor(control, tau_max)
+    if factor <= 1.0:
+        return control
+    notes.append(f"kp raised from {control['kp']:g} to {raised['kp']:g} (kd {control['kd']:g} -> "
+                 f"{raised['kd']:g}): the nominal stance needs up to {tau_max:.3g} N m, "
+                 f"static sag <= {SAG_MAX:g} rad")
+    return raised
 
 
-def _leg_stance(name: str, st: Structure, dest: Path):
-    """:func:`.pose.leg_stance` on a scratch meshless model.xml of ``st``."""
-    from .pose import MIN_LEGS, leg_stance
-
-    if len(st.feet) < MIN_LEGS:
-        return None
-    with _scratch_model(name, st, dest) as p:
-        return leg_stance(p, st)
-
-
-def _centre_com(name: str, st: Structure, dest: Path):
-    """:func:`.balance.centre_com` on a scratch meshless model.xml of ``st``."""
-    from .balance import centre_com
-
-    if not st.feet or any(f.geom.kind != "sphere" for f in st.feet):
-        return None
-    with _scratch_model(name, st, dest) as p:
-        return centre_com(p, st)
-
-
-def _max_feedforward_torque(folder: Path, info: dict, description: dict, control: dict, scaf) -> float:
-    """Largest |joint torque| holding the nominal stance (``urma check``'s feed-forward) of the
-    robot folder being written (files written provisionally; the caller rewrites them)."""
-    from ..check import compute_feedforward
-    from ..registry import load_model, load_robot
-
-    (folder / "robot.yaml").write_text(dump_yaml({**info, "can_stand": True}))
-    (folder / "description.yaml").write_text(dump_yaml(description))
-    (folder / "control.yaml").write_text(dump_yaml(control))
-    (folder / "rewards.yaml").write_text(dump_yaml(scaf.rewards))
-    (folder / "randomization.yaml").write_text(dump_yaml(scaf.randomization))
-    robot = load_robot(folder)
-    ff = compute_feedforward(robot, load_model(robot.model_path, visual=False))
-    return float(np.max(np.abs(ff.tau))) if len(ff.tau) else 0.0
+def _verdict(files: RobotFiles, st: Structure, tune: bool, notes: list[str]) -> tuple[dict, dict]:
+    """``can_stand`` and ``stand_note`` from ``urma check`` on the staged folder (:mod:`.verdict`,
+    higher gains tried when ``tune``), written into it; returns (the stand summary, control)."""
+    info = files.info
+    info.update(can_stand=True, stand_note="", repairs=files.repairs, notes=notes)  # the order of robot.yaml
+    files.write(1.0)
+    verdict = decide(files.path, st, float(files.control_base.get("kp", 20.0)), tune=tune, regain=files.write)
+    control = files.control(verdict.kp_factor)
+    if verdict.kp_factor != 1.0:
+        notes.append(f"kp raised x{verdict.kp_factor:g} to {float(control['kp']):g} (kd {float(control['kd']):g}) "
+                     "so that urma check's hold passes")
+    info["can_stand"] = verdict.can_stand
+    info["stand_note"] = verdict.note
+    files.write(verdict.kp_factor)
+    if not verdict.can_stand:  # what `urma check` will report for the folder as written
+        verdict.check = run_check(files.path)
+    return verdict.summary(), control
 
 
 def _compile_checks(model_path: Path, mjx: bool) -> None:
-    from ..registry import load_model
-
+    """The written model.xml compiles in MuJoCo and, with ``mjx``, MJX accepts it."""
     m = load_model(model_path, visual=False)
     if mjx:
-        import contextlib
-        import io
-
         try:
             with contextlib.redirect_stdout(io.StringIO()):  # mjx prints "Failed to import warp"
                 from mujoco import mjx as _mjx

@@ -161,7 +161,7 @@ def _skew(v: np.ndarray) -> np.ndarray:
     return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
 
-def leg_stance(model_path: Path, st, fraction: float | None = None) -> Stance | None:
+def leg_stance(pm, st, fraction: float | None = None) -> Stance | None:
     """The crouched stance of a many-legged robot without a reference pose.
 
     For every leg (the hinge joints on the chain trunk → foot, from :mod:`.structure`'s feet):
@@ -169,8 +169,8 @@ def leg_stance(model_path: Path, st, fraction: float | None = None) -> Stance | 
     x, at the lateral position (trunk y) of the leg's second joint (the leg's built-in hip
     offset, so the abduction joint stays near 0), at ``fraction`` of the stretched depth below
     the hip. The stretched depth is measured: the same IK towards a point far below the hip.
-    The IK (damped least squares, Pinocchio, on the meshless model.xml ``model_path`` written
-    from ``st``) keeps every leg joint within :data:`RANGE_BAND` of its range; it starts from
+    The IK (damped least squares, Pinocchio, on ``pm``: Pinocchio's model of the meshless
+    model.xml written from ``st``, :func:`.models.structure_pinocchio`) keeps every leg joint within :data:`RANGE_BAND` of its range; it starts from
     both the current pose and the middle of the ranges and keeps the solution whose joint values
     are nearest to the middle (that picks the knee direction the limits allow). None when the
     robot has fewer than :data:`MIN_LEGS` feet or a foot cannot be found in the model.
@@ -178,12 +178,9 @@ def leg_stance(model_path: Path, st, fraction: float | None = None) -> Stance | 
     """
     import pinocchio as pin
 
-    from ..check import pinocchio_model
-
     if len(st.feet) < MIN_LEGS:
         return None
     fraction = STANCE_FRACTION if fraction is None else float(fraction)
-    pm = pinocchio_model(model_path)
     pd = pm.createData()
     q0 = pin.neutral(pm)
     q0[:7] = [0, 0, 0, 0, 0, 0, 1]

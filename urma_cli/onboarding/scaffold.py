@@ -47,7 +47,7 @@ Gravity floor on kp (robots that are not in ``paper_robots.yaml``; applied by ad
     The scaled kp above is a similarity guess; it can be too soft for a heavy robot (Unitree
     B1 and HyQ scaled to kp 77 and 94 could not hold their stance). After the model is
     written, add-robot computes the feed-forward joint torques that hold the nominal pose with
-    the weight spread over the feet (``urma_cli.check.compute_feedforward``: Pinocchio gravity
+    the weight spread over the feet (``urma_cli.physics.statics.feedforward``: Pinocchio gravity
     torques minus the foot-force Jacobian terms, the same function ``urma check`` uses) and
     raises kp to ``kp >= max_j |tau_j| / SAG_MAX`` with ``SAG_MAX = 0.15 rad``: under PD alone
     no joint sags more than 0.15 rad from its nominal angle at the nominal stance
@@ -74,7 +74,7 @@ from typing import Any
 
 from ..errors import UrmaError
 from ..paths import templates_dir
-from ..registry import MORPHOLOGIES, REWARD_TERMS
+from ..registry import MORPHOLOGIES, REWARD_TERMS, load_robot, robot_names, robot_path
 from ..yamlio import load_yaml
 
 PAPER_FILE = "paper_robots.yaml"
@@ -172,8 +172,6 @@ _REGISTRY_FILES = ("robot.yaml", "description.yaml", "control.yaml", "rewards.ya
 @lru_cache(maxsize=256)
 def _registry_entry(path: str, signature: tuple) -> KnownRobot | None:
     """One registry folder as a KnownRobot (None when unreadable); cached on the files' stats."""
-    from ..registry import load_robot
-
     try:
         r = load_robot(Path(path))
         ctl, rew = r.control, r.rewards
@@ -202,8 +200,6 @@ def _signature(folder: Path) -> tuple:
 def registry_robots(exclude: str | None = None) -> dict[str, KnownRobot]:
     """Registry robots (not named like a paper robot nor like ``exclude``), alphabetical;
     folders that cannot be read are skipped."""
-    from ..registry import robot_names, robot_path
-
     paper = paper_robots()
     out: dict[str, KnownRobot] = {}
     for name in robot_names():

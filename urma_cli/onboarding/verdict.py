@@ -1,6 +1,6 @@
 """One verdict: ``add-robot`` decides ``can_stand`` with the very test ``urma check`` runs.
 
-The robot folder being written (all files, ``can_stand: true`` provisionally) is checked with
+The robot folder being written (all files, ``can_stand: true`` until the verdict) is checked with
 :func:`urma_cli.check.check_robot` and the default :class:`~urma_cli.check.CheckConfig` (the
 10 s hold with the feed-forward, the zero-action test, compile), exactly as ``urma check`` runs
 it. It stands when the hold and zero-action tests pass. When they fail and the gains are ours to
@@ -12,8 +12,9 @@ its bound), never when the feed-forward exceeds the torque limits or the
 centre of mass is off the support (no gain fixes those). Otherwise ``can_stand: false`` with the
 computed reason: the check's first failure, and whether 10x stiffer PD without torque limits
 holds the pose for a second (a gain problem) or not (a model problem), for two-legged robots on
-soles the inverted-pendulum numbers. A robot on two point feet is ``can_stand: false`` even when
-it holds: its support is a line, statically unstable in pitch. With the verdict written, the
+soles the inverted-pendulum numbers (:func:`stiff_hold`: ``urma check``'s hold run,
+:func:`urma_cli.physics.hold.simulate`, with stiffened gains). A robot on two point feet is
+``can_stand: false`` even when it holds: its support is a line, statically unstable in pitch. With the verdict written, the
 check is run once more as ``urma check`` will run it (for ``can_stand: false`` a 0.5 s hold and
 only numerics in the zero-action test) and its result is reported, so the two commands agree.
 """
@@ -26,6 +27,11 @@ from pathlib import Path
 
 import numpy as np
 
+from ..check import CheckConfig, check_robot, compute_feedforward, robot_stance
+from ..physics.hold import simulate, stays_up, stiffened
+from ..physics.stance import actuator_joints, nominal_ctrl
+from ..registry import Robot, load_model, load_robot
+from .scaffold import GRAVITY_KP_MAX
 from .structure import Structure
 
 MAX_KP_FACTOR = 4.0
@@ -51,21 +57,15 @@ class Verdict:
 
 def run_check(folder: Path):
     """``urma check FOLDER`` (default configuration) on a robot folder."""
-    from ..check import CheckConfig, check_robot
-    from ..registry import load_robot
-
     return check_robot(load_robot(folder), CheckConfig())
 
 
 def _ctrl_factor(folder: Path) -> float | None:
     """kp factor that brings ``q_nominal + tau_ff / kp`` inside ctrlrange (5 % margin)."""
-    from ..check import actuator_joints, compute_feedforward
-    from ..registry import load_model, load_robot
-
     robot = load_robot(folder)
     model = load_model(robot.model_path)
     ff = compute_feedforward(robot, model)
-    act, _, _ = actuator_joints(model, robot)
+    act, _, _ = actuator_joints(model, robot_stance(robot))
     lo, hi = model.actuator_ctrlrange[act].T
     q, dq = robot.nominal_qpos, ff.delta_q
     room = np.where(dq > 0, hi - q, q - lo)
@@ -86,8 +86,6 @@ def _hopeless(check) -> bool:
 def kp_factors(folder: Path, check, kp: float) -> list[float]:
     """The gain factors worth trying, ascending, at most three (kp stays <= the scaffold's
     GRAVITY_KP_MAX)."""
-    from .scaffold import GRAVITY_KP_MAX
-
     if _hopeless(check):
         return []
     top = min(MAX_KP_FACTOR, GRAVITY_KP_MAX / kp) if kp > 0 else 1.0
@@ -149,33 +147,20 @@ def _fall_note(check, folder: Path, st: Structure, kp: float, tried: list[float]
         why = "; point feet cannot balance statically"
     else:
         why = ("; stands with 10x stiffer PD: statically unstable at these gains (needs the policy)"
-               if stiff_hold(folder / "model.xml", folder) else "; falls even with 10x stiffer PD")
+               if stiff_hold(load_robot(folder)) else "; falls even with 10x stiffer PD")
     return f"fails urma check's {check.seconds:g} s hold ({first}){also}{why}{pendulum_note(st, kp)}"
 
 
-def stiff_hold(model_path: Path, folder: Path, seconds: float = STIFF_SECONDS) -> bool:
-    """PD alone, 10x stiffer and without torque limits, holds the nominal pose for ``seconds``
-    (trunk above half its start height, tilted less than 25 deg): the model can stand, the gains
-    cannot hold it."""
-    import mujoco
-
-    from ..check import nominal_qpos, trunk_body_id
-    from ..registry import load_model, load_robot
-
-    robot = load_robot(folder)
-    m = load_model(model_path, visual=False)
-    m.actuator_gainprm[:, 0] *= 10
-    m.actuator_biasprm[:, 1:3] *= 10
-    m.actuator_forcelimited[:] = 0
-    d = mujoco.MjData(m)
-    d.qpos[:] = nominal_qpos(m, robot)
-    d.ctrl[:] = robot.nominal_qpos  # actuators follow robot.yaml joints (schema)
-    mujoco.mj_forward(m, d)
-    trunk = trunk_body_id(m, robot)
-    h0 = float(d.xpos[trunk, 2])
-    mujoco.mj_step(m, d, nstep=int(round(seconds / m.opt.timestep)))
-    tilt = float(np.degrees(np.arccos(np.clip(d.xmat[trunk, 8], -1, 1))))
-    return bool(np.all(np.isfinite(d.qpos)) and d.xpos[trunk, 2] > 0.5 * h0 and tilt < 25.0)
+def stiff_hold(robot: Robot, seconds: float = STIFF_SECONDS) -> bool:
+    """PD alone, 10x stiffer (kp and kd) and without torque limits, holds the nominal pose for
+    ``seconds``: the model can stand, the gains cannot hold it. It is ``urma check``'s hold run
+    (:func:`urma_cli.physics.hold.simulate`) on the stiffened model, judged by
+    :func:`~urma_cli.physics.hold.stays_up` (the run stays sane, the trunk ends above half its
+    start height and tilted less than 25 deg): a coarser question than the hold test's 10 % band
+    (does the robot stay up at all), asked of a robot that already failed it."""
+    stance = robot_stance(robot)
+    m = stiffened(load_model(robot.model_path, visual=False), kp=10.0, kd=10.0, force_limits=False)
+    return stays_up(simulate(m, stance, nominal_ctrl(m, stance), seconds))
 
 
 def pendulum_note(st: Structure, kp: float) -> str:
