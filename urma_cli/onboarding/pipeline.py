@@ -28,6 +28,18 @@ robots not in the paper's table (and without ``--kp``) the gravity floor on kp (
 module docstring; the model is written with the raised gains) → MuJoCo/MJX compile →
 the verdict (``urma check``) → robot.yaml.
 
+Other poses when the heuristic one cannot stand (chosen here): a pose add-robot chose itself
+(never an SRDF group_state, a keyframe or ``--pose``) that fails the verdict, gain raising
+included, is followed by the other heuristic poses, each carried through the same steps from
+the structure on (description, scaffold, gravity floor, model.xml, the same verdict): for 4+
+legs the IK stance at 0.9 (more stretched: less knee torque), at 0.7 (more crouched: a
+stretched leg folds), then the zero pose clipped into range (:data:`.pose.ALT_FRACTIONS`); at
+most :data:`MAX_EXTRA_POSES`. The first that stands is kept; when none does, the first pose is
+kept with ``can_stand: false``. ``source.pose``, ``stand_note`` and the report (``stand.pose``,
+``stand.poses_tried``) name the pose kept and the others tried with urma check's first failure
+of each. A robot whose first verdict stands, or whose pose came from its source, is written as
+before. Robots with fewer than 4 feet have one heuristic (the zero pose) and nothing to try.
+
 The steps before the verdict measure the structure in memory (:mod:`.models`: MuJoCo's and
 Pinocchio's models of the model.xml text; the gravity floor's feed-forward reads the robot
 record as its YAML files will hold it); the staged folder (:mod:`.folder_write`) receives the
@@ -39,7 +51,9 @@ from __future__ import annotations
 import contextlib
 import fnmatch
 import io
+import itertools
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -59,12 +73,13 @@ from .kinematics import describe, urdf_pinocchio
 from .mjcf_in import read_mjcf
 from .mjcf_out import write_mjcf
 from .models import structure_pinocchio
-from .pose import MIN_LEGS, clip_into, find_srdf, has_group_states, leg_stance, read_group_state
+from .pose import (ALT_FRACTIONS, MIN_LEGS, STANCE_FRACTION, clip_into, find_srdf, has_group_states, leg_stance,
+                   read_group_state)
 from .scaffold import SAG_MAX, ScaffoldResult, apply_gravity_floor, scaffold
 from .source import Joint, Link, Shape
 from .structure import Structure, build
 from .urdf import read_urdf
-from .verdict import decide, run_check
+from .verdict import Verdict, decide, fall_note, first_reason, run_check
 from .xmlsafe import check_file, detect_format, outside_files, read_xml
 
 
@@ -242,35 +257,59 @@ def _target(opts: AddRobotOptions) -> _Target:
     return _Target(file, recorded, root_el, fmt, name, out_dir, dest)
 
 
-def _structure(src, opts: AddRobotOptions, t: _Target, notes: list[str]) -> tuple[Structure, str]:
-    """The structure in its nominal pose, and where that pose came from: the source's pose, the
-    IK leg stance without one (4+ legs), the CoM centred over point feet (module docstring)."""
+@dataclass
+class _Pose:
+    """One nominal pose add-robot may keep: its structure, ``source.pose`` as robot.yaml records
+    it, a short label for the list of poses tried, and the notes that belong to it."""
+
+    st: Structure
+    source: str
+    label: str
+    notes: list[str]
+
+
+def _poses(src, opts: AddRobotOptions, t: _Target, notes: list[str]) -> Iterator[_Pose]:
+    """The nominal poses to try, in order, each built when asked for (module docstring): the
+    source's pose alone (SRDF group_state, keyframe, ``--pose``); without one, for 4+ legs the
+    IK leg stance at :data:`.pose.STANCE_FRACTION`, then at each of :data:`.pose.ALT_FRACTIONS`,
+    then the zero pose clipped into range; else the zero pose alone. Every pose gets the CoM
+    centring over point feet."""
     nominal, pose_source = nominal_pose(src, opts, notes)
 
     def structure(q: dict[str, float]) -> Structure:
         return build(src, q, opts.fix, opts.feet, opts.trunk, opts.morphology)
 
-    st = structure(nominal)
-    if pose_source.startswith("heuristic") and len(st.feet) >= MIN_LEGS:  # crouched IK stance for 4+ legs
-        stance = leg_stance(structure_pinocchio(t.name, st, t.dest), st)
-        if stance is not None:
-            nominal = _coupled({**nominal, **stance.joints}, src)
-            st = structure(nominal)
-            pose_source = (f"heuristic: legs by IK, feet below the hips at {stance.fraction:g} of the "
-                           f"stretched depth")
-            notes.append(f"nominal pose: {len(stance.depth)} legs solved by IK (feet below the hips at "
-                         f"{stance.fraction:g} of the stretched depth, largest foot error "
-                         f"{stance.residual * 1000:.1f} mm)")
-    if st.feet and all(f.geom.kind == "sphere" for f in st.feet):  # point feet: CoM over the support
-        centring = centre_com(structure_pinocchio(t.name, st, t.dest), st)
-        if centring is not None:
-            nominal = _coupled({**nominal, **centring.joints}, src)
-            st = structure(nominal)
-            pose_source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
-            notes.append(f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put "
-                         f"the centre of mass over the point-foot support ({centring.before * 1000:.1f} mm outside "
-                         f"before, {centring.after * 1000:.1f} mm after)")
-    return st, pose_source
+    def centred(q: dict[str, float], source: str, label: str, pose_notes: list[str]) -> _Pose:
+        st = structure(q)
+        if st.feet and all(f.geom.kind == "sphere" for f in st.feet):  # point feet: CoM over the support
+            centring = centre_com(structure_pinocchio(t.name, st, t.dest), st)
+            if centring is not None:
+                q = _coupled({**q, **centring.joints}, src)
+                st = structure(q)
+                source += f" + hip pitch {centring.delta:+.4g} rad (CoM over the support)"
+                note = (f"nominal pose: {', '.join(centring.joints)} turned by {centring.delta:+.4g} rad to put "
+                        f"the centre of mass over the point-foot support ({centring.before * 1000:.1f} mm outside "
+                        f"before, {centring.after * 1000:.1f} mm after)")
+                pose_notes = [*pose_notes, note]
+        return _Pose(st, source, label, pose_notes)
+
+    if not pose_source.startswith("heuristic"):  # the user's or the source's pose: only that one
+        yield centred(nominal, pose_source, pose_source, [])
+        return
+    zero = structure(nominal)
+    if len(zero.feet) >= MIN_LEGS:  # crouched IK stance for 4+ legs
+        pm = structure_pinocchio(t.name, zero, t.dest)
+        for fraction in (STANCE_FRACTION, *ALT_FRACTIONS):
+            stance = leg_stance(pm, zero, fraction)
+            if stance is None:
+                break  # no leg stance for this robot (structural: the same at every fraction)
+            note = (f"nominal pose: {len(stance.depth)} legs solved by IK (feet below the hips at "
+                    f"{stance.fraction:g} of the stretched depth, largest foot error "
+                    f"{stance.residual * 1000:.1f} mm)")
+            yield centred(_coupled({**nominal, **stance.joints}, src),
+                          f"heuristic: legs by IK, feet below the hips at {stance.fraction:g} of the stretched depth",
+                          f"IK {stance.fraction:g}", [note])
+    yield centred(nominal, pose_source, "zero pose", [])
 
 
 def _kinematics(st: Structure, t: _Target) -> dict:
@@ -328,6 +367,22 @@ def _robot_info(st: Structure, t: _Target, opts: AddRobotOptions, pose_source: s
     }
 
 
+MAX_EXTRA_POSES = 3  # other heuristic poses tried at most when the first fails (cost bound)
+
+
+@dataclass
+class _Attempt:
+    """One pose carried through to the verdict: the robot's files staged for it and the verdict."""
+
+    pose: _Pose
+    description: dict
+    scaf: ScaffoldResult
+    files: RobotFiles
+    notes: list[str]
+    tune: bool  # the gains are ours to choose (the verdict may raise them)
+    verdict: Verdict
+
+
 def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     """The whole ``urma add-robot`` run (module docstring); returns what was written."""
     say = progress or (lambda msg: None)
@@ -337,10 +392,48 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     notes: list[str] = _outside_notes(src)
     _drop_collisions(src, opts.no_collision, notes)
     _site_feet(src, opts.feet)
-    st, pose_source = _structure(src, opts, t, notes)
-    notes = st.notes + notes
-    if not st.total_mass > 0:
+    poses = _poses(src, opts, t, notes)
+    pose = next(poses)
+    if not pose.st.total_mass > 0:
         raise UrmaError("the robot has no mass", path=t.file)
+    with staged(t.out_dir, t.name) as tmp:
+        att = first = _attempt(pose, src, opts, t, notes, tmp, say)
+        tried: list[tuple[str, str]] = []  # (pose, why it fails) of the poses tried and not kept
+        if not first.verdict.can_stand:  # the other heuristic poses, first that stands kept
+            for pose in itertools.islice(poses, MAX_EXTRA_POSES):
+                say(f"{first.pose.label} fails urma check's hold: trying {pose.label}")
+                try:
+                    att = _attempt(pose, src, opts, t, notes, tmp, say)
+                except UrmaError as exc:  # this pose cannot be carried through: the next one
+                    tried.append((pose.label, str(exc)))
+                    continue
+                if att.verdict.can_stand:
+                    tried.insert(0, _why(first))
+                    break
+                tried.append(_why(att))
+            else:  # none stands: the first pose, its files again as its verdict saw them
+                att = first
+                att.files.write(1.0)
+                v = att.verdict
+                v.note = fall_note(v.check, att.files.path, att.pose.st, _kp(att.files), v.tried)
+        stand, control = _record(att, tried)
+        publish(tmp, t.dest)
+    return AddRobotResult(
+        name=t.name, path=t.dest, structure=att.pose.st, description=att.description, control=control or None,
+        scaffold_chosen=att.scaf.chosen, scaffold_distance=att.scaf.distance,
+        pose_source=att.files.info["source"]["pose"], stand=stand, info=att.files.info, notes=att.notes)
+
+
+def _kp(files: RobotFiles) -> float:
+    return float(files.control_base.get("kp", 20.0))
+
+
+def _attempt(pose: _Pose, src, opts: AddRobotOptions, t: _Target, base_notes: list[str], tmp: Path,
+             say) -> _Attempt:
+    """Description, scaffold, model.xml, gravity floor and the robot's files staged in ``tmp``
+    for the nominal pose ``pose``, compiled, and ``urma check``'s verdict on them."""
+    st = pose.st
+    notes = st.notes + base_notes + pose.notes
     say("computing the description with Pinocchio")
     description = _description(st, _kinematics(st, t))
     scaf = scaffold({"name": t.name, "morphology": st.morphology, "joints": len(st.joints),
@@ -349,23 +442,20 @@ def add_robot(opts: AddRobotOptions, progress=None) -> AddRobotResult:
     control = _control(scaf, opts)
     repairs = list(st.repairs)
     xml = write_mjcf(t.name, st, float(control.get("kp", 20.0)), float(control.get("kd", 0.5)), t.dest, repairs)
-    info = _robot_info(st, t, opts, pose_source, description, scaf)
-    floor_applies = not scaf.exact and opts.kp is None
-    if floor_applies:  # gravity floor on kp (scaffold module docstring)
+    info = _robot_info(st, t, opts, pose.source, description, scaf)
+    tune = not scaf.exact and opts.kp is None
+    if tune:  # gravity floor on kp (scaffold module docstring)
         say("gravity floor on kp (Pinocchio feed-forward)")
         control = _gravity_floor(xml, info, description, control, t.dest, notes)
-    with staged(t.out_dir, t.name) as tmp:
-        files = RobotFiles(tmp, t.name, st, t.dest, repairs, info, description, control, scaf)
-        files.write(1.0)
-        say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
-        _compile_checks(tmp / "model.xml", opts.check_mjx)
-        say("urma check (the same hold and zero-action tests)")
-        stand, control = _verdict(files, st, floor_applies, notes)
-        publish(tmp, t.dest)
-    return AddRobotResult(
-        name=t.name, path=t.dest, structure=st, description=description, control=control or None,
-        scaffold_chosen=scaf.chosen, scaffold_distance=scaf.distance,
-        pose_source=pose_source, stand=stand, info=info, notes=notes)
+    files = RobotFiles(tmp, t.name, st, t.dest, repairs, info, description, control, scaf)
+    files.write(1.0)
+    say("compiling in MuJoCo" + (" and MJX" if opts.check_mjx else ""))
+    _compile_checks(tmp / "model.xml", opts.check_mjx)
+    say(f"urma check (the same hold and zero-action tests; nominal pose: {pose.label})")
+    info.update(can_stand=True, stand_note="", repairs=files.repairs, notes=notes)  # the order of robot.yaml
+    files.write(1.0)
+    verdict = decide(files.path, st, _kp(files), tune=tune, regain=files.write, explain=False)
+    return _Attempt(pose, description, scaf, files, notes, tune, verdict)
 
 
 NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]*"
@@ -439,23 +529,40 @@ def _gravity_floor(xml: str, info: dict, description: dict, control: dict, dest:
     return raised
 
 
-def _verdict(files: RobotFiles, st: Structure, tune: bool, notes: list[str]) -> tuple[dict, dict]:
-    """``can_stand`` and ``stand_note`` from ``urma check`` on the staged folder (:mod:`.verdict`,
-    higher gains tried when ``tune``), written into it; returns (the stand summary, control)."""
-    info = files.info
-    info.update(can_stand=True, stand_note="", repairs=files.repairs, notes=notes)  # the order of robot.yaml
-    files.write(1.0)
-    verdict = decide(files.path, st, float(files.control_base.get("kp", 20.0)), tune=tune, regain=files.write)
+def _why(att: _Attempt) -> tuple[str, str]:
+    """(pose, urma check's first failure and the gains tried) of an attempt that cannot stand."""
+    gains = f"; kp x{', x'.join(f'{f:g}' for f in att.verdict.tried)} tried" if att.verdict.tried else ""
+    return att.pose.label, first_reason(att.verdict.check) + gains
+
+
+def _record(att: _Attempt, tried: list[tuple[str, str]]) -> tuple[dict, dict]:
+    """``can_stand`` and ``stand_note`` of the kept attempt ``att`` written into its staged
+    folder, with the other poses ``tried`` (before it when it stands, after it when none stood)
+    in ``source.pose``, ``stand_note`` and the notes; returns (the stand summary, control)."""
+    files, verdict, info = att.files, att.verdict, att.files.info
     control = files.control(verdict.kp_factor)
     if verdict.kp_factor != 1.0:
-        notes.append(f"kp raised x{verdict.kp_factor:g} to {float(control['kp']):g} (kd {float(control['kd']):g}) "
-                     "so that urma check's hold passes")
+        att.notes.append(f"kp raised x{verdict.kp_factor:g} to {float(control['kp']):g} (kd {float(control['kd']):g}) "
+                         "so that urma check's hold passes")
+    note = verdict.note
+    if tried:
+        listed = ", ".join(f"{label} (fails: {why})" for label, why in tried)
+        labels = ", ".join(label for label, _ in tried)
+        if verdict.can_stand:
+            info["source"]["pose"] += f" (after {labels} failed urma check)"
+            note += f"; nominal pose {att.pose.label}, other heuristic poses tried first: {listed}"
+            att.notes.append(f"nominal pose {att.pose.label}: the heuristic poses tried before it fail urma "
+                             f"check's hold ({labels})")
+        else:
+            info["source"]["pose"] += f" (also tried: {labels}; none stands)"
+            note += f"; other heuristic poses tried: {listed}"
     info["can_stand"] = verdict.can_stand
-    info["stand_note"] = verdict.note
+    info["stand_note"] = note
+    verdict.note = note
     files.write(verdict.kp_factor)
     if not verdict.can_stand:  # what `urma check` will report for the folder as written
         verdict.check = run_check(files.path)
-    return verdict.summary(), control
+    return {**verdict.summary(), "pose": att.pose.label, "poses_tried": [label for label, _ in tried]}, control
 
 
 def _compile_checks(model_path: Path, mjx: bool) -> None:

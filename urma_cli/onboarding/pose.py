@@ -12,6 +12,8 @@ For robots with four or more legs (quadrupeds, hexapods) that pose is refined by
 :func:`leg_stance`: a crouched, knee-bent stance solved by inverse kinematics (see there).
 Robots with one to three legs (bipeds, humanoids) keep the zero pose: straight legs on flat
 soles stand, and a bent-knee biped stance would need a coordinated ankle/hip pitch.
+When the heuristic pose fails ``urma check``'s hold, add-robot tries the others
+(:data:`ALT_FRACTIONS`, then the zero pose; :mod:`.pipeline`).
 """
 
 from __future__ import annotations
@@ -78,6 +80,12 @@ def clip_into(value: float, lower: float | None, upper: float | None) -> float:
 # 0.751 / 0.236 and a1 0.886 / 0.892 / 0.895 / 0.896 / 0.889 / 0.857 for 0.70 / 0.75 / 0.80 / 0.85 /
 # 0.90 / 0.95 (all passed; laikago's legs fold under PD from 0.9 up): 0.82 sits in the flat optimum.
 STANCE_FRACTION = 0.82
+# The other IK stances add-robot tries when the first heuristic pose fails urma check's hold
+# (pipeline docstring), in this order: more stretched (less knee torque for the same weight: a
+# crouched stance's usual failure is a knee torque limit), then more crouched (a stretched leg
+# near its singularity folds under PD; laikago's from 0.9 up, above). Both passed on laikago
+# and a1 in the measurements above.
+ALT_FRACTIONS = (0.9, 0.7)
 RANGE_BAND = 0.85  # stance joints stay within 85 % of the range around its middle (T7 soft limit: 90 %)
 MIN_LEGS = 4  # the IK stance is used for robots with this many feet or more
 

@@ -17,6 +17,8 @@ soles the inverted-pendulum numbers (:func:`stiff_hold`: ``urma check``'s hold r
 ``can_stand: false`` even when it holds: its support is a line, statically unstable in pitch. With the verdict written, the
 check is run once more as ``urma check`` will run it (for ``can_stand: false`` a 0.5 s hold and
 only numerics in the zero-action test) and its result is reported, so the two commands agree.
+When add-robot chose the pose itself, a failed verdict is followed by its other heuristic poses
+(:mod:`.pipeline`), each judged by :func:`decide` the same way.
 """
 
 from __future__ import annotations
@@ -100,9 +102,11 @@ def stands(check) -> bool:
 
 
 def decide(folder: Path, st: Structure, kp: float, tune: bool,
-           regain: Callable[[float], None]) -> Verdict:
+           regain: Callable[[float], None], explain: bool = True) -> Verdict:
     """The verdict for the robot folder ``folder`` (written with ``can_stand: true``).
-    ``regain(f)`` rewrites model.xml and control.yaml with the gains times ``f`` (1 restores)."""
+    ``regain(f)`` rewrites model.xml and control.yaml with the gains times ``f`` (1 restores).
+    Without ``explain`` a robot that cannot stand gets only the check's first failure as its
+    note (add-robot trying other poses; :func:`fall_note` explains the one it keeps)."""
     check = run_check(folder)
     tried: list[float] = []
     if not stands(check) and tune and not point_biped(st):  # (a line support stays false anyway)
@@ -116,7 +120,8 @@ def decide(folder: Path, st: Structure, kp: float, tune: bool,
             regain(1.0)
     if stands(check):
         return _standing(check, st, 1.0, tried)
-    return Verdict(False, _fall_note(check, folder, st, kp, tried), check, 1.0, tried)
+    note = fall_note(check, folder, st, kp, tried) if explain else first_reason(check)
+    return Verdict(False, note, check, 1.0, tried)
 
 
 def _held(check) -> str:
@@ -139,9 +144,16 @@ def point_biped(st: Structure) -> bool:
     return len(st.feet) < 3 and all(f.geom.kind == "sphere" for f in st.feet)
 
 
-def _fall_note(check, folder: Path, st: Structure, kp: float, tried: list[float]) -> str:
+def first_reason(check) -> str:
+    """The check's first failure (compile, hold, zero-action), ``failed`` without one."""
     reasons = [*check.compile.reasons, *check.hold.reasons, *check.zero_action.reasons]
-    first = reasons[0] if reasons else "failed"
+    return reasons[0] if reasons else "failed"
+
+
+def fall_note(check, folder: Path, st: Structure, kp: float, tried: list[float]) -> str:
+    """``stand_note`` of a robot that cannot stand: the check's first failure, the gains tried,
+    and why (:func:`stiff_hold` on ``folder`` as written, point feet, the inverted pendulum)."""
+    first = first_reason(check)
     also = f"; kp x{', x'.join(f'{f:g}' for f in tried)} tried: no better" if tried else ""
     if point_biped(st):
         why = "; point feet cannot balance statically"
