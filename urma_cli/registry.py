@@ -199,8 +199,13 @@ def resolve_robot_set(spec: str, exclude: str | list[str] | None = None) -> list
 def load_spec(model_path: str | Path, visual: bool = False):
     """MjSpec of a robot's model.xml (or a source MJCF) with ``package://`` meshes resolved.
 
-    Mesh files are resolved against ``<compiler meshdir>`` (or ``assetdir``) relative to the
-    file's folder, as MuJoCo does; ``<include>`` and textures are MuJoCo's own.
+    Mesh and skin files are resolved against ``<compiler meshdir>`` (or ``assetdir``) relative
+    to the file's folder, as MuJoCo does; ``<include>`` and textures are MuJoCo's own.
+
+    ``visual=True`` also turns every mesh file MuJoCo cannot read (COLLADA ``.dae`` visuals of
+    A1, Go1, Go2, B1, ANYmal, HyQ, Romeo, iCub) into cached STL parts, one geom per material
+    colour (:mod:`.meshes`: converted once per source file, a one-line error naming a file that
+    cannot be decoded).
 
     ``visual=False`` drops every mesh geom and mesh asset (collisions are primitives anyway),
     which makes compiling fast and is what training uses.
@@ -213,13 +218,15 @@ def load_spec(model_path: str | Path, visual: bool = False):
     except Exception as exc:  # mujoco raises ValueError with its own message
         raise UrmaError(f"MuJoCo cannot read the model: {str(exc).splitlines()[0]}", path=model_path) from None
     if visual:
+        from .meshes import expand_spec
         from .robot_schema import mesh_file
 
         base = model_path.parent / spec.meshdir  # <compiler meshdir/assetdir>; absolute stays absolute
-        for mesh in spec.meshes:
-            if mesh.file:
-                mesh.file = str(mesh_file(mesh.file, base))
+        for asset in [*spec.meshes, *spec.skins]:
+            if asset.file:
+                asset.file = str(mesh_file(asset.file, base))
         spec.meshdir = ""  # every file is resolved now
+        expand_spec(spec)
     else:
         for geom in list(spec.geoms):
             if geom.type == mujoco.mjtGeom.mjGEOM_MESH:

@@ -24,4 +24,6 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
   nominal, tilt <= 0 rad)'
 repairs: []
-notes: []
+notes: ['7 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder), material
+    colours per file: anymal_base.dae (7), anymal_hip_l.dae (6), anymal_thigh.dae (4), anymal_shank_l.dae
+    (3), anymal_foot.dae (3), anymal_hip_r.dae (6), anymal_shank_r.dae (3)']

@@ -24,4 +24,8 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
   nominal, tilt <= 0.0001 rad)'
 repairs: []
-notes: []
+notes: ['19 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder),
+    material colours per file: base.dae (6), top_shell.dae (1), bottom_shell.dae (1), remote.dae (1),
+    handle.dae (1), face.dae (1), depth_camera.dae (1), wide_angle_camera.dae (1), battery.dae (1), lidar_cage.dae
+    (1), lidar.dae (1), drive.dae (1), hip_l.dae (1), thigh.dae (1), shank_l.dae (1), foot.dae (1), hip_r.dae
+    (1), shank_r.dae (1), hatch.dae (1)']

@@ -26,5 +26,7 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..101% of
   nominal, tilt <= 0.0047 rad)'
 repairs: []
-notes: ['kp raised from 93.199 to 373.248 (kd 2.33 -> 9.3313): the nominal stance needs up to 56 N m,
-    static sag <= 0.15 rad']
+notes: ['4 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder), material
+    colours per file: trunk.dae (2), hipassembly.dae (1), upperleg.dae (1), lowerleg.dae (1)', 'kp raised
+    from 93.199 to 373.248 (kd 2.33 -> 9.3313): the nominal stance needs up to 56 N m, static sag <= 0.15
+    rad']

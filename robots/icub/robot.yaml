@@ -33,4 +33,11 @@ repairs: ['r_hip_1: inertia moments 0, 0, 0 floored at 1e-06', 'r_hip_2: inertia
     0 floored at 1e-06', 'r_upper_leg: inertia moments -1.8e-22, 0, 4.08e-18 floored at 1e-06', 'r_lower_leg:
     inertia moments -6.11e-21, 8.47e-22, 1.11e-18 floored at 1e-06', 'r_ankle_1: inertia moments 4.89e-21,
     3.55e-20, 5.45e-20 floored at 1e-06']
-notes: []
+notes: ['28 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder),
+    material colours per file: icub_chest.dae (2), icub_head.dae (5), icub_l_ankle_1.dae (2), icub_l_foot.dae
+    (4), icub_l_forearm.dae (2), icub_l_hand.dae (2), icub_l_hip_1.dae (2), icub_l_hip_2.dae (2), icub_l_shank.dae
+    (2), icub_l_shoulder_1.dae (2), icub_l_shoulder_2.dae (2), icub_l_arm.dae (2), icub_l_thigh.dae (2),
+    icub_neck_1.dae (2), icub_neck_2.dae (2), icub_r_ankle_1.dae (2), icub_r_foot.dae (4), icub_r_forearm.dae
+    (2), icub_r_hand.dae (2), icub_r_hip_1.dae (2), icub_r_hip_2.dae (2), icub_r_shank.dae (2), icub_r_shoulder_1.dae
+    (2), icub_r_shoulder_2.dae (2), icub_r_arm.dae (2), icub_r_thigh.dae (2), icub_root_link.dae (2),
+    icub_lap_belt_1.dae (2)']

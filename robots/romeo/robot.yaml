@@ -29,5 +29,11 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 98%..100% of
   nominal, tilt <= 0.179 rad) with kp x2'
 repairs: []
-notes: ['kp raised from 49.7231 to 90.9767 (kd 1.105 -> 2.0218): the nominal stance needs up to 13.6 N
-    m, static sag <= 0.15 rad', kp raised x2 to 181.953 (kd 4.0436) so that urma check's hold passes]
+notes: ['24 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder),
+    material colours per file: NeckPitch.dae (1), HeadRoll.dae (3), LHipPitch.dae (2), LKneePitch.dae
+    (2), LAnkleRoll.dae (2), RHipPitch.dae (2), RKneePitch.dae (2), RAnkleRoll.dae (2), Torso.dae (1),
+    TrunkYaw.dae (3), LShoulderYaw.dae (2), LElbowYaw.dae (2), LWristRoll.dae (1), LWristYaw.dae (1),
+    LWristPitch.dae (1), RShoulderYaw.dae (2), RElbowYaw.dae (2), RWristRoll.dae (1), RWristYaw.dae (1),
+    RWristPitch.dae (1), Phalax.dae (1), PhalaxEnd.dae (1), LThumb.dae (1), RThumb.dae (1)', 'kp raised
+    from 49.7231 to 90.9767 (kd 1.105 -> 2.0218): the nominal stance needs up to 13.6 N m, static sag
+    <= 0.15 rad', kp raised x2 to 181.953 (kd 4.0436) so that urma check's hold passes]

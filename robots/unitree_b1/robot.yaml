@@ -26,5 +26,7 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..100% of
   nominal, tilt <= 0.0044 rad)'
 repairs: []
-notes: ['kp raised from 200 to 229.364 (kd 7.6682 -> 8.7941): the nominal stance needs up to 34.4 N m,
-    static sag <= 0.15 rad']
+notes: ['5 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder), material
+    colours per file: trunk.dae (1), hip.dae (1), thigh_mirror.dae (1), calf.dae (1), thigh.dae (1)',
+  'kp raised from 200 to 229.364 (kd 7.6682 -> 8.7941): the nominal stance needs up to 34.4 N m, static
+    sag <= 0.15 rad']

@@ -26,4 +26,6 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 99%..100% of
   nominal, tilt <= 0.002 rad)'
 repairs: []
-notes: []
+notes: ['7 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder), material
+    colours per file: trunk.dae (1), hip.dae (1), thigh_mirror.dae (1), calf.dae (1), thigh.dae (1), depthCamera.dae
+    (1), ultraSound.dae (1)']

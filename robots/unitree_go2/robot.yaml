@@ -26,4 +26,6 @@ can_stand: true
 stand_note: 'holds the nominal pose in urma check''s 10 s hold (PD + feed-forward: height 100%..100% of
   nominal, tilt <= 0.0068 rad)'
 repairs: []
-notes: []
+notes: ['7 DAE visual mesh file(s) converted to STL for rendering (cached outside the robot folder), material
+    colours per file: base.dae (5), hip.dae (2), thigh.dae (2), calf.dae (2), foot.dae (1), thigh_mirror.dae
+    (2), calf_mirror.dae (2)']

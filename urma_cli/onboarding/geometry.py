@@ -82,20 +82,30 @@ class MeshError(Exception):
     """A mesh file exists but cannot be decoded."""
 
 
-def _collada_up(path: str) -> np.ndarray:
-    """Rotation to Z-up for a COLLADA file's ``<up_axis>`` (trimesh ignores it; ROS viewers
-    apply it: iCub's Y_UP foot meshes only line up with their ankles once rotated)."""
-    with open(path, "rb") as fh:
-        head = fh.read(8192).decode("utf-8", errors="ignore")
+def collada_frame(path: str | Path) -> np.ndarray:
+    """3x3 map from a COLLADA file's coordinates to metres, Z up: its ``<unit meter>`` scale
+    and ``<up_axis>`` rotation (trimesh applies neither; ROS viewers apply both: iCub's Y_UP
+    foot meshes only line up with their ankles once rotated)."""
     import re
 
+    with open(path, "rb") as fh:
+        head = fh.read(8192).decode("utf-8", errors="ignore")
     m = re.search(r"<up_axis>\s*([XYZ])_UP\s*</up_axis>", head)
     axis = m.group(1) if m else "Z"
     if axis == "Y":  # (x, y, z) -> (x, -z, y)
-        return np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
-    if axis == "X":  # (x, y, z) -> (-y, x, z)
-        return np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 1.0]])
-    return np.eye(3)
+        R = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
+    elif axis == "X":  # (x, y, z) -> (-y, x, z)
+        R = np.array([[0, -1.0, 0], [1.0, 0, 0], [0, 0, 1.0]])
+    else:
+        R = np.eye(3)
+    u = re.search(r"<unit\b[^>]*\bmeter\s*=\s*[\"']([^\"']+)[\"']", head)
+    try:
+        meter = float(u.group(1)) if u else 1.0
+    except ValueError:
+        meter = 1.0
+    if not (np.isfinite(meter) and meter > 0):
+        meter = 1.0
+    return R * meter
 
 
 @lru_cache(maxsize=256)
@@ -110,7 +120,7 @@ def _hull_vertices(path: str) -> np.ndarray:
     if verts.shape[0] < 4 or not np.all(np.isfinite(verts)):
         raise MeshError("no usable vertices")
     if path.lower().endswith(".dae"):
-        verts = verts @ _collada_up(path).T
+        verts = verts @ collada_frame(path).T
     try:
         hull = trimesh.convex.convex_hull(verts)
         verts = np.asarray(hull.vertices, dtype=float)

@@ -8,6 +8,12 @@ and inertias, missing mesh files, a ``<mimic>`` naming an unknown joint.
 A ``<mimic joint=J multiplier=k offset=c>`` joint becomes a passive joint coupled to J by a
 joint equality ``q = c + k q_J`` (no actuator: it is neither controlled, observed nor
 described). A ``continuous`` joint is an unlimited hinge (no range in model.xml; noted).
+
+Visual meshes are kept for rendering (referenced, never copied): STL/OBJ as they are, other
+formats (COLLADA ``.dae``) converted here by :func:`urma_cli.meshes.convert` into the mesh
+cache, which ``registry.load_spec(visual=True)`` reads; the report notes each converted file
+and its number of material colours. A visual that cannot be converted (a corrupt ``.dae``) is
+left out with a note naming it: collisions never use it, so the robot still onboards.
 """
 
 from __future__ import annotations
@@ -24,7 +30,6 @@ from .source import Equality, Inertial, Joint, Link, Shape, SourceRobot, Visual
 from .xmlsafe import check_depth, tree_depth
 
 _KINDS = {"revolute": "hinge", "continuous": "hinge", "prismatic": "slide", "fixed": "fixed"}
-_VISUAL_EXT = (".stl", ".obj")
 
 
 def _finite(values, what: str, path: Path) -> None:
@@ -93,6 +98,8 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
 
     links: dict[str, Link] = {}
     files: list[tuple[str, Path]] = []
+    converted: dict[Path, int | None] = {}  # visual file -> its colours (None: cannot be converted)
+    visual_notes: list[str] = []
     for l in r.links:
         inertial = None
         if l.inertial is not None:
@@ -131,8 +138,8 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             if g is None or g.mesh is None:
                 continue
             f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual", files)
-            if f.suffix.lower() not in _VISUAL_EXT:
-                continue  # MuJoCo reads STL/OBJ only; .dae visuals are left out
+            if not _visual_usable(f, g.mesh.filename, converted, visual_notes):
+                continue
             T = np.asarray(v.origin if v.origin is not None else np.eye(4), dtype=float)
             scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
             if len(scale) == 1:
@@ -174,9 +181,42 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
     for jt in joints:
         _finite([jt.effort, jt.velocity, jt.damping, jt.friction], f"joint '{jt.name}': limits/dynamics", path)
     src = SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=roots[0], links=links, joints=joints)
+    src.notes.extend(visual_notes + _converted_note(converted))
     src.equalities = _mimics(r, joints, path)
     src.files = files
     return src
+
+
+def _visual_usable(file: Path, uri: str, converted: dict[Path, int | None], notes: list[str]) -> bool:
+    """A visual mesh MuJoCo reads (STL/OBJ), or one :mod:`urma_cli.meshes` converts for rendering
+    (COLLADA ...: converted here once, which fills the cache and proves the file decodes); a
+    file that cannot be converted is left out with a note (collisions never use it)."""
+    from .. import meshes
+
+    if not meshes.needs_conversion(file):
+        return True
+    if file not in converted:
+        if not meshes.convertible(file):
+            converted[file] = None
+            notes.append(f"visual mesh {uri}: MuJoCo cannot read {file.suffix} files and trimesh cannot "
+                         "convert them: left out")
+        else:
+            try:
+                converted[file] = len({part.rgba for part in meshes.convert(file)})
+            except UrmaError as exc:
+                converted[file] = None
+                notes.append(f"visual mesh {uri} left out: {str(exc).removeprefix(f'{file}: ')}")
+    return converted[file] is not None
+
+
+def _converted_note(converted: dict[Path, int | None]) -> list[str]:
+    done = [(f, n) for f, n in converted.items() if n is not None]
+    if not done:
+        return []
+    kinds = "/".join(sorted({f.suffix.lower().lstrip(".").upper() for f, _ in done}))
+    listed = ", ".join(f"{f.name} ({n})" for f, n in done)
+    return [f"{len(done)} {kinds} visual mesh file(s) converted to STL for rendering (cached outside the "
+            f"robot folder), material colours per file: {listed}"]
 
 
 def _mimics(r, joints: list[Joint], path: Path) -> list[Equality]:
