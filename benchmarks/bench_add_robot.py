@@ -57,7 +57,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for name in wanted:
             times, cpus = [], []
-            for k in range(a.repeat):
+            for _ in range(a.repeat):
                 ru = resource.getrusage(resource.RUSAGE_CHILDREN)
                 cmd = [sys.executable, "-m", "urma_cli", "add-robot", *cmds[name], "--out", tmp, "--force", "--json"]
                 t0 = time.perf_counter()

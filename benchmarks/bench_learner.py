@@ -31,8 +31,8 @@ import jax.numpy as jnp
 import numpy as np
 
 from urma_cli.learn import ppo
-from urma_cli.learn.descriptions import tabled_batch
 from urma_cli.learn.config import CPU_ENVS_PER_ROBOT, CPU_MINIBATCHES, CPU_ROLLOUT_STEPS
+from urma_cli.learn.descriptions import tabled_batch
 from urma_cli.learn.networks import make_network, policy_param_count
 from urma_cli.learn.synthetic import synthetic_observation
 
@@ -73,7 +73,8 @@ def bench(arch: str, n_samples: int, minibatches: int, j_max: int, f_max: int, n
         jax.block_until_ready(m)
         times.append(time.perf_counter() - t0)
     dt = float(np.median(times))
-    return {"arch": arch, "tables": distinct is not None, "samples": n_samples, "minibatches": minibatches, "minibatch_size": n_samples // minibatches,
+    return {"arch": arch, "tables": distinct is not None, "samples": n_samples, "minibatches": minibatches,
+            "minibatch_size": n_samples // minibatches,
             "j_max": j_max, "f_max": f_max, "policy_params": policy_param_count(params),
             "first_call_s": round(compile_s, 2), "epoch_s": round(dt, 3), "samples_per_s": round(n_samples / dt, 1),
             "backend": jax.default_backend(), "device": str(jax.devices()[0])}
@@ -111,7 +112,8 @@ def main() -> None:
         return
     for x in results:
         how = "description tables" if x["tables"] else "per-sample descriptions"
-        print(f"{x['size']:>5}  {x['arch']:<10} {x['samples']:>7} samples ({x['minibatches']} x {x['minibatch_size']})  "
+        print(f"{x['size']:>5}  {x['arch']:<10} {x['samples']:>7} samples "
+              f"({x['minibatches']} x {x['minibatch_size']})  "
               f"{x['samples_per_s']:>9.0f} samples/s per epoch  ratio to {archs[-1]} {x['ratio_to_' + archs[-1]]:.2f}  "
               f"({how}; epoch {x['epoch_s']:.2f} s, first call {x['first_call_s']:.1f} s, "
               f"{x['policy_params']:,} policy params, {x['backend']})")

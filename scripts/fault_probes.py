@@ -220,7 +220,8 @@ def probes(root: Path) -> list[Result]:
                 (mnt / "filler").write_bytes(b"\0" * (st.f_bavail * st.f_frsize - 64 * 1024))
                 p = urma("train", *TINY, "--resume", "--run-dir", full, "--steps", 256, "--checkpoint-every", 8)
                 left = [f for f in full.rglob(".*.tmp")]
-                out.append(Result("full disk (ENOSPC) during train --resume", p.returncode == 2 and clean(p) and not left,
+                out.append(Result("full disk (ENOSPC) during train --resume",
+                                  p.returncode == 2 and clean(p) and not left,
                                   f"exit {p.returncode}: {first_error(p)}; temporary files left: {len(left)}"))
                 (mnt / "filler").unlink()
                 subprocess.run(["mount", "-o", "remount,ro", str(mnt)], check=True)

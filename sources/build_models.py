@@ -75,7 +75,7 @@ class Body:
     geoms: list[str] = field(default_factory=list)  # raw <geom .../> strings
     joint: Joint | None = None
     quat: tuple[float, float, float, float] | None = None
-    children: list["Body"] = field(default_factory=list)
+    children: list[Body] = field(default_factory=list)
     site: str | None = None  # raw <site .../>
 
     def walk(self):
@@ -257,7 +257,8 @@ def quadruped(d: QuadrupedDims) -> Body:
                 geoms=[f'<geom name="trunk" type="box" size="{fmt(half, hy, hz)}" pos="{fmt(-gap - half, 0, 0)}"/>'])
     front = Body(name="trunk_front", pos=(0, 0, 0), mass=m["trunk_front"], com=(gap + half, 0, 0),
                  inertia=box_inertia(m["trunk_front"], half, hy, hz),
-                 geoms=[f'<geom name="trunk_front" type="box" size="{fmt(half, hy, hz)}" pos="{fmt(gap + half, 0, 0)}"/>'],
+                 geoms=[f'<geom name="trunk_front" type="box" size="{fmt(half, hy, hz)}" '
+                        f'pos="{fmt(gap + half, 0, 0)}"/>'],
                  joint=Joint("spine_pitch", (0, 1, 0), (-0.4, 0.4), d.torque["spine"], d.velocity, 0.0, **QUAD_JOINT))
     front.children = [quadruped_leg(p, s, x, d, 0.0) for p, (s, x) in legs.items() if p[0] == "F"]
     rear.children = [front] + [quadruped_leg(p, s, x, d, 0.0) for p, (s, x) in legs.items() if p[0] == "R"]
@@ -351,7 +352,8 @@ def hexapod_leg(prefix: str, x: float, y: float, yaw: float, d: HexapodDims) -> 
     femur = Body(
         name=f"{prefix}_femur", pos=(d.coxa, 0, 0), mass=m["femur"], com=(d.femur / 2, 0, 0),
         inertia=rod_inertia(m["femur"], d.femur, r, "x"),
-        geoms=[f'<geom name="{prefix}_femur" type="capsule" size="{fmt(r)}" fromto="0.01 0 0 {fmt(d.femur - 0.01)} 0 0"/>'],
+        geoms=[f'<geom name="{prefix}_femur" type="capsule" size="{fmt(r)}" '
+               f'fromto="0.01 0 0 {fmt(d.femur - 0.01)} 0 0"/>'],
         joint=Joint(f"{prefix}_femur_pitch", (0, -1, 0), (-1.2, 1.5), d.torque, d.velocity, fe, **HEX_JOINT),
     )
     tibia = Body(
@@ -393,7 +395,8 @@ def hexapod(d: HexapodDims) -> Body:
     a = d.corner_angle
     layout = [  # prefix, x, side, yaw from +x
         ("LF", d.mount_x, 1, math.pi / 2 - a), ("LM", 0.0, 1, math.pi / 2), ("LR", -d.mount_x, 1, math.pi / 2 + a),
-        ("RF", d.mount_x, -1, -(math.pi / 2 - a)), ("RM", 0.0, -1, -math.pi / 2), ("RR", -d.mount_x, -1, -(math.pi / 2 + a)),
+        ("RF", d.mount_x, -1, -(math.pi / 2 - a)), ("RM", 0.0, -1, -math.pi / 2),
+        ("RR", -d.mount_x, -1, -(math.pi / 2 + a)),
     ]
     trunk.children = [hexapod_leg(p, x, s * d.mount_y, yaw, d) for p, x, s, yaw in layout]
     return trunk

@@ -38,7 +38,8 @@ def box_obj(half: tuple[float, float, float]) -> str:
 
 def _actuator_defaults(kind: str) -> str:
     if kind == "position":
-        return ('<position kp="60" kv="2" inheritrange="1" forcerange="-23.7 23.7"/>', '<position forcerange="-45.43 45.43"/>')
+        return ('<position kp="60" kv="2" inheritrange="1" forcerange="-23.7 23.7"/>',
+                '<position forcerange="-45.43 45.43"/>')
     if kind == "motor":
         return ('<motor ctrlrange="-23.7 23.7"/>', '<motor ctrlrange="-45.43 45.43"/>')
     return ('<general gainprm="1" ctrlrange="-1 1" gear="23.7"/>', '<general gear="45.43"/>')
@@ -82,7 +83,7 @@ def _leg(prefix: str, x: float, y: float, merged: bool, kind: str, struts: bool 
             f'<geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.19" size="0.012"/>'
             f'<geom name="{prefix}" class="foot"/>'
             f'</body>{strut}')
-    thigh_geoms = (f'<geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.2" size="0.0245"/>')
+    thigh_geoms = ('<geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.2" size="0.0245"/>')
     if merged:  # abduction and hip pitch in one body, anchors at the hip and the thigh
         return (f'<body name="{prefix}_thigh" pos="{x:g} {y:g} 0">'
                 f'<inertial pos="0 {s * THIGH_Y:g} -0.03" mass="{HIP["mass"] + THIGH["mass"]:g}" '
@@ -120,7 +121,8 @@ def write_go2(folder: Path, actuators: str = "position", merged_hips: bool = Fal
     if site_feet:
         for p, _, _ in legs:
             bodies = bodies.replace(f'<geom name="{p}" class="foot"/>',
-                                    f'<geom class="foot"/><site name="{p}_foot" pos="-0.002 0 {-LEG:g}" size="{FOOT_R}"/>')
+                                    f'<geom class="foot"/><site name="{p}_foot" '
+                                    f'pos="-0.002 0 {-LEG:g}" size="{FOOT_R}"/>')
     tag = {"position": "position", "motor": "motor", "general": "general"}[actuators]
     acts = "".join(f'<{tag} class="{c}" name="{p}_{j}" joint="{p}_{j}_joint"/>'
                    for p, _, _ in legs for j, c in (("hip", "abduction"), ("thigh", "hip"), ("calf", "knee")))

@@ -22,11 +22,11 @@ RETURN_TOL = 1e-3
 ERROR_TOL = 1e-3
 
 
-def test_eval_mjx_backend_matches_cpu_backend():
+@pytest.mark.slow
+def test_eval_mjx_backend_matches_cpu_backend(tiny_run):
     from urma_cli.evaluate.evaluation import EvalConfig, evaluate
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     with pytest.raises(UrmaError, match="unknown backend"):
         EvalConfig(backend="cuda").validate()

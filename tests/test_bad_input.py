@@ -234,11 +234,10 @@ def test_dangling_symlink(tmp_path, monkeypatch, capsys):
 def test_files_outside_the_source_tree_are_noted(tmp_path):
     """Meshes given by absolute paths or ../ outside the model's folder (and its package) are
     named in a note; files inside stay silent."""
+    from mjcf_models import box_obj
     from urma_cli.onboarding.pipeline import _outside_notes
     from urma_cli.onboarding.urdf import read_urdf
     from urma_cli.onboarding.xmlsafe import read_xml
-
-    from mjcf_models import box_obj
 
     model_dir, elsewhere = tmp_path / "robot", tmp_path / "elsewhere"
     (model_dir / "meshes").mkdir(parents=True)

@@ -5,12 +5,12 @@ from __future__ import annotations
 import json
 import shutil
 from pathlib import Path
+from xml.etree import ElementTree as ET
 
 import pytest
 import typer
 from defusedxml import ElementTree as SafeET
 from typer.testing import CliRunner
-from xml.etree import ElementTree as ET
 
 from urma_cli.check import CheckConfig, check_robot, compute_feedforward
 from urma_cli.registry import load_robot, robot_names
@@ -109,7 +109,7 @@ def test_soft_gains_are_diagnosed(tmp_path):
     """A third of the gains: the stance becomes unstable and the check names the kp that fixes it
     (at half the gains the elliptic-cone contacts still hold A1 for several seconds)."""
     folder = _copy_robot("unitree_a1", tmp_path)
-    kp = float(load_robot(folder).control["kp"])
+    kp = float(load_robot(folder).control.kp)
     _edit_model(folder, lambda root: _set_kp(root, kp / 3))
     res = check_robot(load_robot(folder), CheckConfig(seconds=4.0, mjx_step=False))
     assert not res.hold.passed
@@ -124,7 +124,7 @@ def test_robot_that_cannot_stand_gets_a_short_hold():
     if not names:
         pytest.skip("the robot registry (robots/) is empty: no robot onboarded yet")
     robots = [load_robot(n) for n in names]
-    unstand = [r for r in robots if r.info.get("can_stand") is False]
+    unstand = [r for r in robots if r.info.can_stand is False]
     if not unstand:
         pytest.skip("no registry robot has can_stand: false")
     robot = unstand[0]
@@ -143,7 +143,7 @@ def test_zero_action_of_a_robot_that_cannot_stand_judges_only_numerics(tmp_path)
     from urma_cli.yamlio import load_yaml, write_yaml
 
     robot = _need("talos")
-    assert robot.info["can_stand"] is False
+    assert robot.info.can_stand is False
     model = load_model(robot.model_path)
     res = check_zero_action(robot, model, FAST)
     assert res.passed, res.reasons
@@ -196,7 +196,7 @@ def test_model_without_feet_is_refused(tmp_path):
     from urma_cli.errors import UrmaError
 
     folder = _copy_robot("unitree_a1", tmp_path)
-    feet = {f["geom"] for f in load_robot(folder).feet}
+    feet = {f.geom for f in load_robot(folder).feet}
 
     def drop_feet(root):
         for parent in root.iter():

@@ -147,7 +147,8 @@ def test_home_keyframe_touches_the_ground(name):
     data = mujoco.MjData(model)
     data.qpos[:] = home_qpos(model)
     mujoco.mj_forward(model, data)
-    lo = min(data.geom_xpos[i][2] - model.geom_rbound[i] for i in range(model.ngeom) if model.geom(i).name.endswith("_foot"))
+    lo = min(data.geom_xpos[i][2] - model.geom_rbound[i]
+             for i in range(model.ngeom) if model.geom(i).name.endswith("_foot"))
     assert abs(lo) < 2e-3  # feet (spheres) touch z = 0
 
 
@@ -201,17 +202,17 @@ def test_onboarded_registry_robot(name):
 
     r = load_robot(name)
     model = mujoco.MjModel.from_xml_path(str(source(name)))
-    cmd = r.info["source"]["command"]
+    cmd = r.info.source.command
     assert "--feet" not in cmd and "--srdf" not in cmd and "--morphology" not in cmd
-    assert r.info["source"]["pose"] == "keyframe home"
+    assert r.info.source.pose == "keyframe home"
     np.testing.assert_allclose(r.nominal_qpos, home_qpos(model)[7:], atol=1e-6)
     assert r.morphology == MORPH[name] and len(r.feet) == N_FEET[name]
-    assert sorted(f["name"] for f in r.feet) == sorted(model.body(i).name for i in range(model.nbody)
+    assert sorted(f.name for f in r.feet) == sorted(model.body(i).name for i in range(model.nbody)
                                                           if model.body(i).name.endswith("_foot"))
-    assert [j["velocity_limit"] for j in r.description["joints"]] == [VELOCITY[name]] * len(r.joints)
-    assert r.info["foot_observations"] is (name != "silver_badger")
-    assert r.info["held_out"] is (name == "honey_badger")
-    assert (r.control["kp"], r.control["kd"], r.control["sigma_a"]) == (
+    assert [j.velocity_limit for j in r.description.joints] == [VELOCITY[name]] * len(r.joints)
+    assert r.info.foot_observations is (name != "silver_badger")
+    assert r.info.held_out is (name == "honey_badger")
+    assert (r.control.kp, r.control.kd, r.control.sigma_a) == (
         PAPER[name]["kp"], PAPER[name]["kd"], PAPER[name]["sigma_a"])
     assert load_model(r.model_path).nu == PAPER[name]["joints"]
 
@@ -239,7 +240,8 @@ def test_mjcf_velocity_limit_convention_and_bad_values(tmp_path):
     assert {j.velocity for j in src.movable()} == {8.0}
     text = source("hexapod").read_text()
     bad = tmp_path / "bad.xml"
-    bad.write_text(text.replace('name="velocity_limit/LF_coxa_yaw" data="8"', 'name="velocity_limit/LF_coxa_yaw" data="-1"'))
+    bad.write_text(text.replace('name="velocity_limit/LF_coxa_yaw" data="8"',
+                                'name="velocity_limit/LF_coxa_yaw" data="-1"'))
     with pytest.raises(UrmaError, match="one positive number"):
         read_mjcf(bad)
     bad.write_text(text.replace("velocity_limit/LF_coxa_yaw", "velocity_limit/no_such_joint"))

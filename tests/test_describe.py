@@ -12,21 +12,19 @@ from clitools import run_cli
 from urma_cli.registry import load_robot, robot_names
 
 
-
-
 @pytest.mark.parametrize("name", ["unitree_a1", "talos", "bolt"])
 def test_describe_json(name, monkeypatch, capsys):
     code, out, err = run_cli(["describe", name, "--json"], monkeypatch, capsys)
     assert code == 0, err
     data = json.loads(out)
     r = load_robot(name)
-    assert data["robot"] == name and data["trunk"] == r.info["trunk"]
+    assert data["robot"] == name and data["trunk"] == r.info.trunk
     assert [j["name"] for j in data["joints"]] == r.joints
-    assert [f["name"] for f in data["feet"]] == [f["name"] for f in r.feet]
+    assert [f["name"] for f in data["feet"]] == [f.name for f in r.feet]
     g = data["general"]
-    assert (g["kp"], g["kd"], g["sigma_a"]) == (r.control["kp"], r.control["kd"], r.control["sigma_a"])
-    bmin = np.array(r.description["bbox"]["min"])
-    bsize = np.array(r.description["bbox"]["max"]) - bmin
+    assert (g["kp"], g["kd"], g["sigma_a"]) == (r.control.kp, r.control.kd, r.control.sigma_a)
+    bmin = np.array(r.description.bbox.min)
+    bsize = np.array(r.description.bbox.max) - bmin
     L, W, H = r.size
     tail = [g["kp"] / 50 - 1, g["kd"] / 1 - 1, g["sigma_a"] / 0.4 - 1, r.mass / 85 - 1, L - 1, W - 1, H - 1]
     for j in data["joints"]:

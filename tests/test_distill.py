@@ -7,6 +7,7 @@ import csv
 import hashlib
 import json
 import shutil
+from pathlib import Path
 
 import flax.serialization
 import numpy as np
@@ -15,14 +16,14 @@ import pytest
 from clitools import run_cli
 from urma_cli.registry import robot_names
 
-pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()), reason="registry robot unitree_a1 not onboarded")
+pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()),
+                                reason="registry robot unitree_a1 not onboarded")
 
 SMALL = ["--envs-per-robot", "4", "--rollout-steps", "8", "--threads", "1", "--quiet"]
 
 
-def _teacher():
-    from urma_cli.evaluate.testing import tiny_run
-
+@pytest.fixture(scope="module")
+def teacher(tiny_run) -> Path:
     return tiny_run(("unitree_a1",), "single", iterations=2)
 
 
@@ -48,8 +49,8 @@ def _imitation_error(run, teacher_run) -> tuple[float, float]:
     return float(np.mean(gaps)), float(np.mean(energy))
 
 
-def test_distilled_student_imitates_its_teacher_and_ppo_continues(tmp_path, monkeypatch, capsys):
-    teacher = _teacher()
+@pytest.mark.slow
+def test_distilled_student_imitates_its_teacher_and_ppo_continues(teacher, tmp_path, monkeypatch, capsys):
     # the teacher's actions, made clearly non-zero so that imitating them is measurable
     from urma_cli.learn.checkpoint import list_checkpoints
 
@@ -82,11 +83,9 @@ def test_distilled_student_imitates_its_teacher_and_ppo_continues(tmp_path, monk
     assert int(rows[-1]["steps_per_robot"]) >= 352
 
 
-def test_bad_teachers_are_refused_in_one_line(tmp_path, monkeypatch, capsys):
-    from urma_cli.evaluate.testing import tiny_run
-
+@pytest.mark.slow
+def test_bad_teachers_are_refused_in_one_line(teacher, tiny_run, tmp_path, monkeypatch, capsys):
     urma_run = tiny_run(("unitree_a1",))
-    teacher = _teacher()
     for args, msg in [
         (["--teacher", str(urma_run)], "has no state-independent log-std"),
         (["--teacher", str(teacher), "--teacher", str(teacher)], "two teachers for unitree_a1"),

@@ -80,6 +80,7 @@ print("RESULT " + json.dumps(res))
 """
 
 
+@pytest.mark.slow
 def test_two_devices_match_one_device(tmp_path: Path):
     if "unitree_a1" not in robot_names():
         pytest.skip("robot 'unitree_a1' is not in the registry")
@@ -178,6 +179,7 @@ def xla_cache(tmp_path_factory) -> Path:
     return tmp_path_factory.mktemp("xla-cache")
 
 
+@pytest.mark.slow
 def test_two_processes_match_one_process(tmp_path: Path, xla_cache: Path):
     _need_robots()
     args = TINY + ["--steps", "96", "--checkpoint-every", "32"]  # 32 steps/robot per iteration: 3 iterations
@@ -221,6 +223,7 @@ def test_two_processes_match_one_process(tmp_path: Path, xla_cache: Path):
             assert abs(x - y) <= 1e-3 * max(abs(x), 1e-3), (a["iteration"], k, x, y)
 
 
+@pytest.mark.slow
 def test_dead_process_stops_the_other(tmp_path: Path, xla_cache: Path):
     _need_robots()
     args = TINY + ["--steps", "1000000"]  # runs until stopped

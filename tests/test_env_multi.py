@@ -85,7 +85,7 @@ def test_robot_without_foot_observations_has_false_mask(a1, tmp_path):
 
     from urma_cli.yamlio import load_yaml, write_yaml
 
-    names = [n for n in robot_names() if not load_robot(n).info.get("foot_observations", True)]
+    names = [n for n in robot_names() if not load_robot(n).info.foot_observations]
     if names:
         r = load_robot(names[0])
     else:
@@ -137,7 +137,7 @@ def test_trunk_contact_terminates(a1):
         np.testing.assert_array_equal(res.terminated, [True, False])
         assert res.info["done"][0] and res.info["episode_length"][0] == 1
         # T12 counts the trunk (a non-foot body on the floor); the standing row has none
-        coef = float(a1.rewards["coefficients"]["collisions"])
+        coef = float(a1.rewards.coefficients["collisions"])
         n_col = -res.info["reward_terms"]["collisions"] / (coef * env.dt)
         assert n_col[0] >= 1 and n_col[1] == 0
         assert env.episode_step[0] == 0 and env.episode_step[1] == 1   # row 0 was reset
@@ -155,11 +155,12 @@ def test_standing_robot_feet_touch_and_nothing_else(a1):
 
 
 def test_height_termination():
-    names = [n for n in robot_names() if (load_robot(n).info.get("termination") or {}).get("kind") == "height"]
+    names = [n for n in robot_names() if load_robot(n).info.termination.kind == "height"]
     if not names:
         pytest.skip("no robot with a height termination in the registry yet")
     r = load_robot(names[0])
-    min_h = float(r.info["termination"].get("min_height", 0.5 * r.info["nominal_height"]))
+    term = r.info.termination
+    min_h = float(term.min_height if term.min_height is not None else 0.5 * r.info.nominal_height)
     with MultiRobotEnv([r], _only(envs_per_robot=2), seed=0) as env:
         env.reset()
         qpos, _ = env.physics_state(1)
@@ -207,12 +208,28 @@ def test_descriptions_follow_randomised_kp_and_torque_limit(a1):
         tl_model = np.array([m.actuator_forcerange[0, 1] for m in models])
         np.testing.assert_allclose(obs.joint_desc[:, 0, KP_COL], kp_model / 50.0 - 1.0, atol=1e-5)
         np.testing.assert_allclose(obs.joint_desc[:, 0, TORQUE_COL], tl_model / 500.0 - 1.0, atol=1e-5)
-        kp_nom = float(a1.control["kp"])
+        kp_nom = float(a1.control.kp)
         assert np.ptp(kp_model) > 0.5 and np.all(np.abs(kp_model - kp_nom) <= 3.0 + 1e-9)
         np.testing.assert_allclose(obs.general[:, 9], kp_model / 50.0 - 1.0, atol=1e-5)
     with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=2), seed=2) as env:
         obs = env.reset()
-        np.testing.assert_allclose(obs.joint_desc[:, :, KP_COL], float(a1.control["kp"]) / 50.0 - 1.0, atol=1e-6)
+        np.testing.assert_allclose(obs.joint_desc[:, :, KP_COL], float(a1.control.kp) / 50.0 - 1.0, atol=1e-6)
+
+
+def test_a_robot_altered_with_replace_reaches_the_env(a1):
+    """Robot records are frozen; ``dataclasses.replace`` makes a variant (here kp 40 instead of
+    the file's 20) whose values the env reads, and the loaded robot is left as it was."""
+    import dataclasses
+
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        a1.control.kp = 40.0  # type: ignore[misc]
+    stiff = dataclasses.replace(a1, control=dataclasses.replace(a1.control, kp=40.0))
+    assert (a1.control.kp, stiff.control.kp, stiff.info is a1.info) == (20.0, 40.0, True)
+    for robot, kp in ((stiff, 40.0), (a1, 20.0)):
+        with MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1), seed=0) as env:
+            obs = env.reset()
+            np.testing.assert_allclose(obs.joint_desc[0, :, KP_COL], kp / 50.0 - 1.0, atol=1e-6)
+            np.testing.assert_allclose(obs.general[0, 9], kp / 50.0 - 1.0, atol=1e-6)
 
 
 def test_observation_noise_rates(a1):
@@ -254,7 +271,7 @@ def test_observation_dropout_rate(a1):
 
 
 def test_curriculum_scales_penalties(a1):
-    T = float(a1.rewards["curriculum_steps"])
+    T = float(a1.rewards.curriculum_steps)
     out = {}
     for frac in (0.5, 1.0):
         with MultiRobotEnv([a1], EnvConfig(envs_per_robot=4), seed=9) as env:
@@ -273,7 +290,7 @@ def test_curriculum_scales_penalties(a1):
 
 def test_curriculum_scale_shortens_the_ramp(a1):
     """EnvConfig.curriculum_scale (the cpu preset's 0.2) multiplies every robot's ramp length T."""
-    T = float(a1.rewards["curriculum_steps"])
+    T = float(a1.rewards.curriculum_steps)
     with MultiRobotEnv([a1], EnvConfig(envs_per_robot=2, curriculum_scale=0.2), seed=9) as env:
         env.set_global_step(0.1 * T)
         np.testing.assert_allclose(env.curriculum(), 0.5)
@@ -291,7 +308,7 @@ def test_rewards_match_coefficients(a1):
             res = env.step(_random_actions(env, rng))
             total = sum(res.info["reward_terms"].values())
             np.testing.assert_allclose(res.reward, np.maximum(total, 0.0), rtol=1e-5, atol=1e-7)
-        coefs = a1.rewards["coefficients"]
+        coefs = a1.rewards.coefficients
         for name in ("z_velocity", "torque", "height", "joint_acc", "action_rate"):
             assert (res.info["reward_terms"][name] <= 0).all()
             if coefs[name] > 0:
@@ -317,7 +334,7 @@ def test_every_registry_robot_steps_in_one_batch():
         for k, r in enumerate(robots):
             rows = env.robot_index == k
             assert obs.joint_mask[rows].sum(1).tolist() == [len(r.joints)] * 2, r.name
-            assert obs.foot_mask[rows].sum(1).tolist() == [len(r.feet) if r.info.get("foot_observations", True) else 0] * 2
+            assert obs.foot_mask[rows].sum(1).tolist() == [len(r.feet) if r.info.foot_observations else 0] * 2
             # morphology groups: 0 quadruped, 1 biped/humanoid, 2 hexapod/other
             expect = {"quadruped": 0, "biped": 1, "humanoid": 1}.get(r.morphology, 2)
             assert (obs.morph_group[rows] == expect).all()
@@ -327,7 +344,7 @@ def test_truncation_after_episode_steps_gives_final_obs(a1):
     with MultiRobotEnv([a1], EnvConfig.evaluation(envs_per_robot=2, episode_steps=5), seed=0) as env:
         env.reset()
         zero = np.zeros((2, env.J_max), np.float32)
-        for i in range(4):
+        for _ in range(4):
             res = env.step(zero)
             assert not res.truncated.any() and "final_obs" not in res.info
         res = env.step(zero)
@@ -355,7 +372,7 @@ def test_bad_robot_files_raise_one_line_errors(a1, tmp_path):
     with pytest.raises(UrmaError, match="no_such_geom") as e:
         MultiRobotEnv([load_robot(folder)], EnvConfig(envs_per_robot=1))
     assert "model.xml" in str(e.value) and "\n" not in str(e.value)
-    info["feet"][0]["geom"] = a1.feet[0]["geom"]
+    info["feet"][0]["geom"] = a1.feet[0].geom
     write_yaml(folder / "robot.yaml", info)
     rnd = load_yaml(folder / "randomization.yaml")
     rnd["terrain"]["friction"] = [2.0, 0.1]

@@ -21,9 +21,7 @@ QUICK = ["--episodes", "2", "--seconds", "0.4", "--threads", "1"]
 
 
 @pytest.fixture(scope="module")
-def run_dir() -> Path:
-    from urma_cli.evaluate.testing import tiny_run
-
+def run_dir(tiny_run) -> Path:
     return tiny_run(("unitree_go1",), train=False)  # a real checkpoint (initial parameters)
 
 
@@ -111,8 +109,8 @@ def test_perturbation_changes_only_the_named_attribute(env_obs, attr, factor):
     assert np.array_equal(before[..., rest], after[..., rest])
     assert np.array_equal(before[~mask], after[~mask])
     # the raw value behind the named columns is multiplied by the factor
-    bmin = np.stack([np.asarray(robots[i].description["bbox"]["min"]) for i in env.robot_index])
-    bmax = np.stack([np.asarray(robots[i].description["bbox"]["max"]) for i in env.robot_index])
+    bmin = np.stack([np.asarray(robots[i].description.bbox.min) for i in env.robot_index])
+    bmax = np.stack([np.asarray(robots[i].description.bbox.max) for i in env.robot_index])
     raw0 = decode_joint_descriptions(before, bmin, bmax - bmin)
     raw1 = decode_joint_descriptions(after, bmin, bmax - bmin)
     keys = {"kp": ["kp"], "armature": ["armature"], "friction": ["friction"], "gains": ["kp", "kd", "sigma_a"]}[attr]
@@ -121,7 +119,7 @@ def test_perturbation_changes_only_the_named_attribute(env_obs, attr, factor):
     if attr == "kp":  # against the registry's control.yaml directly: (3 kp) / 50 - 1
         for r_i, r in enumerate(robots):
             rows = env.robot_index == r_i
-            kp = float(r.control["kp"])
+            kp = float(r.control.kp)
             # randomisation moves kp by at most +-3 (SPEC §7): the description shows the sample
             col = after[rows, 0, cols[0]]
             assert np.all(np.abs((col + 1) * 50 / 3 - kp) <= 3.0 + 1e-3)
@@ -193,11 +191,10 @@ def test_eval_uses_newest_run_and_errors(run_dir, tmp_path, monkeypatch):
     assert isinstance(res.exception, UrmaError) and "unknown description attribute" in str(res.exception)
 
 
-def test_padding_baseline_refuses_robots_it_has_no_id_for():
+def test_padding_baseline_refuses_robots_it_has_no_id_for(tiny_run):
     from urma_cli.evaluate.evaluation import EvalConfig, evaluate
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     policy = Policy(resolve_run(tiny_run(("unitree_go1",), "padding", train=False)))
     with pytest.raises(UrmaError, match="one-hot robot id"):

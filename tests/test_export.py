@@ -18,10 +18,9 @@ pytestmark = pytest.mark.skipif(not {"unitree_go1", "unitree_a1"} <= set(robot_n
 
 
 @pytest.fixture(scope="module")
-def policy():
+def policy(tiny_run):
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     return Policy(resolve_run(tiny_run(("unitree_go1",), train=False)))
 
@@ -38,7 +37,7 @@ def _check_equivalence(policy, robot, path):
     assert action.shape == ref.shape
     assert np.abs(action - ref).max() <= 1e-5
     assert np.abs(ref).max() > 1e-3  # a non-trivial action
-    want = robot.nominal_qpos + float(robot.control["sigma_a"]) * action
+    want = robot.nominal_qpos + float(robot.control.sigma_a) * action
     np.testing.assert_allclose(target, want, atol=1e-5)
     return feed
 
@@ -59,7 +58,7 @@ def test_export_cli_matches_jax_and_writes_manifest(policy, tmp_path):
     assert [j["nominal"] for j in man["joints"]] == pytest.approx(list(robot.nominal_qpos), abs=1e-6)
     assert man["control"]["rate_hz"] == 50
     for k in ("kp", "kd", "sigma_a"):
-        assert man["control"][k] == pytest.approx(float(robot.control[k]))
+        assert man["control"][k] == pytest.approx(float(getattr(robot.control, k)))
     assert man["observation"]["missing_value"] == 0.0
     assert len(man["observation"]["general"]["layout"]) == 16
     jd = np.asarray(man["descriptions"]["joint_desc"])
@@ -82,13 +81,13 @@ def test_export_robot_without_foot_observations(policy, tmp_path):
     assert "foot_obs" not in feed
 
 
-def test_export_readout_and_contrast_variants_match_jax(tmp_path):
+@pytest.mark.slow
+def test_export_readout_and_contrast_variants_match_jax(tiny_run, tmp_path):
     """URMA's --readout (per-joint readout of the core latent) and --desc-contrast (contrasted
     description inputs) variants export exactly too."""
     from urma_cli.evaluate.onnx_export import export_policy
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True, contrast=True)))
     assert "readout" in pol.actor_params
@@ -98,11 +97,10 @@ def test_export_readout_and_contrast_variants_match_jax(tmp_path):
     _check_equivalence(pol, robot, rep["onnx"])
 
 
-def test_export_refuses_baselines_and_bad_names(tmp_path):
+def test_export_refuses_baselines_and_bad_names(tiny_run, tmp_path):
     from urma_cli.evaluate.onnx_export import export_policy
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     pad = Policy(resolve_run(tiny_run(("unitree_go1",), "padding", train=False)))
     with pytest.raises(UrmaError, match="URMA actors only"):

@@ -24,17 +24,21 @@ from urma_cli.learn import checkpoint as ckpt
 from urma_cli.learn.runlock import RunLock
 from urma_cli.registry import robot_names
 
-pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()), reason="registry robot unitree_a1 not onboarded")
+pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()),
+                                reason="registry robot unitree_a1 not onboarded")
 
 TINY = ["--robots", "unitree_a1", "--preset", "cpu", "--envs-per-robot", "4", "--rollout-steps", "8",
         "--epochs", "1", "--minibatches", "2", "--threads", "1", "--quiet"]
 
 
-def _copy_run(tmp_path: Path, name: str = "run") -> Path:
-    from urma_cli.evaluate.testing import tiny_run
+@pytest.fixture(scope="module")
+def a1_run(tiny_run) -> Path:
+    return tiny_run(("unitree_a1",))
 
+
+def _copy_run(source: Path, tmp_path: Path, name: str = "run") -> Path:
     dst = tmp_path / name
-    shutil.copytree(tiny_run(("unitree_a1",)), dst)
+    shutil.copytree(source, dst)
     return dst
 
 
@@ -61,8 +65,8 @@ def test_second_writer_is_refused_with_the_holders_pid(tmp_path):
     RunLock(tmp_path / "run").release()  # released: the next writer gets it
 
 
-def test_train_resume_on_a_locked_run_exits_with_one_line(tmp_path, monkeypatch, capsys):
-    run = _copy_run(tmp_path)
+def test_train_resume_on_a_locked_run_exits_with_one_line(a1_run, tmp_path, monkeypatch, capsys):
+    run = _copy_run(a1_run, tmp_path)
     rows_before = (run / "metrics.csv").read_text()
     lock = RunLock(run)  # another process writing this run
     try:
@@ -90,11 +94,11 @@ def test_a_killed_writer_releases_the_lock(tmp_path):
         p.kill()
 
 
-def test_new_run_into_a_folder_holding_a_run_is_refused(tmp_path):
+def test_new_run_into_a_folder_holding_a_run_is_refused(a1_run, tmp_path):
     from urma_cli.learn.config import preset_config, with_overrides
     from urma_cli.learn.trainer import Trainer
 
-    run = _copy_run(tmp_path)
+    run = _copy_run(a1_run, tmp_path)
     cfg = with_overrides(preset_config("cpu", ["unitree_a1"]), envs_per_robot=4, rollout_steps=8)
     with pytest.raises(UrmaError, match="holds a run already"):
         Trainer(cfg, run)
@@ -118,6 +122,7 @@ def _metric_rows(run: Path) -> int:
     return max(0, len(p.read_text().splitlines()) - 1) if p.is_file() else 0
 
 
+@pytest.mark.slow
 def test_sigterm_saves_and_exits_143_then_ctrl_c_right_after_resume_exits_130(tmp_path):
     run = tmp_path / "run"
     urma = [sys.executable, "-m", "urma_cli", "train", *TINY, "--steps", "100000", "--run-dir", str(run)]
@@ -152,10 +157,10 @@ def test_sigterm_saves_and_exits_143_then_ctrl_c_right_after_resume_exits_130(tm
 
 # ---------------------------------------------------------------- checkpoints
 
-def test_corrupt_newest_checkpoint_falls_back_to_the_older_one(tmp_path, monkeypatch, capsys):
+def test_corrupt_newest_checkpoint_falls_back_to_the_older_one(a1_run, tmp_path, monkeypatch, capsys):
     from urma_cli.evaluate.runs import resolve_run
 
-    run = _copy_run(tmp_path)
+    run = _copy_run(a1_run, tmp_path)
     old, new = _second_checkpoint(run)
     pack = new.with_suffix(".msgpack")
     data = bytearray(pack.read_bytes())
@@ -169,10 +174,10 @@ def test_corrupt_newest_checkpoint_falls_back_to_the_older_one(tmp_path, monkeyp
     assert "skipped checkpoint" in err
 
 
-def test_resume_falls_back_past_an_unreadable_side_file(tmp_path):
+def test_resume_falls_back_past_an_unreadable_side_file(a1_run, tmp_path):
     from urma_cli.learn.trainer import Trainer, load_run_config
 
-    run = _copy_run(tmp_path)
+    run = _copy_run(a1_run, tmp_path)
     old, new = _second_checkpoint(run)
     new.write_text("{ not json")
     trainer = Trainer(load_run_config(run), run, resume=True)
@@ -183,8 +188,8 @@ def test_resume_falls_back_past_an_unreadable_side_file(tmp_path):
         trainer.close()
 
 
-def test_every_checkpoint_corrupt_is_one_clear_error(tmp_path, monkeypatch, capsys):
-    run = _copy_run(tmp_path)
+def test_every_checkpoint_corrupt_is_one_clear_error(a1_run, tmp_path, monkeypatch, capsys):
+    run = _copy_run(a1_run, tmp_path)
     for js in ckpt.list_checkpoints(run / "checkpoints"):
         js.with_suffix(".msgpack").write_bytes(b"truncated")
     code, out, err = run_cli(["eval", "--from", str(run), "--episodes", "1", "--seconds", "0.1"], monkeypatch, capsys)
@@ -252,6 +257,7 @@ class _NanRewards:
         return getattr(self._env, name)
 
 
+@pytest.mark.slow
 def test_training_stops_at_the_first_non_finite_update_naming_the_robot(tmp_path):
     from urma_cli.learn.config import preset_config, with_overrides
     from urma_cli.learn.trainer import Trainer, _default_env_factory
@@ -264,17 +270,18 @@ def test_training_stops_at_the_first_non_finite_update_naming_the_robot(tmp_path
 
     trainer = Trainer(cfg, tmp_path / "run", env_factory=factory)
     try:
-        with pytest.raises(UrmaError, match=r"non-finite .* in iteration 1 \(non-finite rollout data from unitree_go1\)"):
+        match = r"non-finite .* in iteration 1 \(non-finite rollout data from unitree_go1\)"
+        with pytest.raises(UrmaError, match=match):
             trainer.train()
     finally:
         trainer.close()
     assert not ckpt.list_checkpoints(tmp_path / "run" / "checkpoints")  # nothing non-finite was kept
 
 
-def test_eval_and_export_refuse_non_finite_parameters(tmp_path, monkeypatch, capsys):
+def test_eval_and_export_refuse_non_finite_parameters(a1_run, tmp_path, monkeypatch, capsys):
     import flax.serialization
 
-    run = _copy_run(tmp_path)
+    run = _copy_run(a1_run, tmp_path)
     js = ckpt.list_checkpoints(run / "checkpoints")[-1]
     meta = json.loads(js.read_text())
     pack = js.with_suffix(".msgpack")
@@ -295,14 +302,13 @@ def test_eval_and_export_refuse_non_finite_parameters(tmp_path, monkeypatch, cap
     assert not (tmp_path / "p.onnx").exists()
 
 
-def test_policy_refuses_non_finite_observations_naming_the_robot():
+def test_policy_refuses_non_finite_observations_naming_the_robot(a1_run):
     from urma_cli.env import EnvConfig, MultiRobotEnv
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
     from urma_cli.registry import load_robot
 
-    policy = Policy(resolve_run(tiny_run(("unitree_a1",))))
+    policy = Policy(resolve_run(a1_run))
     robots = [load_robot("unitree_a1"), load_robot("unitree_go1")]
     with MultiRobotEnv(robots, EnvConfig.unrandomized(envs_per_robot=2, threads=1), seed=0) as env:
         policy.bind([r.name for r in robots], int(env.J_max), int(env.F_max))
@@ -316,8 +322,8 @@ def test_policy_refuses_non_finite_observations_naming_the_robot():
 
 # ---------------------------------------------------------------- undecodable and unwritable files
 
-def test_plot_of_a_non_utf8_metrics_file_is_one_line(tmp_path, monkeypatch, capsys):
-    run = _copy_run(tmp_path)
+def test_plot_of_a_non_utf8_metrics_file_is_one_line(a1_run, tmp_path, monkeypatch, capsys):
+    run = _copy_run(a1_run, tmp_path)
     with open(run / "metrics.csv", "ab") as fh:
         fh.write(b"\xff\xfe\x00garbage\n")
     code, out, err = run_cli(["plot", str(run), "--out", str(tmp_path / "c.png")], monkeypatch, capsys)

@@ -22,9 +22,8 @@ SMALL = ["--steps", "64", "--envs-per-robot", "4", "--rollout-steps", "16", "--t
 
 
 @pytest.fixture(scope="module")
-def parent():
+def parent(tiny_run):
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     return resolve_run(tiny_run(("unitree_go1",), train=False))
 
@@ -64,6 +63,7 @@ def test_finetune_starts_from_the_parent_parameters(parent, tmp_path):
         trainer.close()
 
 
+@pytest.mark.slow
 def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatch):
     monkeypatch.chdir(parent.path.parent.parent)  # holds runs/<parent>: --from left out
     out = tmp_path / "ft_cli"
@@ -88,10 +88,10 @@ def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatc
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
-def test_finetune_errors(parent, tmp_path, monkeypatch):
+@pytest.mark.slow
+def test_finetune_errors(tiny_run, parent, tmp_path, monkeypatch):
     from urma_cli.evaluate.finetune import plan_finetune
     from urma_cli.evaluate.runs import resolve_run
-    from urma_cli.evaluate.testing import tiny_run
 
     pad = resolve_run(tiny_run(("unitree_go1",), "padding", train=False))
     with pytest.raises(UrmaError, match="one-hot robot id"):

@@ -7,9 +7,8 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from urma_cli.learn.networks import ARCHS, NetworkConfig, ActorCritic, make_network, policy_param_count
+from urma_cli.learn.networks import ARCHS, ActorCritic, NetworkConfig, make_network, policy_param_count
 from urma_cli.learn.synthetic import synthetic_observation
-
 
 _CACHE: dict = {}
 
@@ -133,7 +132,7 @@ def test_description_table_gives_the_same_outputs_and_gradients():
         for a, b in zip(full[:3], fast[:3]):
             np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=1e-5, atol=1e-6)
 
-        def loss(p, o, i=None):
+        def loss(p, o, i=None, net=net):
             mean, log_std, value, _ = net.apply(p, o, i)
             return jnp.sum(jnp.where(o.joint_mask, mean * 1.3 + log_std, 0.0)) + jnp.sum(value)
 

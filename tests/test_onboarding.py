@@ -13,6 +13,7 @@ import pytest
 from clitools import run_cli
 from urma_cli.main import main
 from urma_cli.registry import load_model, load_robot, robot_names
+from urma_cli.robot_records import RobotInfo
 from urma_cli.yamlio import load_yaml
 
 # name: (morphology, joints, feet, trunk)
@@ -36,7 +37,7 @@ KINEMATICS_ROBOTS = ["unitree_a1", "anymal_c", "solo12", "talos", "unitree_g1", 
 def nominal_data(robot):
     m = load_model(robot.model_path)
     d = mujoco.MjData(m)
-    d.qpos[2] = robot.info["nominal_height"]
+    d.qpos[2] = robot.info.nominal_height
     d.qpos[7:] = robot.nominal_qpos
     mujoco.mj_forward(m, d)
     return m, d
@@ -52,11 +53,11 @@ def test_detection_registry(name):
 
     morph, nj, feet, trunk = EXPECTED[name]
     r = load_robot(name)
-    assert (r.morphology, len(r.joints), [f["name"] for f in r.feet], r.info["trunk"]) == (morph, nj, feet, trunk)
+    assert (r.morphology, len(r.joints), [f.name for f in r.feet], r.info.trunk) == (morph, nj, feet, trunk)
     # detection run again from the source (no files written): same answer
-    cmd = r.info["source"]["command"].split()
+    cmd = r.info.source.command.split()
     fix = cmd[cmd.index("--fix") + 1].strip("'").split(",") if "--fix" in cmd else []
-    file, _ = resolve_source(r.info["source"]["file"])
+    file, _ = resolve_source(r.info.source.file)
     src = read_urdf(file, read_xml(file))
     nominal, _ = nominal_pose(src, AddRobotOptions(path=str(file)), [])
     st = build(src, nominal, fix, None, None, None)
@@ -70,17 +71,17 @@ def test_description_matches_mujoco(name):
     xanchor/xaxis/geom_xpos at the nominal pose, in the trunk frame."""
     r = load_robot(name)
     m, d = nominal_data(r)
-    tb = m.body(r.info["trunk"]).id
+    tb = m.body(r.info.trunk).id
     R, p = d.xmat[tb].reshape(3, 3), d.xpos[tb]
-    desc = {j["name"]: j for j in r.description["joints"]}
+    desc = {j.name: j for j in r.description.joints}
     assert list(desc) == r.joints
     for jn in r.joints:
         jid = m.joint(jn).id
-        np.testing.assert_allclose(desc[jn]["position"], R.T @ (d.xanchor[jid] - p), atol=2e-5, err_msg=jn)
-        np.testing.assert_allclose(desc[jn]["axis"], R.T @ d.xaxis[jid], atol=2e-5, err_msg=jn)
-        assert desc[jn]["range"] == pytest.approx(list(m.jnt_range[jid]), abs=1e-5)
-        assert desc[jn]["armature"] == pytest.approx(m.dof_armature[m.jnt_dofadr[jid]], abs=1e-9)
-        assert desc[jn]["armature"] > 0
+        np.testing.assert_allclose(desc[jn].position, R.T @ (d.xanchor[jid] - p), atol=2e-5, err_msg=jn)
+        np.testing.assert_allclose(desc[jn].axis, R.T @ d.xaxis[jid], atol=2e-5, err_msg=jn)
+        assert desc[jn].range == pytest.approx(list(m.jnt_range[jid]), abs=1e-5)
+        assert desc[jn].armature == pytest.approx(m.dof_armature[m.jnt_dofadr[jid]], abs=1e-9)
+        assert desc[jn].armature > 0
     # child_joints: controlled joints whose nearest controlled ancestor is this joint
     for jn in r.joints:
         jid = m.joint(jn).id
@@ -91,15 +92,15 @@ def test_description_matches_mujoco(name):
                 b = m.body_parentid[b]
             if b > 0 and m.body_jntadr[b] == jid:
                 count += 1
-        assert desc[jn]["child_joints"] == count, jn
-    for f, fd in zip(r.feet, r.description["feet"]):
-        gid = m.geom(f["geom"]).id
-        np.testing.assert_allclose(fd["position"], R.T @ (d.geom_xpos[gid] - p), atol=2e-5, err_msg=f["name"])
+        assert desc[jn].child_joints == count, jn
+    for f, fd in zip(r.feet, r.description.feet):
+        gid = m.geom(f.geom).id
+        np.testing.assert_allclose(fd.position, R.T @ (d.geom_xpos[gid] - p), atol=2e-5, err_msg=f.name)
     assert r.mass == pytest.approx(float(m.body_subtreemass[1]), rel=1e-5)
-    lo, hi = np.asarray(r.description["bbox"]["min"]), np.asarray(r.description["bbox"]["max"])
+    lo, hi = np.asarray(r.description.bbox.min), np.asarray(r.description.bbox.max)
     np.testing.assert_allclose(r.size, hi - lo, atol=1e-5)
     # the lowest point of the bounding box is the floor: feet touch it in the nominal pose
-    assert lo[2] == pytest.approx(-r.info["nominal_height"], abs=2e-3)
+    assert lo[2] == pytest.approx(-r.info.nominal_height, abs=2e-3)
 
 
 @pytest.mark.parametrize("name", KINEMATICS_ROBOTS)
@@ -112,13 +113,14 @@ def test_model_contract(name):
     assert m.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE and m.njnt == len(r.joints) + 1
     assert [m.joint(i).name for i in range(1, m.njnt)] == r.joints  # qpos order
     assert [m.actuator(i).name for i in range(m.nu)] == r.joints
-    desc = {j["name"]: j for j in r.description["joints"]}
+    desc = {j.name: j for j in r.description.joints}
     for i, jn in enumerate(r.joints):
         assert m.actuator_trnid[i, 0] == m.joint(jn).id
-        assert m.actuator_gainprm[i, 0] == pytest.approx(r.control["kp"])
-        assert -m.actuator_biasprm[i, 2] == pytest.approx(r.control["kd"])
-        assert list(m.actuator_forcerange[i]) == pytest.approx([-desc[jn]["torque_limit"], desc[jn]["torque_limit"]], rel=1e-5)
-        assert list(m.actuator_ctrlrange[i]) == pytest.approx(desc[jn]["range"], abs=1e-5)
+        assert m.actuator_gainprm[i, 0] == pytest.approx(r.control.kp)
+        assert -m.actuator_biasprm[i, 2] == pytest.approx(r.control.kd)
+        assert list(m.actuator_forcerange[i]) == pytest.approx([-desc[jn].torque_limit, desc[jn].torque_limit],
+                                                               rel=1e-5)
+        assert list(m.actuator_ctrlrange[i]) == pytest.approx(desc[jn].range, abs=1e-5)
     floor = m.geom("floor").id
     assert (m.geom_contype[floor], m.geom_conaffinity[floor]) == (1, 0)
     allowed = {mujoco.mjtGeom.mjGEOM_SPHERE, mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_BOX}
@@ -128,7 +130,7 @@ def test_model_contract(name):
         assert int(m.geom_type[g]) in {int(t) for t in allowed}
         assert (m.geom_contype[g], m.geom_conaffinity[g]) == (0, 1)
     for f in r.feet:
-        assert m.geom_bodyid[m.geom(f["geom"]).id] == m.body(f["body"]).id
+        assert m.geom_bodyid[m.geom(f.geom).id] == m.body(f.body).id
     text = r.model_path.read_text()
     assert 'file="/' not in text and "/work/" not in text
 
@@ -141,7 +143,7 @@ def test_mjx_put_model_all_registry_robots():
         from mujoco import mjx
     for name in robot_names():
         r = load_robot(name)
-        if r.info.get("source", {}).get("file", "").startswith("package://"):
+        if (r.info.source.file if r.info.source else "").startswith("package://"):
             mjx.put_model(load_model(r.model_path))
 
 
@@ -158,10 +160,10 @@ def test_visual_meshes_resolve():
     assert mv.body_subtreemass[1] == pytest.approx(m.body_subtreemass[1])
 
 
-def hold(model_path: Path, info: dict, seconds: float = 1.0):
+def hold(model_path: Path, info: RobotInfo, seconds: float = 1.0):
     m = load_model(model_path)
     d = mujoco.MjData(m)
-    q0 = np.array([info["nominal_pose"][j] for j in info["joints"]])
+    q0 = np.array([info.nominal_pose[j] for j in info.joints])
     d.qpos[7:] = q0
     d.ctrl[:] = q0
     mujoco.mj_forward(m, d)
@@ -175,32 +177,32 @@ def hold(model_path: Path, info: dict, seconds: float = 1.0):
 def test_registry_quadrupeds_stand(name):
     r = load_robot(name)
     h0, h, tilt = hold(r.model_path, r.info)
-    assert h0 == pytest.approx(r.info["nominal_height"], abs=2e-3)
+    assert h0 == pytest.approx(r.info.nominal_height, abs=2e-3)
     assert h > 0.6 * h0 and tilt < 15, (h0, h, tilt)
-    assert r.info["can_stand"] is True
+    assert r.info.can_stand is True
 
 
 def test_bolt_com_centred_over_its_point_feet():
     """Bolt's SRDF pose leaves the CoM ~19 mm behind its point feet; onboarding turns the hip
     pitch joints so that the CoM is over the support line, and then the robot holds its pose."""
     from urma_cli.check import compute_feedforward
-    from urma_cli.onboarding.pose import read_group_state, find_srdf
+    from urma_cli.onboarding.pose import find_srdf, read_group_state
 
     r = load_robot("bolt")
-    assert "CoM over the support" in r.info["source"]["pose"]
+    assert "CoM over the support" in r.info.source.pose
     file, _ = _resolve("package://bolt_description/robots/bolt.urdf")
     _, srdf = read_group_state(find_srdf(file), None)
     for j in ("FL_HFE", "FR_HFE"):
-        assert 0.80 < r.info["nominal_pose"][j] < 0.90 and r.info["nominal_pose"][j] != srdf[j]
+        assert 0.80 < r.info.nominal_pose[j] < 0.90 and r.info.nominal_pose[j] != srdf[j]
     for j in ("FL_HAA", "FL_KFE", "FR_HAA", "FR_KFE"):  # only the hip pitch joints move
-        assert r.info["nominal_pose"][j] == pytest.approx(srdf[j], abs=1e-5)
+        assert r.info.nominal_pose[j] == pytest.approx(srdf[j], abs=1e-5)
     ff = compute_feedforward(r, load_model(r.model_path))
     assert not ff.reasons, ff.reasons  # vertical foot forces can carry the weight
     h0, h, tilt = hold(r.model_path, r.info)
     assert h > 0.8 * h0 and tilt < 10  # holds for a second ...
     # ... but two point feet are a line support: urma check's 10 s hold sees it tip over
-    assert r.info["can_stand"] is False and "point feet cannot balance statically" in r.info["stand_note"]
-    assert r.info["stand_note"].startswith("fails urma check's 10 s hold (trunk sank")
+    assert r.info.can_stand is False and "point feet cannot balance statically" in r.info.stand_note
+    assert r.info.stand_note.startswith("fails urma check's 10 s hold (trunk sank")
 
 
 def test_com_centring_is_generic():
@@ -227,7 +229,7 @@ def test_com_centring_is_generic():
         q2 = {**q, "FL_HFE": q["FL_HFE"] + off, "FR_HFE": q["FR_HFE"] + off}
         st2 = build(src, q2, [], None, None, None)
         results[off] = centre_com(structure_pinocchio("bolt", st2, here), st2)
-    for off, c in results.items():
+    for _off, c in results.items():
         assert c is not None and set(c.joints) == {"FL_HFE", "FR_HFE"}
         assert c.after < c.before and c.after <= 0.002
     # the two answers land on the same hip angle, whatever the starting offset
@@ -263,8 +265,8 @@ def test_new_robot_compiles_and_stands(solo8):
     path = solo8[0]
     r = load_robot(path)
     assert r.morphology == "quadruped" and len(r.joints) == 8 and len(r.feet) == 4
-    assert r.info["source"]["pose"].endswith("#standing")
-    assert r.info["source"]["command"] == ("urma add-robot package://solo_description/robots/solo.urdf --name solo8")
+    assert r.info.source.pose.endswith("#standing")
+    assert r.info.source.command == ("urma add-robot package://solo_description/robots/solo.urdf --name solo8")
     m = load_model(r.model_path)
     assert m.nu == 8
     h0, h, tilt = hold(r.model_path, r.info)
@@ -296,7 +298,7 @@ def test_force_overwrites(solo8, monkeypatch, capsys, tmp_path):
 def test_fix_locks_joints_at_nominal():
     """talos: --fix removes the joints from the model and bakes their nominal value in."""
     r = load_robot("talos")
-    locked = r.info["locked"]
+    locked = r.info.locked
     assert len(locked) == 8 and all(not set(locked) & set(r.joints) for _ in [0])
     m = load_model(r.model_path)
     names = {m.joint(i).name for i in range(m.njnt)}
@@ -306,32 +308,33 @@ def test_fix_locks_joints_at_nominal():
 def test_repairs_recorded():
     """iCub's URDF has zero inertias on the right leg: repaired and said so in robot.yaml."""
     info = load_robot("icub").info
-    assert any("r_upper_leg" in rep and "inertia" in rep for rep in info["repairs"])
+    assert any("r_upper_leg" in rep and "inertia" in rep for rep in info.repairs)
 
 
 def test_mjcf_input_roundtrip(tmp_path, monkeypatch, capsys):
     """An MJCF source (the registry's own A1 model plus a 'home' keyframe at the nominal pose)
     gives the same joints, feet and description as the URDF it came from."""
     r = load_robot("unitree_a1")
-    q = [0, 0, r.info["nominal_height"], 1, 0, 0, 0, *r.nominal_qpos]
+    q = [0, 0, r.info.nominal_height, 1, 0, 0, 0, *r.nominal_qpos]
     text = r.model_path.read_text().replace(
         "</actuator>", f'</actuator>\n  <keyframe><key name="home" qpos="{" ".join(map(str, q))}"/></keyframe>')
     src = tmp_path / "a1_key.xml"
     src.write_text(text)
-    code, _, err = run_cli(["add-robot", str(src), "--name", "a1_mjcf", "--out", str(tmp_path / "out")], monkeypatch, capsys)
+    code, _, err = run_cli(["add-robot", str(src), "--name", "a1_mjcf", "--out", str(tmp_path / "out")],
+                           monkeypatch, capsys)
     assert code == 0, err
     b = load_robot(tmp_path / "out" / "a1_mjcf")
-    assert b.info["source"]["format"] == "mjcf" and b.info["source"]["pose"] == "keyframe home"
-    assert b.joints == r.joints and [f["name"] for f in b.feet] == [f["name"] for f in r.feet]
+    assert b.info.source.format == "mjcf" and b.info.source.pose == "keyframe home"
+    assert b.joints == r.joints and [f.name for f in b.feet] == [f.name for f in r.feet]
     assert b.morphology == "quadruped" and b.mass == pytest.approx(r.mass, rel=1e-5)
     np.testing.assert_allclose(b.size, r.size, atol=1e-4)
-    for ja, jb in zip(r.description["joints"], b.description["joints"]):
-        np.testing.assert_allclose(ja["position"], jb["position"], atol=1e-5)
-        np.testing.assert_allclose(ja["axis"], jb["axis"], atol=1e-5)
-        assert ja["child_joints"] == jb["child_joints"]
-    for fa, fb in zip(r.description["feet"], b.description["feet"]):
-        np.testing.assert_allclose(fa["position"], fb["position"], atol=1e-5)
-    assert b.info["can_stand"] is True
+    for ja, jb in zip(r.description.joints, b.description.joints):
+        np.testing.assert_allclose(ja.position, jb.position, atol=1e-5)
+        np.testing.assert_allclose(ja.axis, jb.axis, atol=1e-5)
+        assert ja.child_joints == jb.child_joints
+    for fa, fb in zip(r.description.feet, b.description.feet):
+        np.testing.assert_allclose(fa.position, fb.position, atol=1e-5)
+    assert b.info.can_stand is True
 
 
 def _source(uri: str):
@@ -383,10 +386,10 @@ def test_romeo_stands_once_add_robot_raised_its_gains():
     fails at them add-robot tries higher ones; at 2x (kp 182 > m g h_com / 2 = 132 per ankle)
     the hold passes, and robot.yaml, control.yaml and model.xml say so."""
     r = load_robot("romeo")
-    assert r.info["can_stand"] is True and r.info["stand_note"].endswith("with kp x2")
-    assert any(n.startswith("kp raised x2 to") for n in r.info["notes"])
+    assert r.info.can_stand is True and r.info.stand_note.endswith("with kp x2")
+    assert any(n.startswith("kp raised x2 to") for n in r.info.notes)
     m = load_model(r.model_path)
-    assert m.actuator_gainprm[0, 0] == pytest.approx(r.control["kp"]) and r.control["kp"] > 132
+    assert m.actuator_gainprm[0, 0] == pytest.approx(r.control.kp) and r.control.kp > 132
 
 
 @pytest.mark.parametrize("name", ["talos", "unitree_g1", "icub"])
@@ -394,12 +397,12 @@ def test_humanoid_models_stand_with_stiff_pd(name):
     """The humanoids fall at the paper's gains (kp below m·g·h: they need the policy, so
     can_stand is false), but their models -- soles, masses, pose -- hold with 10x stiffer PD."""
     r = load_robot(name)
-    assert r.info["can_stand"] is False and "10x stiffer PD" in r.info["stand_note"]
+    assert r.info.can_stand is False and "10x stiffer PD" in r.info.stand_note
     # the computed reason: the ankles' gravity stiffness m g h_com against kp
-    note = r.info["stand_note"]
-    assert "inverted pendulum over the ankles" in note and f"kp is {r.control['kp']:g}" in note
+    note = r.info.stand_note
+    assert "inverted pendulum over the ankles" in note and f"kp is {r.control.kp:g}" in note
     need = float(note.split("m g h_com = ")[1].split(" = ")[1].split(" N")[0])
-    assert need / 2 > r.control["kp"]
+    assert need / 2 > r.control.kp
     m0, d0 = nominal_data(r)  # MuJoCo's own CoM height at the nominal pose
     assert need == pytest.approx(r.mass * 9.81 * d0.subtree_com[1][2], rel=0.01)
     m = load_model(r.model_path)
@@ -422,7 +425,7 @@ def test_stored_command_reproduces_registry_robot(tmp_path, monkeypatch, capsys)
     import shlex
 
     r = load_robot("unitree_a1")
-    args = shlex.split(r.info["source"]["command"])[1:]
+    args = shlex.split(r.info.source.command)[1:]
     code, _, err = run_cli([*args, "--out", str(tmp_path), "--force"], monkeypatch, capsys)
     assert code == 0, err
     for f in sorted(p.name for p in r.path.iterdir()):
@@ -434,17 +437,17 @@ def test_registry_mix_and_fifth_humanoid():
     simple_humanoid has legs and arms, an upright pose from sources/, its pelvis test geometry
     dropped (--no-collision) and a size from its joint anchors."""
     robots = [load_robot(n) for n in robot_names()]
-    train = [r for r in robots if not r.info.get("held_out")]
+    train = [r for r in robots if not r.info.held_out]
     count = {m: sum(r.morphology == m for r in train) for m in ("quadruped", "biped", "humanoid", "hexapod")}
     assert count == {"quadruped": 9, "biped": 1, "humanoid": 5, "hexapod": 1} and len(train) == 16
-    assert [r.name for r in robots if r.info.get("held_out")] == ["honey_badger"]
+    assert [r.name for r in robots if r.info.held_out] == ["honey_badger"]
     h = load_robot("simple_humanoid")
     assert h.morphology == "humanoid" and len(h.joints) == 22
     assert any("ARM" in j for j in h.joints) and sum("LEG" in j for j in h.joints) == 12
-    assert h.info["source"]["pose"].startswith("simple_humanoid.srdf#standing")
-    assert any("--no-collision" in n for n in h.info["notes"])
+    assert h.info.source.pose.startswith("simple_humanoid.srdf#standing")
+    assert any("--no-collision" in n for n in h.info.notes)
     assert 1.0 < h.size[2] < 1.4 and h.size[1] < 0.6  # not the 2 m test box
-    assert any("skeleton" in n for n in h.info["notes"])  # capsules along the links instead
+    assert any("skeleton" in n for n in h.info.notes)  # capsules along the links instead
     m = load_model(h.model_path)
     body = [g for g in range(m.ngeom) if m.geom_bodyid[g] == m.body("BODY").id]
     assert body and all(m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE and m.geom_rbound[g] < 0.3 for g in body)
@@ -471,18 +474,18 @@ def test_heuristic_leg_stance_laikago_passes_check(tmp_path):
     res = add_robot(AddRobotOptions(path="package://laikago_description/urdf/laikago.urdf", name="laikago",
                                     out=str(tmp_path), check_mjx=False))
     r = load_robot(res.path)
-    assert r.info["source"]["pose"].startswith("heuristic: legs by IK"), r.info["source"]["pose"]
-    assert r.info["can_stand"] is True
-    desc = load_yaml(res.path / "description.yaml")
-    for j in desc["joints"]:  # every joint inside the band of its range, the knees bent
-        lo, hi = band(*j["range"], RANGE_BAND + 1e-6)
-        assert lo <= j["nominal"] <= hi, j["name"]
-        if "calf" in j["name"]:
-            assert j["nominal"] < -1.0, (j["name"], j["nominal"])
-    for f in desc["feet"]:  # feet below the hips (the legs' first joints), about 0.82 of the stretch
-        hip = next(j for j in desc["joints"] if j["name"] == f["name"].replace("foot", "hip_joint"))
-        assert abs(f["position"][0] - hip["position"][0]) < 0.01, f["name"]
-    assert 0.35 < r.info["nominal_height"] < 0.45, r.info["nominal_height"]
+    assert r.info.source.pose.startswith("heuristic: legs by IK"), r.info.source.pose
+    assert r.info.can_stand is True
+    desc = r.description
+    for j in desc.joints:  # every joint inside the band of its range, the knees bent
+        lo, hi = band(*j.range, RANGE_BAND + 1e-6)
+        assert lo <= j.nominal <= hi, j.name
+        if "calf" in j.name:
+            assert j.nominal < -1.0, (j.name, j.nominal)
+    for f in desc.feet:  # feet below the hips (the legs' first joints), about 0.82 of the stretch
+        hip = next(j for j in desc.joints if j.name == f.name.replace("foot", "hip_joint"))
+        assert abs(f.position[0] - hip.position[0]) < 0.01, f.name
+    assert 0.35 < r.info.nominal_height < 0.45, r.info.nominal_height
     cfg = CheckConfig(seconds=2.0)
     comp, model = check_compile(r, cfg)
     assert comp.passed, comp.reasons

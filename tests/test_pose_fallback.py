@@ -79,7 +79,8 @@ def test_falls_at_the_first_ik_stance_stands_at_the_next(tmp_path, monkeypatch, 
     assert not any("at 0.82 of the stretched depth" in n for n in info["notes"])
     desc = load_yaml(folder / "description.yaml")
     knees = [j["nominal"] for j in desc["joints"] if j["name"].endswith("calf_joint")]
-    assert [info["nominal_pose"][j["name"]] for j in desc["joints"]] == pytest.approx([j["nominal"] for j in desc["joints"]])
+    assert [info["nominal_pose"][j["name"]] for j in desc["joints"]] == pytest.approx(
+        [j["nominal"] for j in desc["joints"]])
     assert all(-1.7 < k < -1.0 for k in knees), knees  # bent, less than at 0.82
 
 
@@ -97,8 +98,10 @@ def test_every_pose_falls_records_what_was_tried(tmp_path, monkeypatch, capsys):
     assert re.match(r"fails urma check's 10 s hold \(feed-forward exceeds the torque limit "
                     r"\(\w\w_calf_joint: 5\.06 of 4 N m\)\)", note), note
     tried = note.split("; other heuristic poses tried: ", 1)[1]
-    assert re.fullmatch(r"IK 0\.9 \(fails: feed-forward exceeds the torque limit \(\w\w_calf_joint: 4\.38 of 4 N m\)\), "
-                        r"IK 0\.7 \(fails: feed-forward exceeds the torque limit \(\w\w_calf_joint: 5\.82 of 4 N m\)\), "
+    assert re.fullmatch(r"IK 0\.9 \(fails: feed-forward exceeds the torque limit "
+                        r"\(\w\w_calf_joint: 4\.38 of 4 N m\)\), "
+                        r"IK 0\.7 \(fails: feed-forward exceeds the torque limit "
+                        r"\(\w\w_calf_joint: 5\.82 of 4 N m\)\), "
                         r"zero pose \(fails: feed-forward target outside ctrlrange for FL_calf_joint, FR_calf_joint, "
                         r"RL_calf_joint, RR_calf_joint\)", tried), tried
     assert any("at 0.82 of the stretched depth" in n for n in info["notes"])

@@ -105,10 +105,10 @@ def test_ppo_improves_toy_return():
     key = jax.random.key(1)
     T = 40
     returns = []
-    for it in range(14):
+    for _ in range(14):
         bufs = {k: [] for k in ("obs", "a", "logp", "v", "r", "d")}
         raw = []
-        for t in range(T):
+        for _ in range(T):
             key, k = jax.random.split(key)
             a, logp, v = (np.asarray(x) for x in act(state.params, obs, k))
             nobs, r, trunc, final = env.step(a)
@@ -122,7 +122,7 @@ def test_ppo_improves_toy_return():
         adv, ret = ppo.compute_gae(stack(bufs["r"]), stack(bufs["v"]), stack(bufs["d"]),
                                    value(state.params, obs), cfg.gamma, cfg.gae_lambda)
         flat = lambda x: x.reshape((-1,) + x.shape[2:])  # noqa: E731
-        o = jax.tree_util.tree_map(lambda *xs: flat(jnp.asarray(np.stack(xs))), *bufs["obs"])
+        o = jax.tree_util.tree_map(lambda *xs, flat=flat: flat(jnp.asarray(np.stack(xs))), *bufs["obs"])
         batch = ppo.Batch(o, flat(stack(bufs["a"])), flat(stack(bufs["logp"])), flat(adv), flat(ret),
                           flat(stack(bufs["v"])))
         key, k = jax.random.split(key)

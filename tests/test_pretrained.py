@@ -19,7 +19,8 @@ from urma_cli.evaluate.runs import DEFAULT_PRETRAINED
 from urma_cli.registry import robot_names
 from urma_cli.yamlio import load_yaml
 
-pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()), reason="registry robot unitree_a1 not onboarded")
+pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()),
+                                reason="registry robot unitree_a1 not onboarded")
 
 SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "ship_pretrained.py"
 TRAIN_CMD = ["train", "--robots", "unitree_a1", "--preset", "cpu", "--steps", "64", "--envs-per-robot", "4",

@@ -25,9 +25,7 @@ def backend():
 
 
 @pytest.fixture(scope="module")
-def run_dir():
-    from urma_cli.evaluate.testing import tiny_run
-
+def run_dir(tiny_run):
     return tiny_run(("unitree_go1",), train=False)
 
 

@@ -37,7 +37,7 @@ def assert_same_verdict(folder: Path, report: dict) -> None:
     """`urma check` (default configuration) agrees with what add-robot printed and wrote."""
     robot = load_robot(folder)
     res = check_robot(robot, CheckConfig())
-    assert robot.info["can_stand"] is report["can_stand"]
+    assert robot.info.can_stand is report["can_stand"]
     assert res.passed is report["stand"]["check_passed"], (res.hold.reasons, res.zero_action.reasons)
     assert res.passed, (res.compile.reasons, res.hold.reasons, res.zero_action.reasons)
     if report["can_stand"]:
@@ -77,16 +77,16 @@ def test_menagerie_layout_onboards(go2_position):
     actuators with inheritrange: read as MuJoCo reads them."""
     scene, folder, report = go2_position
     r = load_robot(folder)
-    assert r.joints == GO2_JOINTS and [f["name"] for f in r.feet] == ["FL", "FR", "RL", "RR"]
-    assert r.morphology == "quadruped" and r.info["trunk"] == "base"
-    assert r.info["source"]["pose"] == "keyframe home"
+    assert r.joints == GO2_JOINTS and [f.name for f in r.feet] == ["FL", "FR", "RL", "RR"]
+    assert r.morphology == "quadruped" and r.info.trunk == "base"
+    assert r.info.source.pose == "keyframe home"
     assert r.nominal_qpos == pytest.approx([0, 0.9, -1.8] * 4)
-    desc = {j["name"]: j for j in r.description["joints"]}
-    assert desc["FL_hip_joint"]["range"] == pytest.approx([-math.radians(60), math.radians(60)], abs=1e-5)
-    assert desc["FL_calf_joint"]["range"] == pytest.approx([math.radians(-156), math.radians(-48)], abs=1e-5)
-    assert desc["FL_thigh_joint"]["torque_limit"] == pytest.approx(23.7)  # forcerange x gear
-    assert desc["FL_calf_joint"]["torque_limit"] == pytest.approx(45.43)
-    assert desc["FL_hip_joint"]["damping"] == pytest.approx(2.0)  # from the childclass default
+    desc = {j.name: j for j in r.description.joints}
+    assert desc["FL_hip_joint"].range == pytest.approx([-math.radians(60), math.radians(60)], abs=1e-5)
+    assert desc["FL_calf_joint"].range == pytest.approx([math.radians(-156), math.radians(-48)], abs=1e-5)
+    assert desc["FL_thigh_joint"].torque_limit == pytest.approx(23.7)  # forcerange x gear
+    assert desc["FL_calf_joint"].torque_limit == pytest.approx(45.43)
+    assert desc["FL_hip_joint"].damping == pytest.approx(2.0)  # from the childclass default
     # the trunk mesh under meshdir became the trunk's collision box (0.3762 x 0.0935 x 0.114 m)
     m = load_model(r.model_path)
     trunk_geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] == m.body("base").id]
@@ -104,18 +104,18 @@ def test_menagerie_description_matches_source(go2_position):
     mujoco.mj_kinematics(s, d)
     tb = s.body("base").id
     R, p = d.xmat[tb].reshape(3, 3), d.xpos[tb]
-    for j in r.description["joints"]:
-        jid = s.joint(j["name"]).id
-        np.testing.assert_allclose(j["position"], R.T @ (d.xanchor[jid] - p), atol=2e-5, err_msg=j["name"])
-        np.testing.assert_allclose(j["axis"], R.T @ d.xaxis[jid], atol=2e-5, err_msg=j["name"])
-    for f in r.description["feet"]:
-        np.testing.assert_allclose(f["position"], R.T @ (d.geom_xpos[s.geom(f["name"]).id] - p), atol=2e-5)
+    for j in r.description.joints:
+        jid = s.joint(j.name).id
+        np.testing.assert_allclose(j.position, R.T @ (d.xanchor[jid] - p), atol=2e-5, err_msg=j.name)
+        np.testing.assert_allclose(j.axis, R.T @ d.xaxis[jid], atol=2e-5, err_msg=j.name)
+    for f in r.description.feet:
+        np.testing.assert_allclose(f.position, R.T @ (d.geom_xpos[s.geom(f.name).id] - p), atol=2e-5)
 
 
 def test_menagerie_same_verdict(go2_position):
     _, folder, report = go2_position
     assert report["can_stand"] is True
-    assert "urma check's 10 s hold" in load_robot(folder).info["stand_note"]
+    assert "urma check's 10 s hold" in load_robot(folder).info.stand_note
     assert_same_verdict(folder, report)
 
 
@@ -127,9 +127,9 @@ def test_actuator_kinds_and_several_hinges_in_one_body(actuators, merged, tmp_pa
     folder, report = onboard(scene, tmp_path / "out", f"go2_{actuators}", monkeypatch, capsys)
     r = load_robot(folder)
     assert r.joints == GO2_JOINTS
-    desc = {j["name"]: j for j in r.description["joints"]}
-    assert desc["FR_hip_joint"]["torque_limit"] == pytest.approx(23.7)
-    assert desc["RR_calf_joint"]["torque_limit"] == pytest.approx(45.43)
+    desc = {j.name: j for j in r.description.joints}
+    assert desc["FR_hip_joint"].torque_limit == pytest.approx(23.7)
+    assert desc["RR_calf_joint"].torque_limit == pytest.approx(45.43)
     if merged:
         assert any("has 2 joints: split" in n for n in report["notes"])
         m = load_model(r.model_path)
@@ -137,9 +137,9 @@ def test_actuator_kinds_and_several_hinges_in_one_body(actuators, merged, tmp_pa
         assert m.body_mass[link] < 1e-3 and m.body_jntnum[link] == 1
         assert r.mass == pytest.approx(float(m.body_subtreemass[1]), rel=1e-6)
         # abduction anchor at the hip, hip pitch anchor 0.0955 m outwards
-        np.testing.assert_allclose(desc["FL_hip_joint"]["position"][:2], [0.1934, 0.0465], atol=1e-4)
-        np.testing.assert_allclose(desc["FL_thigh_joint"]["position"][1], 0.0465 + 0.0955, atol=1e-4)
-        assert desc["FL_hip_joint"]["child_joints"] == 1
+        np.testing.assert_allclose(desc["FL_hip_joint"].position[:2], [0.1934, 0.0465], atol=1e-4)
+        np.testing.assert_allclose(desc["FL_thigh_joint"].position[1], 0.0465 + 0.0955, atol=1e-4)
+        assert desc["FL_hip_joint"].child_joints == 1
     assert_same_verdict(folder, report)
 
 
@@ -149,10 +149,10 @@ def test_sites_as_feet(tmp_path, monkeypatch, capsys):
     feet = "FL_foot,FR_foot,RL_foot,RR_foot"
     folder, report = onboard(scene, tmp_path / "out", "go2_sites", monkeypatch, capsys, "--feet", feet)
     r = load_robot(folder)
-    assert [f["name"] for f in r.feet] == feet.split(",")
+    assert [f.name for f in r.feet] == feet.split(",")
     m = load_model(r.model_path)
     for f in r.feet:
-        g = m.geom(f["geom"]).id
+        g = m.geom(f.geom).id
         assert m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE and m.geom_size[g][0] == pytest.approx(0.022)
     assert report["can_stand"] is True
 
@@ -165,7 +165,7 @@ def test_closed_chain_with_passive_ball_and_slide(tmp_path, monkeypatch, capsys)
     scene = write_go2(tmp_path / "src", "position", struts=True)
     folder, report = onboard(scene, tmp_path / "out", "go2_struts", monkeypatch, capsys)
     r = load_robot(folder)
-    assert r.joints == GO2_JOINTS and [j["name"] for j in r.description["joints"]] == GO2_JOINTS
+    assert r.joints == GO2_JOINTS and [j.name for j in r.description.joints] == GO2_JOINTS
     assert r.nominal_qpos == pytest.approx([0, 0.9, -1.8] * 4)
     m = load_model(r.model_path)
     assert m.nu == 12 and m.neq == 4
@@ -208,8 +208,8 @@ def test_mimic_and_continuous_joints(tmp_path, monkeypatch, capsys):
     folder, report = onboard(src, tmp_path / "out", "a1_tail", monkeypatch, capsys)
     r = load_robot(folder)
     assert "tail2_joint" not in r.joints and {"tail1_joint", "lidar_joint"} <= set(r.joints)
-    assert "tail2_joint" not in {j["name"] for j in r.description["joints"]}
-    assert r.info["nominal_pose"]["tail1_joint"] == pytest.approx(0.0)
+    assert "tail2_joint" not in {j.name for j in r.description.joints}
+    assert r.info.nominal_pose["tail1_joint"] == pytest.approx(0.0)
     m = load_model(r.model_path)
     assert m.nu == len(r.joints) == 14
     tail2, lidar = m.joint("tail2_joint").id, m.joint("lidar_joint").id
@@ -243,9 +243,9 @@ def test_verdict_raises_gains_when_that_is_what_fails(tmp_path, monkeypatch, cap
     assert report["can_stand"] is True and 1.0 < stand["kp_factor"] <= 4.0
     assert any(n.startswith(f"kp raised x{stand['kp_factor']:g}") for n in report["notes"])
     r = load_robot(folder)
-    assert r.control["kp"] == pytest.approx(report["control"]["kp"])
-    assert load_model(r.model_path).actuator_gainprm[0, 0] == pytest.approx(r.control["kp"])
-    assert f"with kp x{stand['kp_factor']:g}" in r.info["stand_note"]
+    assert r.control.kp == pytest.approx(report["control"]["kp"])
+    assert load_model(r.model_path).actuator_gainprm[0, 0] == pytest.approx(r.control.kp)
+    assert f"with kp x{stand['kp_factor']:g}" in r.info.stand_note
     assert_same_verdict(folder, report)
 
 
@@ -256,7 +256,7 @@ def test_verdict_records_why_it_cannot_stand(tmp_path, monkeypatch, capsys):
     folder, report = onboard(scene, tmp_path / "out", "go2_tighter", monkeypatch, capsys)
     r = load_robot(folder)
     assert report["can_stand"] is False and report["stand"]["kp_factor"] == 1.0
-    assert r.info["stand_note"].startswith("fails urma check's 10 s hold (feed-forward target outside ctrlrange")
+    assert r.info.stand_note.startswith("fails urma check's 10 s hold (feed-forward target outside ctrlrange")
     assert not any(n.startswith("kp raised x") for n in report["notes"])
     assert_same_verdict(folder, report)
     res = check_robot(r, CheckConfig())

@@ -1,6 +1,7 @@
-"""Robot folders and run configurations are validated when loaded (urma_cli/robot_schema.py,
-TrainConfig.from_dict): every refusal is one line naming the file and the field, from the
-library and from the CLI (exit code 2, no traceback)."""
+"""Robot folders and run configurations are validated when loaded (the records of
+urma_cli/robot_records.py with the rules of urma_cli/robot_schema.py, TrainConfig.from_dict):
+every refusal is one line naming the file and the field, from the library and from the CLI
+(exit code 2, no traceback)."""
 
 from __future__ import annotations
 
@@ -91,7 +92,70 @@ CORRUPTIONS = {
                                 "randomization.yaml: terrain.friction"),
     "randomization_nan": ("randomization.yaml", lambda r: r["trunk"].update(added_mass=[float("nan"), 0.8]),
                           "randomization.yaml: trunk.added_mass"),
+    # keys the records do not declare (a typo was silently ignored before the records)
+    "robot_key_typo": ("robot.yaml", lambda i: i.update(foot_observation=False), "robot.yaml: foot_observation"),
+    "foot_key_unknown": ("robot.yaml", lambda i: i["feet"][0].update(radius=0.02),
+                         "robot.yaml: feet['FR_foot'].radius"),
+    "randomization_key_typo": ("randomization.yaml", lambda r: r["terrain"].update(frictoin=[0.1, 1.0]),
+                               "randomization.yaml: terrain.frictoin"),
+    "randomization_group_unknown": ("randomization.yaml", lambda r: r.update(wind={"enabled": True}),
+                                    "randomization.yaml: wind"),
+    "randomization_range_scalar": ("randomization.yaml", lambda r: r["terrain"].update(friction=0.5),
+                                   "randomization.yaml: terrain.friction"),
+    "push_mode_unknown": ("randomization.yaml", lambda r: r["pushes"].update(modes=["shove"]),
+                          "randomization.yaml: pushes.modes"),
+    "symmetry_pair_unknown_foot": ("robot.yaml", lambda i: i["symmetry_pairs"][0].__setitem__(0, "tail"),
+                                   "robot.yaml: symmetry_pairs[0]"),
+    "termination_kind_unknown": ("robot.yaml", lambda i: i["termination"].update(kind="tilt"),
+                                 "robot.yaml: termination.kind"),
+    "notes_not_strings": ("robot.yaml", lambda i: i.update(notes=[1, 2]), "robot.yaml: notes"),
 }
+
+
+def test_records_give_every_shipped_file_back():
+    """The records hold every field of the five YAML files: to_dict() is the loaded file (keys in
+    the file's order) and dumps to the file's bytes, so nothing is dropped or retyped on load."""
+    from urma_cli.yamlio import dump_yaml, load_yaml
+
+    for name in robot_names():
+        r = load_robot(name)
+        records = {"robot.yaml": r.info, "description.yaml": r.description, "control.yaml": r.control,
+                   "rewards.yaml": r.rewards, "randomization.yaml": r.randomization}
+        for file, record in records.items():
+            raw, back = load_yaml(r.path / file), record.to_dict()
+            assert back == raw and list(back) == list(raw), (name, file)
+            assert dump_yaml(back) == (r.path / file).read_text(), (name, file)
+
+
+def test_missing_optional_fields_take_their_defaults(tmp_path):
+    """A robot.yaml with only the required fields and a randomization.yaml missing a group and
+    keys load with the defaults the env assumes (SPEC §7 ranges), and the env runs on them."""
+    import numpy as np
+
+    from urma_cli.env import EnvConfig, MultiRobotEnv
+    from urma_cli.env.randomization import RandomizationSpec
+
+    d = copy_robot(tmp_path)
+    required = ("morphology", "joints", "feet", "nominal_pose", "nominal_height")
+    edit_yaml(d / "robot.yaml", lambda i: [i.pop(k) for k in list(i) if k not in required])
+    edit_yaml(d / "randomization.yaml", lambda r: (r.pop("terrain"), r.pop("resample_probability"),
+                                                   r["pushes"].pop("modes"), r["trunk"].update(enabled=False)))
+    r = load_robot(d)
+    assert (r.name, r.display_name, r.held_out, r.info.trunk, r.info.source) == ("broken_a1", "broken_a1", False,
+                                                                               None, None)
+    assert (r.info.foot_observations, r.info.can_stand, r.info.termination.kind, r.info.symmetry_pairs) == (
+        True, True, "trunk_contact", ())
+    assert r.randomization.terrain.friction == (0.001, 2.0) and r.randomization.pushes.modes == ("set", "add")
+    cfg = EnvConfig(envs_per_robot=2, threads=1)
+    spec = RandomizationSpec.from_robot(r, cfg)
+    assert spec.resample_probability == cfg.randomization_resample_prob
+    assert spec.on("terrain") and not spec.on("trunk")
+    with MultiRobotEnv([r], cfg, seed=0) as env:
+        env.reset()
+        res = env.step(np.zeros((env.num_envs, env.J_max), np.float32))
+        assert np.isfinite(res.reward).all()
+    back = r.info.to_dict()  # absent optional fields (None) stay out; defaulted ones are written
+    assert "name" not in back and "trunk" not in back and back["held_out"] is False
 
 
 @pytest.mark.parametrize("case", sorted(CORRUPTIONS))
@@ -162,9 +226,7 @@ def test_missing_mesh_is_refused_by_check_and_train(tmp_path, monkeypatch, capsy
 # ---- a run's config.yaml ---------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
-def tiny():
-    from urma_cli.evaluate.testing import tiny_run
-
+def tiny(tiny_run):
     return tiny_run(("unitree_go1",), train=False)  # a real run folder with a checkpoint
 
 

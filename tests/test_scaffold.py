@@ -31,9 +31,11 @@ def test_paper_table_is_complete():
         assert len(r["size"]) == 3 and isinstance(r["curriculum_steps"], int)
     # SPEC §6 quotes the A1 row of table 3
     a1 = PAPER["unitree_a1"]
-    assert list(a1["rewards"].values()) == [2.0, 1.0, 2.0, 0.05, 0.2, 0.0, 10.0, 2.5e-7, 2e-4, 0.01, 30.0, 1.0, 0.1, 0.5]
+    assert list(a1["rewards"].values()) == [2.0, 1.0, 2.0, 0.05, 0.2, 0.0, 10.0, 2.5e-7, 2e-4, 0.01, 30.0, 1.0,
+                                            0.1, 0.5]
     assert a1["curriculum_steps"] == 12_000_000
-    assert (PAPER["talos"]["joints"], PAPER["talos"]["mass"], PAPER["talos"]["curriculum_steps"]) == (24, 93.3, 80_000_000)
+    assert (PAPER["talos"]["joints"], PAPER["talos"]["mass"], PAPER["talos"]["curriculum_steps"]) == (
+        24, 93.3, 80_000_000)
     assert PAPER["op3"]["rewards"]["joint_acc"] == 1.2e-6 and PAPER["nao_v5"]["rewards"]["nominal_pose"] == 0.15
     assert PAPER["silver_badger"]["joints"] == 13 and PAPER["honey_badger"]["joints"] == 12
 
@@ -210,7 +212,7 @@ def test_registry_robots_of_the_paper_keep_the_paper_numbers():
     for n in names:
         r = load_robot(n)
         res = sc.scaffold({"name": n, "morphology": r.morphology, "joints": len(r.joints), "mass": r.mass,
-                           "size": r.size, "nominal_height": r.info.get("nominal_height")})
+                           "size": r.size, "nominal_height": r.info.nominal_height})
         assert res.control == {k: PAPER[n][k] for k in ("kp", "kd", "sigma_a")}
         assert res.rewards["coefficients"] == PAPER[n]["rewards"]
 
@@ -244,9 +246,10 @@ def test_gravity_floor_in_the_registry(name):
     ff = compute_feedforward(r, load_model(r.model_path))
     sag = float(max(abs(ff.delta_q)))
     if name in PAPER:
-        assert r.control == {"kp": PAPER[name]["kp"], "kd": PAPER[name]["kd"], "sigma_a": PAPER[name]["sigma_a"]}
+        assert r.control.to_dict() == {"kp": PAPER[name]["kp"], "kd": PAPER[name]["kd"],
+                                       "sigma_a": PAPER[name]["sigma_a"]}
         assert sag > sc.SAG_MAX  # the rule would have changed them: it is really not applied
     else:
         assert sag <= sc.SAG_MAX + 1e-3, sag
-        assert any("kp raised" in n for n in r.info["notes"])
-        assert r.info["can_stand"] is True
+        assert any("kp raised" in n for n in r.info.notes)
+        assert r.info.can_stand is True

@@ -41,6 +41,7 @@ def _params(js: Path):
     return flax.serialization.msgpack_restore(js.with_suffix(".msgpack").read_bytes())["params"]
 
 
+@pytest.mark.slow
 def test_train_checkpoint_and_resume(tmp_path):
     run = tmp_path / "run"
     res = _invoke("--robots", ROBOTS, "--steps", "256", "--run-dir", str(run), *SMALL)
@@ -77,7 +78,7 @@ def test_train_checkpoint_and_resume(tmp_path):
     tr = Trainer(cfg, run, resume=True)
     assert (tr.iteration, tr.global_step, tr.steps_per_robot) == (2, 512, 256)
     # the cpu preset's shortened penalty ramp reaches the env (go2 and bolt: their T x 0.2)
-    T = [float(load_robot(n).rewards["curriculum_steps"]) for n in ("unitree_go2", "bolt")]
+    T = [float(load_robot(n).rewards.curriculum_steps) for n in ("unitree_go2", "bolt")]
     assert cfg.curriculum_scale == 0.2
     np.testing.assert_allclose(sorted(set(tr.env.curriculum_steps)), sorted(0.2 * t for t in set(T)))
     restored = flax.serialization.to_state_dict(tr.state.params)

@@ -16,9 +16,9 @@ import pytest
 from clitools import run_cli
 from urma_cli import meshes
 from urma_cli.errors import UrmaError
+from urma_cli.onboarding.xmlsafe import read_xml
 from urma_cli.paths import resolve_uri
 from urma_cli.registry import load_model, load_robot
-from urma_cli.onboarding.xmlsafe import read_xml
 
 RED, BLUE = (0.8, 0.2, 0.2, 1.0), (0.2, 0.4, 1.0, 1.0)  # exact in 8 bits, as trimesh keeps colours
 

@@ -60,8 +60,7 @@ import numpy as np
 
 from .errors import UrmaError
 from .physics.hold import Trace, simulate, stabilising_kp_factor, stance_growth
-from .physics.stance import (Stance, actuator_joints, foot_geom_ids, nominal_ctrl, nominal_qpos,
-                             trunk_body_id)
+from .physics.stance import Stance, actuator_joints, foot_geom_ids, nominal_ctrl, nominal_qpos, trunk_body_id
 from .physics.statics import Feedforward, PinocchioReading, feedforward, geom_bottom, read_pinocchio
 from .registry import Robot, load_model, load_spec
 
@@ -138,7 +137,7 @@ def compute_feedforward(robot: Robot, model) -> Feedforward:
 
 
 def _can_stand(robot: Robot) -> bool:
-    return bool(robot.info.get("can_stand", True))
+    return robot.info.can_stand
 
 
 def _mjx():
@@ -159,7 +158,8 @@ def _height_metrics(trace: Trace, nominal: float, cfg: CheckConfig) -> dict[str,
         "min_height_ratio": round(float(np.min(ratio[finite])), 4) if finite.any() else None,
         "max_height_ratio": round(float(np.max(ratio[finite])), 4) if finite.any() else None,
         "final_height_ratio": round(float(np.mean(ratio[window & finite])), 4) if (window & finite).any() else None,
-        "max_tilt": round(float(np.max(trace.tilt[np.isfinite(trace.tilt)])), 4) if np.isfinite(trace.tilt).any() else None,
+        "max_tilt": (round(float(np.max(trace.tilt[np.isfinite(trace.tilt)])), 4)
+                     if np.isfinite(trace.tilt).any() else None),
         "simulated_seconds": round(trace.ended, 4),
         "foot_slip_mm": round(1000 * trace.foot_slip, 2),
         "sink_rate_per_s": _sink_rate(trace, nominal),
@@ -319,7 +319,7 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     """The hold test (module docstring): PD + feed-forward at the nominal pose."""
     can_stand = _can_stand(robot)
     seconds = cfg.seconds if can_stand else min(cfg.seconds, cfg.unstand_seconds)
-    nominal = float(robot.info["nominal_height"])
+    nominal = float(robot.info.nominal_height)
     stance, pin = robot_stance(robot), robot_pinocchio(robot)
     ff = feedforward(model, stance, pin)
     ctrl = nominal_ctrl(model, stance, ff.delta_q)
@@ -339,7 +339,7 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     if can_stand and not trace.failed:
         notes += _stability_note(model, stance, pin, ctrl, bool(reasons), m)
     if not can_stand:
-        notes.append(f"can_stand: false, held {seconds:g} s only: {robot.info.get('stand_note', '')}".rstrip(": "))
+        notes.append(f"can_stand: false, held {seconds:g} s only: {robot.info.stand_note}".rstrip(": "))
     return TestResult("hold", not reasons, reasons, m, notes)
 
 
@@ -348,7 +348,7 @@ def check_hold(robot: Robot, model, cfg: CheckConfig) -> TestResult:
 def check_zero_action(robot: Robot, model, cfg: CheckConfig) -> TestResult:
     """The zero-action test (module docstring): PD alone at the nominal pose."""
     can_stand = _can_stand(robot)
-    nominal = float(robot.info["nominal_height"])
+    nominal = float(robot.info.nominal_height)
     stance = robot_stance(robot)
     trace = simulate(model, stance, nominal_ctrl(model, stance), cfg.seconds, cfg.max_speed)
     m = _height_metrics(trace, nominal, cfg)
@@ -410,7 +410,7 @@ def _not_run(name: str, reason: str, hold: bool) -> TestResult:
 
 def check_robot(robot: Robot, cfg: CheckConfig | None = None) -> RobotCheck:
     cfg = cfg or CheckConfig()
-    note = str(robot.info.get("stand_note", "") or "")
+    note = robot.info.stand_note
     comp, model = check_compile(robot, cfg)
     if model is None or not comp.passed and any("not in model.xml" in r or "no actuator" in r for r in comp.reasons):
         hold = _not_run("hold", "not run: the model did not compile", hold=True)

@@ -11,8 +11,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from .commands import (add_robot, bench, check, distill, evaluate, export, finetune, plot, render, robots,
-                       train)
+from .commands import add_robot, bench, check, distill, evaluate, export, finetune, plot, render, robots, train
 from .errors import UrmaError
 
 app = typer.Typer(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 _PKG = Path(__file__).resolve().parent
@@ -55,7 +55,7 @@ def robot_search_path() -> list[Path]:
     return dirs
 
 
-@lru_cache(maxsize=None)
+@cache
 def package_share_dir(package: str) -> Path | None:
     """Root folder of a ROS-style package shipped by an installed Python distribution.
 

@@ -11,26 +11,29 @@ A robot folder ``robots/<name>/`` holds (all written by ``urma add-robot``):
     hold the source's passive joints (no actuator: mimic joints, closed-chain and ball joints;
     qpos then interleaves them, so joints are found by name) and its ``<equality>`` joint
     couplings and ``connect`` constraints (between sites named ``connect<k>_a`` / ``_b``).
-``robot.yaml``
+``robot.yaml`` (record :class:`~.robot_records.RobotInfo`)
     name, display_name, morphology, held_out, source {file, format, pose, command}, trunk,
     joints, feet [{name, body, geom}], foot_observations, symmetry_pairs, nominal_pose,
-    nominal_height, termination {kind: trunk_contact|height, min_height}, can_stand, stand_note.
-``description.yaml``
+    nominal_height, locked, termination {kind: trunk_contact|height, min_height,
+    min_height_ratio}, can_stand, stand_note, repairs, notes.
+``description.yaml`` (:class:`~.robot_records.Description`)
     the raw (un-normalised) description data in the nominal pose, trunk frame: bbox {min, max},
     mass, size [L, W, H], joints [{name, position, axis, child_joints, nominal, torque_limit,
     velocity_limit, damping, armature, stiffness, friction, range}], feet [{name, position}].
-``control.yaml``   kp, kd, sigma_a.
-``rewards.yaml``   coefficients {T1..T14 by name}, curriculum_steps, scaffolded_from.
-``randomization.yaml``   SPEC §7 ranges, grouped.
+``control.yaml`` (:class:`~.robot_records.Control`)   kp, kd, sigma_a.
+``rewards.yaml`` (:class:`~.robot_records.Rewards`)   coefficients {T1..T14 by name}, curriculum_steps,
+    scaffolded_from.
+``randomization.yaml`` (:class:`~.robot_records.Randomization`)   SPEC §7 ranges, grouped.
 
-:func:`load_robot` validates every file (``robot_schema.py``: types, ranges, finiteness, the
-names across files and model.xml, mesh files present) and refuses an invalid folder with one
-line naming the file and field.
+:func:`load_robot` reads the five YAML files into the typed, frozen records of
+:mod:`.robot_records` (the schema: every field's type, range and default) and checks them
+across files and against model.xml (:mod:`.robot_schema`: names, per-joint gains, mesh files
+present); an invalid folder is refused with one line naming the file and field.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -39,64 +42,73 @@ import numpy as np
 
 from .errors import UrmaError
 from .paths import robot_search_path
+from .robot_records import (
+    MORPHOLOGIES,
+    REWARD_TERMS,
+    Control,
+    Description,
+    Foot,
+    Randomization,
+    Rewards,
+    RobotInfo,
+)
+from .robot_schema import check_across_files
 from .yamlio import load_yaml
 
-MORPHOLOGIES = ("quadruped", "biped", "humanoid", "hexapod", "other")
+__all__ = ["MORPHOLOGIES", "REWARD_TERMS", "ROBOT_FILES", "Robot", "load_robot", "robot_names", "robot_path",
+           "resolve_robot_set", "load_spec", "load_model"]
+
 ROBOT_FILES = ("model.xml", "robot.yaml", "description.yaml", "control.yaml", "rewards.yaml",
                "randomization.yaml")
 
-# Reward terms T1..T14 (paper table 2), in order; rewards.yaml names its coefficients so.
-REWARD_TERMS = (
-    "xy_velocity", "yaw_rate", "z_velocity", "ang_vel_rp", "orientation", "nominal_pose",
-    "joint_limits", "joint_acc", "torque", "action_rate", "height", "collisions", "air_time",
-    "symmetry",
-)
 
-
-@dataclass
+@dataclass(frozen=True)
 class Robot:
-    """One onboarded robot, read from its folder."""
+    """One onboarded robot: its folder and the records of its files (alter with dataclasses.replace)."""
 
     name: str
     path: Path
-    info: dict[str, Any]
-    description: dict[str, Any]
-    control: dict[str, Any]
-    rewards: dict[str, Any]
-    randomization: dict[str, Any]
-    extra: dict[str, Any] = field(default_factory=dict)
+    info: RobotInfo                # robot.yaml
+    description: Description      # description.yaml
+    control: Control              # control.yaml
+    rewards: Rewards              # rewards.yaml
+    randomization: Randomization  # randomization.yaml
 
     @property
     def model_path(self) -> Path:
         return self.path / "model.xml"
 
     @property
+    def display_name(self) -> str:
+        return self.name if self.info.display_name is None else self.info.display_name
+
+    @property
     def morphology(self) -> str:
-        return self.info["morphology"]
+        return self.info.morphology
 
     @property
     def joints(self) -> list[str]:
-        return list(self.info["joints"])
+        return list(self.info.joints)
 
     @property
-    def feet(self) -> list[dict[str, str]]:
-        return list(self.info.get("feet", []))
+    def feet(self) -> list[Foot]:
+        return list(self.info.feet)
 
     @property
     def held_out(self) -> bool:
-        return bool(self.info.get("held_out", False))
+        return self.info.held_out
 
     @property
     def mass(self) -> float:
-        return float(self.description["mass"])
+        return float(self.description.mass)
 
     @property
     def size(self) -> list[float]:
-        return [float(x) for x in self.description["size"]]
+        return [float(x) for x in self.description.size]
 
     @cached_property
     def nominal_qpos(self) -> np.ndarray:
-        pose = self.info["nominal_pose"]
+        pose = self.info.nominal_pose
         return np.array([float(pose[j]) for j in self.joints])
 
     def load_model(self, visual: bool = False):
@@ -105,14 +117,14 @@ class Robot:
     def summary(self) -> dict[str, Any]:
         return {
             "name": self.name,
-            "display_name": self.info.get("display_name", self.name),
+            "display_name": self.display_name,
             "morphology": self.morphology,
             "joints": len(self.joints),
             "feet": len(self.feet),
-            "foot_observations": bool(self.info.get("foot_observations", True)),
+            "foot_observations": self.info.foot_observations,
             "mass": round(self.mass, 3),
             "size": [round(x, 3) for x in self.size],
-            "source": self.info.get("source", {}).get("file", ""),
+            "source": self.info.source.file if self.info.source else "",
             "held_out": self.held_out,
             "path": str(self.path),
         }
@@ -138,6 +150,7 @@ def robot_path(name: str) -> Path | None:
 
 
 def load_robot(name_or_path: str | Path) -> Robot:
+    """The robot of a registry name or a folder: its files read, checked and typed once."""
     p = Path(name_or_path)
     path = p if (p / "robot.yaml").is_file() else robot_path(str(name_or_path))
     if path is None:
@@ -146,20 +159,14 @@ def load_robot(name_or_path: str | Path) -> Robot:
     for f in ROBOT_FILES:
         if not (path / f).is_file():
             raise UrmaError(f"robot folder is missing {f}", path=path)
-    from .robot_schema import validate_robot
-
-    files = {f: load_yaml(path / f) for f in ROBOT_FILES if f.endswith(".yaml")}
-    validate_robot(path, files)  # one-line UrmaError naming the file and field
-    info = files["robot.yaml"]
-    return Robot(
-        name=info.get("name", path.name),
-        path=path,
-        info=info,
-        description=files["description.yaml"],
-        control=files["control.yaml"],
-        rewards=files["rewards.yaml"],
-        randomization=files["randomization.yaml"],
-    )
+    info = RobotInfo.read(load_yaml(path / "robot.yaml"), path / "robot.yaml")
+    description = Description.read(load_yaml(path / "description.yaml"), path / "description.yaml")
+    control = Control.read(load_yaml(path / "control.yaml"), path / "control.yaml")
+    rewards = Rewards.read(load_yaml(path / "rewards.yaml"), path / "rewards.yaml")
+    randomization = Randomization.read(load_yaml(path / "randomization.yaml"), path / "randomization.yaml")
+    check_across_files(path, info, description, control)
+    return Robot(name=info.name or path.name, path=path, info=info, description=description, control=control,
+                 rewards=rewards, randomization=randomization)
 
 
 GROUPS = {
@@ -192,7 +199,8 @@ def resolve_robot_set(spec: str, exclude: str | list[str] | None = None) -> list
         robots = [load_robot(n) for n in dict.fromkeys(wanted)]
     robots = [r for r in robots if r.name not in exclude]
     if not robots:
-        raise UrmaError(f"the robot set '{spec}' is empty" + (f" after --exclude {','.join(exclude)}" if exclude else ""))
+        raise UrmaError(f"the robot set '{spec}' is empty"
+                        + (f" after --exclude {','.join(exclude)}" if exclude else ""))
     return robots
 
 

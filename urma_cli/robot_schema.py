@@ -1,30 +1,37 @@
-"""Validation of a robot folder (layout: the docstring of :mod:`urma_cli.registry`).
+"""The rules a robot folder's records are read by (layout: the docstring of :mod:`urma_cli.registry`).
 
-:func:`validate_robot` is called by ``registry.load_robot``, so every command that loads a
-robot refuses an invalid one the same way: one line ``<file>: <field>: <problem> (got
-<value>)``. Each YAML file is described by a table ``field -> (rule, required)``; a rule
-returns the problem with a value, or None. Checks across files follow the tables: the joint and
-foot names of ``description.yaml`` and ``model.xml``, and the mesh files ``model.xml`` names
-(training drops mesh geoms, so without this check a missing mesh failed ``urma check`` only).
+Every field of a record in :mod:`urma_cli.robot_records` is declared with :func:`entry`: the
+rule its YAML value must pass and how the value is stored. :func:`read_record` reads a mapping
+into a record by those declarations, so the types, ranges and defaults of every robot file live
+in one place (the dataclasses) and every refusal is one line ``<file>: <field>: <problem> (got
+<value>)``. The checks across fields and files follow: the joint and foot names of
+``description.yaml`` and ``model.xml`` against ``robot.yaml``, the per-joint gains, and the mesh
+files ``model.xml`` names (training drops mesh geoms, so without this check a missing mesh
+failed ``urma check`` only). ``registry.load_robot`` runs them all.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any, Optional
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from .errors import UrmaError
+from .onboarding.xmlsafe import read_xml
 from .paths import resolve_uri
-from .registry import MORPHOLOGIES, REWARD_TERMS
 
-Rule = Callable[[Any], Optional[str]]
-Table = dict[str, tuple[Rule, bool]]  # field -> (rule, required)
-TERMINATIONS = ("trunk_contact", "height")
+if TYPE_CHECKING:
+    from .robot_records import Control, Description, RobotInfo
+
+Rule = Callable[[Any], str | None]
+Reader = Callable[[Any, Path, str], Any]  # (checked YAML value, file, field label) -> stored value
+R = TypeVar("R")
 
 
-# ---- rules ----------------------------------------------------------------------------------
+# ---- rules: a value -> the problem with it, or None -----------------------------------------
 
 def finite_number(v: Any) -> bool:
     """A real number (bool is not one) that is finite; .nan and .inf are not."""
@@ -90,6 +97,14 @@ def text(v: Any) -> str | None:
     return None if isinstance(v, str) and v.strip() else "must be a non-empty string"
 
 
+def string(v: Any) -> str | None:
+    return None if isinstance(v, str) else "must be a string"
+
+
+def strings(v: Any) -> str | None:
+    return None if isinstance(v, list) and all(isinstance(x, str) for x in v) else "must be a list of strings"
+
+
 def flag(v: Any) -> str | None:
     return None if isinstance(v, bool) else "must be true or false"
 
@@ -106,6 +121,12 @@ def one_of(choices: tuple[str, ...]) -> Rule:
     return lambda v: None if v in choices else f"must be one of {', '.join(choices)}"
 
 
+def choices(allowed: tuple[str, ...]) -> Rule:
+    """A non-empty list of names from ``allowed`` (e.g. pushes.modes)."""
+    return lambda v: (None if isinstance(v, list) and v and all(x in allowed for x in v)
+                      else f"must be a non-empty list of {', '.join(allowed)}")
+
+
 def unique_names(v: Any) -> str | None:
     if not isinstance(v, list) or not v or not all(isinstance(x, str) and x for x in v):
         return "must be a non-empty list of names"
@@ -113,61 +134,50 @@ def unique_names(v: Any) -> str | None:
     return f"names {', '.join(dup)} more than once" if dup else None
 
 
-# ---- tables, one per file (nested mappings and list items have their own) -------------------
+# ---- fields and records ---------------------------------------------------------------------
 
-ROBOT: Table = {
-    "name": (text, False),
-    "morphology": (one_of(MORPHOLOGIES), True),
-    "joints": (unique_names, True),
-    "trunk": (text, False),
-    "feet": (sequence, False),
-    "nominal_pose": (mapping, True),
-    "nominal_height": (number(gt=0), True),
-    "held_out": (flag, False),
-    "foot_observations": (flag, False),
-    "can_stand": (flag, False),
-    "symmetry_pairs": (sequence, False),
-    "termination": (mapping, False),
-}
-ROBOT_FOOT: Table = {"name": (text, True), "body": (text, True), "geom": (text, True)}
-TERMINATION: Table = {
-    "kind": (one_of(TERMINATIONS), True),
-    "min_height": (number(gt=0), False),
-    "min_height_ratio": (number(gt=0, le=1), False),
-}
-POSITION = vector(3)
-DESCRIPTION: Table = {
-    "bbox": (mapping, True),
-    "mass": (number(gt=0), True),
-    "size": (vector(3, number(gt=0)), True),
-    "joints": (sequence, True),
-    "feet": (sequence, False),
-}
-BBOX: Table = {"min": (POSITION, True), "max": (POSITION, True)}
-JOINT: Table = {
-    "name": (text, True),
-    "position": (POSITION, True),
-    "axis": (vector(3, nonzero=True), True),
-    "child_joints": (integer(ge=0), True),
-    "nominal": (number(), True),
-    "torque_limit": (number(gt=0), True),
-    "velocity_limit": (number(gt=0), True),
-    "damping": (number(ge=0), True),
-    "armature": (number(ge=0), True),
-    "stiffness": (number(ge=0), True),
-    "friction": (number(ge=0), True),
-    "range": (ordered_pair(strict=True), True),
-}
-DESCRIPTION_FOOT: Table = {"name": (text, True), "position": (POSITION, True)}
-CONTROL: Table = {"kp": (per_joint_gain, True), "kd": (per_joint_gain, True), "sigma_a": (number(gt=0), True)}
-REWARDS: Table = {"coefficients": (mapping, True), "curriculum_steps": (number(ge=0), True)}
-COEFFICIENTS: Table = {term: (number(), True) for term in REWARD_TERMS}
+def frozen(v: Any) -> Any:
+    """A loaded YAML value, immutable: lists as tuples, mappings as read-only mappings."""
+    if isinstance(v, list):
+        return tuple(frozen(x) for x in v)
+    if isinstance(v, dict):
+        return MappingProxyType({k: frozen(x) for k, x in v.items()})
+    return v
 
 
-# ---- checking -------------------------------------------------------------------------------
+def as_is(v: Any, path: Path, label: str) -> Any:
+    return frozen(v)
+
+
+def float_pair(v: Any, path: Path, label: str) -> tuple[float, float]:
+    return float(v[0]), float(v[1])
+
+
+def entry(rule: Rule, default: Any = dataclasses.MISSING, factory: Any = dataclasses.MISSING,
+          read: Reader = as_is) -> Any:
+    """A record field read from the YAML key of its name: ``rule`` checks the loaded value,
+    ``read`` stores it (default: as loaded, immutable). No default (nor ``factory``): required."""
+    return dataclasses.field(default=default, default_factory=factory, metadata={"rule": rule, "read": read})
+
+
+def nested(cls: type) -> Reader:
+    """Reads a mapping into the record ``cls`` (its fields labelled ``<field>.<key>``)."""
+    return lambda v, path, label: read_record(cls, v, path, f"{label}.")
+
+
+def items(cls: type) -> Reader:
+    """Reads a list of mappings into a tuple of ``cls`` (labelled ``<field>['<name>'].<key>``)."""
+    def read(v: list, path: Path, label: str) -> tuple:
+        out = []
+        for i, item in enumerate(v):
+            name = item.get("name") if isinstance(item, dict) and isinstance(item.get("name"), str) else i
+            out.append(read_record(cls, item, path, f"{label}[{name!r}]."))
+        return tuple(out)
+    return read
+
 
 def _show(v: Any, limit: int = 80) -> str:
-    s = repr(v)
+    s = repr(plain(v))
     return s if len(s) <= limit else s[: limit - 3] + "..."
 
 
@@ -175,27 +185,76 @@ def fail(field: str, problem: str, value: Any, path: Path) -> UrmaError:
     return UrmaError(f"{field}: {problem} (got {_show(value)})", path=path)
 
 
-def check_table(data: Any, table: Table, path: Path, prefix: str = "") -> None:
-    """Every field of ``table`` in the mapping ``data``; None counts as absent."""
+def read_record(cls: type[R], data: Any, path: Path, prefix: str = "") -> R:
+    """The record ``cls`` of the YAML mapping ``data`` (file ``path``), every field checked by
+    its rule; a key ``cls`` does not declare is refused, None counts as absent."""
     if not isinstance(data, dict):
         if not prefix:
             raise UrmaError(f"must be a mapping of fields (got {_show(data)})", path=path)
         raise fail(prefix.rstrip("."), "must be a mapping of fields", data, path)
-    for key, (rule, required) in table.items():
-        value = data.get(key)
+    declared = dataclasses.fields(cls)  # type: ignore[arg-type]
+    names = [f.name for f in declared]
+    for key in data:
+        if key not in names:
+            raise fail(f"{prefix}{key}", f"unknown field (known: {', '.join(names)})", data[key], path)
+    values = {}
+    for f in declared:
+        value = data.get(f.name)
         if value is None:
-            if required:
-                raise UrmaError(f"{prefix}{key}: missing", path=path)
+            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+                raise UrmaError(f"{prefix}{f.name}: missing", path=path)
             continue
-        problem = rule(value)
+        problem = f.metadata["rule"](value)
         if problem:
-            raise fail(prefix + key, problem, value, path)
+            raise fail(prefix + f.name, problem, value, path)
+        values[f.name] = f.metadata["read"](value, path, prefix + f.name)
+    return cls(**values)
 
 
-def _check_items(items: list, table: Table, path: Path, field: str) -> None:
-    for i, item in enumerate(items):
-        label = item.get("name") if isinstance(item, dict) and isinstance(item.get("name"), str) else i
-        check_table(item, table, path, f"{field}[{label!r}].")
+def plain(v: Any) -> Any:
+    """Records, tuples and read-only mappings back to the dicts and lists YAML holds; a record
+    field that is None (absent, no default) is left out."""
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        return {f.name: plain(getattr(v, f.name)) for f in dataclasses.fields(v) if getattr(v, f.name) is not None}
+    if isinstance(v, (list, tuple)):
+        return [plain(x) for x in v]
+    if isinstance(v, Mapping):
+        return {k: plain(x) for k, x in v.items()}
+    return v
+
+
+# ---- checks across the fields of robot.yaml, and across files --------------------------------
+
+def check_robot_info(info: RobotInfo, path: Path) -> None:
+    """Every joint has a finite nominal value; symmetry pairs name feet (or index them)."""
+    for j in info.joints:
+        if not finite_number(info.nominal_pose.get(j)):
+            raise fail(f"nominal_pose.{j}", "must be a finite number for every joint", info.nominal_pose.get(j), path)
+    foot_names = [f.name for f in info.feet]
+
+    def is_foot(f: Any) -> bool:  # a name in feet, or an index into it (env/robot_table.py)
+        return f in foot_names or (integer()(f) is None and f < len(foot_names))
+
+    for i, pair in enumerate(info.symmetry_pairs):
+        if not (len(pair) == 2 and all(map(is_foot, pair))):
+            raise fail(f"symmetry_pairs[{i}]", "must be a pair (left, right) of names in 'feet'", pair, path)
+
+
+def symmetry_pairs(v: list, path: Path, label: str) -> tuple:
+    """``[left, right]`` or ``{left, right}`` entries as (left, right) pairs (checked by
+    :func:`check_robot_info` once the feet are known)."""
+    pairs = []
+    for i, pair in enumerate(v):
+        ends = [pair.get("left"), pair.get("right")] if isinstance(pair, dict) else pair
+        if not isinstance(ends, list):
+            raise fail(f"{label}[{i}]", "must be a pair (left, right) of names in 'feet'", pair, path)
+        pairs.append(tuple(ends))
+    return tuple(pairs)
+
+
+def check_bbox(desc: Description, path: Path) -> None:
+    if any(a > b for a, b in zip(desc.bbox.min, desc.bbox.max)):
+        raise fail("bbox", "min must be <= max in every axis", desc.bbox, path)
 
 
 def _same_names(got: list[str], want: list[str], field: str, what: str, path: Path) -> None:
@@ -211,89 +270,17 @@ def _same_names(got: list[str], want: list[str], field: str, what: str, path: Pa
             raise fail(f"{field}[{i}].name", f"must be '{w}' (the order of robot.yaml)", g, path)
 
 
-def check_robot_yaml(info: Any, path: Path) -> None:
-    check_table(info, ROBOT, path)
-    joints = info["joints"]
-    feet = info.get("feet") or []
-    _check_items(feet, ROBOT_FOOT, path, "feet")
-    foot_names = [f["name"] for f in feet]
-    pose = info["nominal_pose"]
-    for j in joints:
-        if not finite_number(pose.get(j)):
-            raise fail(f"nominal_pose.{j}", "must be a finite number for every joint", pose.get(j), path)
-    if info.get("termination") is not None:
-        check_table(info["termination"], TERMINATION, path, "termination.")
-    def is_foot(f: Any) -> bool:  # a name in feet, or an index into it (env/robot_table.py)
-        return f in foot_names or (integer()(f) is None and f < len(foot_names))
-
-    for i, pair in enumerate(info.get("symmetry_pairs") or []):
-        ends = [pair.get("left"), pair.get("right")] if isinstance(pair, dict) else pair
-        if not (isinstance(ends, list) and len(ends) == 2 and all(map(is_foot, ends))):
-            raise fail(f"symmetry_pairs[{i}]", "must be a pair (left, right) of names in 'feet'", pair, path)
+def check_description_names(desc: Description, info: RobotInfo, path: Path) -> None:
+    """description.yaml describes robot.yaml's joints and feet, in their order."""
+    _same_names([j.name for j in desc.joints], list(info.joints), "joints", "joint", path)
+    _same_names([f.name for f in desc.feet], [f.name for f in info.feet], "feet", "foot", path)
 
 
-def check_description(desc: Any, info: dict, path: Path) -> None:
-    check_table(desc, DESCRIPTION, path)
-    check_table(desc["bbox"], BBOX, path, "bbox.")
-    lo, hi = desc["bbox"]["min"], desc["bbox"]["max"]
-    if any(a > b for a, b in zip(lo, hi)):
-        raise fail("bbox", "min must be <= max in every axis", desc["bbox"], path)
-    _check_items(desc["joints"], JOINT, path, "joints")
-    _same_names([j["name"] for j in desc["joints"]], info["joints"], "joints", "joint", path)
-    feet = desc.get("feet") or []
-    _check_items(feet, DESCRIPTION_FOOT, path, "feet")
-    _same_names([f["name"] for f in feet], [f["name"] for f in info.get("feet") or []], "feet", "foot", path)
-
-
-def check_control(control: Any, n_joints: int, path: Path) -> None:
-    check_table(control, CONTROL, path)
+def check_gains(control: Control, n_joints: int, path: Path) -> None:
     for key in ("kp", "kd"):
-        v = control[key]
-        if isinstance(v, list) and len(v) != n_joints:
+        v = getattr(control, key)
+        if isinstance(v, tuple) and len(v) != n_joints:
             raise fail(key, f"must be one number or one per joint ({n_joints})", v, path)
-
-
-def check_rewards(rewards: Any, path: Path) -> None:
-    check_table(rewards, REWARDS, path)
-    coefs = rewards["coefficients"]
-    check_table(coefs, COEFFICIENTS, path, "coefficients.")
-    unknown = [k for k in coefs if k not in COEFFICIENTS]
-    if unknown:
-        raise fail(f"coefficients.{unknown[0]}", f"unknown reward term (known: {', '.join(REWARD_TERMS)})",
-                   coefs[unknown[0]], path)
-
-
-def _randomization_value(key: str, v: Any) -> str | None:
-    if key == "enabled":
-        return flag(v)
-    if isinstance(v, list) and v and all(isinstance(x, str) for x in v):
-        return None  # choices, e.g. pushes.modes
-    if isinstance(v, list):
-        return ordered_pair(strict=False)(v)
-    if key == "probability" or key.endswith("_probability"):
-        return number(ge=0, le=1)(v)
-    return number()(v)
-
-
-def check_randomization(data: Any, path: Path) -> None:
-    """Groups of ranges ``[lo, hi]`` (finite, ordered), switches and finite scalars."""
-    if isinstance(data, dict) and isinstance(data.get("randomization"), dict):
-        data = data["randomization"]
-    if not isinstance(data, dict):
-        raise UrmaError(f"must be a mapping of groups (got {_show(data)})", path=path)
-    for group, values in data.items():
-        if group == "resample_probability":
-            entries = {group: values}
-        elif values is None:
-            continue
-        elif isinstance(values, dict):
-            entries = {f"{group}.{key}": v for key, v in values.items()}
-        else:
-            raise fail(str(group), "must be a mapping of ranges", values, path)
-        for field, v in entries.items():
-            problem = _randomization_value(field.rsplit(".", 1)[-1], v)
-            if problem:
-                raise fail(field, problem, v, path)
 
 
 def mesh_file(uri: str, model_dir: Path) -> Path:
@@ -303,27 +290,25 @@ def mesh_file(uri: str, model_dir: Path) -> Path:
     return resolve_uri(uri, model_dir)
 
 
-def check_model(folder: Path, info: dict) -> None:
+def check_model(folder: Path, info: RobotInfo) -> None:
     """The names robot.yaml gives exist in model.xml, actuators follow the joint order, and
     every mesh file is there (safe XML parse only: no MuJoCo compile)."""
-    from .onboarding.xmlsafe import read_xml
-
     model_path = folder / "model.xml"
     robot_yaml = folder / "robot.yaml"
     root = read_xml(model_path, "MJCF")
     names = {tag: {e.get("name") for e in root.iter(tag)} for tag in ("joint", "body", "geom")}
-    for i, j in enumerate(info["joints"]):
+    for i, j in enumerate(info.joints):
         if j not in names["joint"]:
             raise fail(f"joints[{i}]", "no joint of this name in model.xml", j, robot_yaml)
-    if info.get("trunk") is not None and info["trunk"] not in names["body"]:
-        raise fail("trunk", "no body of this name in model.xml", info["trunk"], robot_yaml)
-    for foot in info.get("feet") or []:
+    if info.trunk is not None and info.trunk not in names["body"]:
+        raise fail("trunk", "no body of this name in model.xml", info.trunk, robot_yaml)
+    for foot in info.feet:
         for key, tag in (("body", "body"), ("geom", "geom")):
-            if foot[key] not in names[tag]:
-                raise fail(f"feet[{foot['name']!r}].{key}", f"no {tag} of this name in model.xml", foot[key],
+            if getattr(foot, key) not in names[tag]:
+                raise fail(f"feet[{foot.name!r}].{key}", f"no {tag} of this name in model.xml", getattr(foot, key),
                            robot_yaml)
     actuated = [e.get("joint") for a in root.iter("actuator") for e in a]
-    if actuated != info["joints"]:
+    if actuated != list(info.joints):
         raise fail("actuator", "must drive the joints of robot.yaml, one each, in their order", actuated, model_path)
     for mesh in root.iter("mesh"):
         uri = mesh.get("file")
@@ -331,14 +316,8 @@ def check_model(folder: Path, info: dict) -> None:
             raise fail(f"mesh[{mesh.get('name')!r}].file", f"file not found: {mesh_file(uri, folder)}", uri, model_path)
 
 
-def validate_robot(folder: Path, files: Mapping[str, Any]) -> None:
-    """Raise a one-line UrmaError for the first invalid field of a robot folder.
-
-    ``files`` maps the YAML file names to their loaded content."""
-    info = files["robot.yaml"]
-    check_robot_yaml(info, folder / "robot.yaml")
-    check_description(files["description.yaml"], info, folder / "description.yaml")
-    check_control(files["control.yaml"], len(info["joints"]), folder / "control.yaml")
-    check_rewards(files["rewards.yaml"], folder / "rewards.yaml")
-    check_randomization(files["randomization.yaml"], folder / "randomization.yaml")
+def check_across_files(folder: Path, info: RobotInfo, desc: Description, control: Control) -> None:
+    """What no single file can say: the names of description.yaml and model.xml, the gains per joint."""
+    check_description_names(desc, info, folder / "description.yaml")
+    check_gains(control, len(info.joints), folder / "control.yaml")
     check_model(folder, info)

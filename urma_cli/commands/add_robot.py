@@ -5,14 +5,13 @@ from __future__ import annotations
 import json
 import shlex
 import time
-from typing import Optional
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
 
-def _split(s: Optional[str]) -> list[str]:
+def _split(s: str | None) -> list[str]:
     return [x.strip() for x in (s or "").split(",") if x.strip()]
 
 
@@ -29,23 +28,23 @@ def _command(path: str, **opts) -> str:
 
 def add_robot(
     path: str = typer.Argument(..., help="URDF or MJCF file, or package://<pkg>/<path> of the installed example-robot-data."),
-    name: Optional[str] = typer.Option(None, "--name", help="Registry name (default: the file's stem)."),
-    like: Optional[str] = typer.Option(None, "--like", help="Scaffold control/rewards from this robot instead of the nearest one."),
-    morphology: Optional[str] = typer.Option(None, "--morphology", help="quadruped, biped, humanoid, hexapod or other (default: detected)."),
-    feet: Optional[str] = typer.Option(None, "--feet", help="Comma-separated foot links (default: lowest leaf of each leg)."),
-    trunk: Optional[str] = typer.Option(None, "--trunk", help="Trunk link (a link of the floating base; default: first link with mass)."),
-    pose: Optional[str] = typer.Option(None, "--pose", help="Nominal pose: SRDF group_state (URDF) or keyframe (MJCF); default standing / half_sitting / home / ..."),
-    srdf: Optional[str] = typer.Option(None, "--srdf", help="SRDF file (default: ../srdf/<name>.srdf beside the model)."),
-    fix: Optional[str] = typer.Option(None, "--fix", help="Comma-separated joint globs to lock at their nominal value (hands, head, ...)."),
-    no_collision: Optional[str] = typer.Option(
+    name: str | None = typer.Option(None, "--name", help="Registry name (default: the file's stem)."),
+    like: str | None = typer.Option(None, "--like", help="Scaffold control/rewards from this robot instead of the nearest one."),
+    morphology: str | None = typer.Option(None, "--morphology", help="quadruped, biped, humanoid, hexapod or other (default: detected)."),
+    feet: str | None = typer.Option(None, "--feet", help="Comma-separated foot links (default: lowest leaf of each leg)."),
+    trunk: str | None = typer.Option(None, "--trunk", help="Trunk link (a link of the floating base; default: first link with mass)."),
+    pose: str | None = typer.Option(None, "--pose", help="Nominal pose: SRDF group_state (URDF) or keyframe (MJCF); default standing / half_sitting / home / ..."),
+    srdf: str | None = typer.Option(None, "--srdf", help="SRDF file (default: ../srdf/<name>.srdf beside the model)."),
+    fix: str | None = typer.Option(None, "--fix", help="Comma-separated joint globs to lock at their nominal value (hands, head, ...)."),
+    no_collision: str | None = typer.Option(
         None, "--no-collision",
         help="Comma-separated link globs whose collision shapes are dropped (mass and visuals stay), for "
              "test or placeholder geometry in a source file."),
-    out: Optional[str] = typer.Option(None, "--out", help="Folder to write <name>/ into (default: the registry robots/)."),
+    out: str | None = typer.Option(None, "--out", help="Folder to write <name>/ into (default: the registry robots/)."),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing robot of that name."),
-    kp: Optional[float] = typer.Option(None, "--kp", help="Override the scaffolded kp."),
-    kd: Optional[float] = typer.Option(None, "--kd", help="Override the scaffolded kd."),
-    sigma_a: Optional[float] = typer.Option(None, "--sigma-a", help="Override the scaffolded action scale sigma_a."),
+    kp: float | None = typer.Option(None, "--kp", help="Override the scaffolded kp."),
+    kd: float | None = typer.Option(None, "--kd", help="Override the scaffolded kd."),
+    sigma_a: float | None = typer.Option(None, "--sigma-a", help="Override the scaffolded action scale sigma_a."),
     held_out: bool = typer.Option(False, "--held-out", help="Tag the robot held out (left out of 'all' training sets)."),
     no_foot_observations: bool = typer.Option(
         False, "--no-foot-observations",

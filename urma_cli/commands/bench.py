@@ -38,6 +38,8 @@ def bench_env_cmd(
                                      "steps, all randomisation on; compile time reported apart); auto: mjx when "
                                      "JAX runs on a GPU, else cpu."),
 ) -> None:
+    # the benchmarks load numpy and MuJoCo (JAX for mjx): imported when the command runs, so that
+    # `urma --help` does not pay them
     from ..bench.env_speed import bench_env
     from ..env.factory import resolve_backend
     from ..registry import resolve_robot_set

@@ -3,16 +3,17 @@
 from __future__ import annotations
 
 import json
-from typing import Optional
 
 import typer
 from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
+from ..errors import UrmaError
 
-def _robots(spec: str, exclude: Optional[str]):
-    from ..errors import UrmaError
-    from ..registry import load_robot, resolve_robot_set, robot_names
+
+def _robots(spec: str, exclude: str | None):
+    from ..registry import load_robot, resolve_robot_set, robot_names  # numpy: not for `urma --help`
 
     if spec.strip() == "all":
         # unlike training sets, `check all` includes held-out robots
@@ -87,7 +88,7 @@ def register(app: typer.Typer) -> None:
         mjx_step: bool = typer.Option(False, "--mjx-step/--no-mjx-step",
                                       help="Also jit and run one mjx.step on the CPU (15-40 s of XLA "
                                            "compile per robot); by default only mjx.put_model is checked."),
-        exclude: Optional[str] = typer.Option(None, "--exclude", help="Comma-separated robots to skip."),
+        exclude: str | None = typer.Option(None, "--exclude", help="Comma-separated robots to skip."),
     ) -> None:
         """Physical sanity check of onboarded robots, without randomisation.
 
@@ -106,8 +107,6 @@ def register(app: typer.Typer) -> None:
         err = Console(stderr=True)
         results = []
         if len(selected) > 1:
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
             with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                           TimeElapsedColumn(), console=err, transient=True) as prog:
                 task = prog.add_task("checking", total=len(selected))

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from contextlib import closing
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 from rich.console import Console
+
+from ..errors import UrmaError
+from ..evaluate.runs import refuse_pretrained_output
+from ..learn.stop import STOP
+from .training_view import live_progress, report_end
 
 console = Console()
 
@@ -21,7 +26,7 @@ Afterwards: `urma train --resume --run-dir RUN --steps N` continues the same run
 def register(app: typer.Typer) -> None:
     @app.command("distill", help=HELP)
     def distill(
-        teacher: List[str] = typer.Option(..., "--teacher", "-t",
+        teacher: list[str] = typer.Option(..., "--teacher", "-t",
                                           help="a single-robot run to imitate (repeat: one per robot)"),
         steps: int = typer.Option(1_000_000, "--steps", help="distillation budget, env steps per robot"),
         teacher_decay: float = typer.Option(0.5, "--teacher-decay",
@@ -31,29 +36,25 @@ def register(app: typer.Typer) -> None:
                                            "(its lr anneals over it; `train --resume --steps` changes it)"),
         epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
         minibatches: int = typer.Option(4, "--minibatches", help="regression minibatches per epoch"),
-        envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
-        rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="default: the preset's"),
+        envs_per_robot: int | None = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
+        rollout_steps: int | None = typer.Option(None, "--rollout-steps", help="default: the preset's"),
         readout: bool = typer.Option(False, "--readout", help="the student uses URMA's --readout variant"),
         desc_contrast: bool = typer.Option(False, "--desc-contrast",
                                            help="the student uses URMA's --desc-contrast variant"),
-        preset: Optional[str] = typer.Option(None, "--preset", help="paper | cpu (default: by jax backend)"),
-        run_dir: Optional[Path] = typer.Option(None, "--run-dir",
-                                               help="run folder (default: runs/<YYYYmmdd-HHMMSS>-urma-distill)"),
+        preset: str | None = typer.Option(None, "--preset", help="paper | cpu (default: by jax backend)"),
+        run_dir: Path | None = typer.Option(None, "--run-dir",
+                                            help="run folder (default: runs/<YYYYmmdd-HHMMSS>-urma-distill)"),
         seed: int = typer.Option(0, "--seed"),
-        threads: Optional[int] = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
-        checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every",
-                                                       help="steps per robot between checkpoints"),
-        max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
+        threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
+        checkpoint_every: int | None = typer.Option(None, "--checkpoint-every",
+                                                    help="steps per robot between checkpoints"),
+        max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
     ) -> None:
-        from datetime import datetime
-
-        from ..commands.train import finish, run_training
-        from ..errors import UrmaError
-        from ..evaluate.runs import refuse_pretrained_output
-        from ..learn.config import default_preset, preset_config, with_overrides
+        # learn.distill and learn.run load JAX and MuJoCo (about 3 s, measured with python -X
+        # importtime): imported when the command runs, so that `urma --help` does not pay it
+        from ..learn import run
         from ..learn.distill import DistillTrainer, load_teachers
-        from ..learn.stop import STOP
 
         if not 0.0 <= teacher_decay <= 1.0:
             raise UrmaError(f"--teacher-decay must be in [0, 1] (got {teacher_decay})")
@@ -62,23 +63,19 @@ def register(app: typer.Typer) -> None:
         refuse_pretrained_output(run_dir, "run")
         teachers = load_teachers(teacher)
         names = list(teachers)
-        cfg = preset_config(preset or default_preset(), names, "urma")
-        cfg = with_overrides(cfg, steps=max(ppo_steps, steps), envs_per_robot=envs_per_robot,
-                             rollout_steps=rollout_steps, seed=seed, env_threads=threads,
-                             checkpoint_every=checkpoint_every, decoder_readout=readout or None,
-                             desc_contrast=desc_contrast or None)
-        run_dir = run_dir or Path("runs") / f"{datetime.now().strftime('%Y%m%d-%H%M%S')}-urma-distill"
-        if run_dir.exists() and any(run_dir.iterdir()):
-            raise UrmaError("run folder exists; choose another --run-dir", path=run_dir)
+        plan = run.new_distill_run(names, steps, ppo_steps, preset, run_dir, envs_per_robot=envs_per_robot,
+                                   rollout_steps=rollout_steps, seed=seed, env_threads=threads,
+                                   checkpoint_every=checkpoint_every, decoder_readout=readout or None,
+                                   desc_contrast=desc_contrast or None)
+        cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():
             trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches)
-            try:
+            with closing(trainer):
                 console.print(f"[bold]urma distill[/] {len(names)} teacher(s) -> urma on {', '.join(names)}: "
                               f"{steps} steps/robot, batch {cfg.batch_size}, {epochs} epochs x {minibatches} "
                               f"minibatches, policy {trainer.policy_params:,} params", highlight=False)
                 console.print(f"run folder: {run_dir}", highlight=False)
-                status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
-            finally:
-                trainer.close()
-            finish(console, trainer, status, run_dir, "urma train")
+                with live_progress(console, trainer, quiet=quiet) as progress:
+                    outcome = run.train(trainer, progress, max_iterations=max_iterations)
+            report_end(console, outcome, run_dir, "urma train")
             console.print(f"continue with PPO: urma train --resume --run-dir {run_dir} --steps N", highlight=False)

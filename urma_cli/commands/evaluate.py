@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import json
-from dataclasses import replace
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
+
+from ..evaluate.runs import refuse_pretrained_output, resolve_run
 
 console = Console()
 err = Console(stderr=True)
@@ -74,23 +74,24 @@ def _label(k: int) -> str:
 def register(app: typer.Typer) -> None:
     @app.command("eval", help=HELP)
     def eval_(
-        from_: Optional[Path] = typer.Option(None, "--from",
-                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
-                                                   "(a shipped, read-only run) (default: newest under runs/)"),
-        robots: Optional[str] = typer.Option(None, "--robots", "-r",
-                                             help="robots to evaluate: all | group | NAME,NAME (default: the run's)"),
-        exclude: Optional[str] = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
-        drop: Optional[str] = typer.Option(None, "--drop", help="feet | joints | joint/foot names or patterns, comma-separated"),
-        perturb: Optional[str] = typer.Option(None, "--perturb", help="ATTR=FACTOR,... e.g. gains=3 or armature=0.333"),
+        from_: Path | None = typer.Option(None, "--from",
+                                          help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                               "(a shipped, read-only run) (default: newest under runs/)"),
+        robots: str | None = typer.Option(None, "--robots", "-r",
+                                          help="robots to evaluate: all | group | NAME,NAME (default: the run's)"),
+        exclude: str | None = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
+        drop: str | None = typer.Option(None, "--drop",
+                                        help="feet | joints | joint/foot names or patterns, comma-separated"),
+        perturb: str | None = typer.Option(None, "--perturb", help="ATTR=FACTOR,... e.g. gains=3 or armature=0.333"),
         shuffle: bool = typer.Option(False, "--shuffle-descriptions", help="permute joint descriptions across joints"),
         episodes: int = typer.Option(4, "--episodes", "-n", help="episodes per robot"),
         seconds: float = typer.Option(20.0, "--seconds", help="episode length cap in seconds (50 policy steps/s)"),
         seed: int = typer.Option(0, "--seed", help="seed of the command schedule and the env"),
         randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
-        compare: Optional[Path] = typer.Option(None, "--compare",
-                                               help="a second run (folder, runs/NAME or pretrained[:NAME]) "
-                                                    "evaluated the same way, side by side"),
-        plot: Optional[Path] = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
+        compare: Path | None = typer.Option(None, "--compare",
+                                            help="a second run (folder, runs/NAME or pretrained[:NAME]) "
+                                                 "evaluated the same way, side by side"),
+        plot: Path | None = typer.Option(None, "--plot", help="write a bar chart per robot (PNG)"),
         as_json: bool = typer.Option(False, "--json", help="print a JSON list, one object per robot (and run)"),
         threads: int = typer.Option(0, "--threads", help="physics threads (default: all cores)"),
         final_penalties: bool = typer.Option(False, "--final-penalties",
@@ -100,54 +101,39 @@ def register(app: typer.Typer) -> None:
                                     help="cpu (MuJoCo C engine) | mjx (MJX, jitted; the first step compiles, "
                                          "30-120 s on a CPU) | auto (mjx when JAX sees a GPU, else cpu)"),
     ) -> None:
-        from ..evaluate.evaluation import EvalConfig, evaluate
-        from ..evaluate.policy import Policy
-        from ..evaluate.runs import refuse_pretrained_output, resolve_run
-        from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
+        # the evaluation loads JAX and MuJoCo (about 3 s, measured with python -X importtime):
+        # imported when the command runs, so that `urma --help` does not pay it
         from ..env.factory import resolve_backend
-        from ..registry import resolve_robot_set
+        from ..evaluate.compare import Comparison
+        from ..evaluate.evaluation import EvalConfig
+        from ..evaluate.plotting import plot_eval
+        from ..evaluate.transforms import TransformConfig, parse_drop, parse_perturb
 
         note = err if as_json else console
         backend = resolve_backend(backend)
         refuse_pretrained_output(plot, "bar chart")
-        run = resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))
-        runs = [run]
+        runs = [resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))]
         if compare is not None:
             runs.append(resolve_run(compare))
         tcfg = TransformConfig(drop=parse_drop(drop), perturb=parse_perturb(perturb), shuffle_descriptions=shuffle,
                                seed=seed)
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, transform=tcfg,
                          threads=threads, backend=backend)
-        cfg.validate()
-        policies = [Policy(r) for r in runs]
-        if not final_penalties:  # every run is scored with the reward of the first run's curriculum
-            cfg = replace(cfg, curriculum_steps=policies[0].curriculum_steps,
-                      curriculum_scale=policies[0].cfg.curriculum_scale)
-        robot_set = resolve_robot_set(robots, exclude) if robots else resolve_robot_set(",".join(run.robots), exclude)
-        labels = [r.label for r in runs]
-        if len(set(labels)) < len(labels):
-            labels = [f"{r.label}[{k}]" for k, r in enumerate(runs)]
+        comparison = Comparison.build(runs, cfg, robots, exclude, final_penalties=final_penalties)
+        cfg, labels, names = comparison.cfg, list(comparison.labels), [x.name for x in comparison.robots]
         summaries: list[dict] = []
-        for r, label, policy in zip(runs, labels, policies):
-            unseen = [x.name for x in robot_set if x.name not in policy.train_robots]
+        for k, (label, policy) in enumerate(zip(labels, comparison.policies)):
+            unseen = comparison.unseen(k)
             if not as_json:
                 console.print(f"[bold]urma eval[/] {label} ({policy.arch}, {policy.steps_per_robot} steps/robot) on "
-                              f"{', '.join(x.name for x in robot_set)}"
+                              f"{', '.join(names)}"
                               + (f"  [yellow]zero-shot: {', '.join(unseen)}[/]" if unseen else ""), highlight=False)
             progress = Progress(TextColumn(f"[bold]{label}[/]"), BarColumn(), MofNCompleteColumn(),
-                                TextColumn("steps"), TimeElapsedColumn(), console=err if as_json else console,
-                                transient=True, disable=not (err if as_json else console).is_terminal)
+                                TextColumn("steps"), TimeElapsedColumn(), console=note,
+                                transient=True, disable=not note.is_terminal)
             with progress:
                 task = progress.add_task("eval", total=cfg.max_steps)
-                results = evaluate(policy, robot_set, cfg,
-                                   progress=lambda i, n: progress.update(task, completed=i))
-            for res in results:
-                s = res.summary()
-                s["run"] = label
-                s["run_path"] = str(r.path)
-                s["checkpoint"] = r.checkpoint.name
-                s["zero_shot"] = res.robot in unseen
-                summaries.append(s)
+                summaries += comparison.evaluate(k, progress=lambda i, n, p=progress, t=task: p.update(t, completed=i))
         extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
                  "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
                  "shuffled descriptions" if shuffle else "", "randomised" if randomize else ""]
@@ -163,8 +149,6 @@ def register(app: typer.Typer) -> None:
             console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {backend} backend, {reward}"
                           + "".join(f", {e}" for e in extra if e), highlight=False)
         if plot is not None:
-            from ..evaluate.plotting import plot_eval
-
             setting = ", ".join(e for e in extra if e)
             title = "urma eval " + " vs ".join(labels) + (f" ({setting})" if setting else "")
             out = plot_eval(summaries, plot, title=title)

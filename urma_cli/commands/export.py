@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.console import Console
+
+from ..errors import UrmaError
+from ..evaluate.runs import refuse_pretrained_output, resolve_run
 
 console = Console()
 
@@ -22,17 +24,18 @@ URMA runs only. --robot defaults to the run's first training robot; any registry
 def register(app: typer.Typer) -> None:
     @app.command("export", help=HELP)
     def export(
-        from_: Optional[Path] = typer.Option(None, "--from",
-                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
-                                                   "(a shipped, read-only run) (default: newest under runs/)"),
-        out: Path = typer.Option(Path("policy.onnx"), "--out", "-o", help="ONNX file to write (manifest: same name .yaml)"),
-        robot: Optional[str] = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
+        from_: Path | None = typer.Option(None, "--from",
+                                          help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                               "(a shipped, read-only run) (default: newest under runs/)"),
+        out: Path = typer.Option(Path("policy.onnx"), "--out", "-o",
+                                 help="ONNX file to write (manifest: same name .yaml)"),
+        robot: str | None = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
         no_verify: bool = typer.Option(False, "--no-verify", help="skip the onnxruntime check"),
     ) -> None:
-        from ..errors import UrmaError
+        # the export loads numpy, JAX and MuJoCo (about 3 s, measured with python -X importtime):
+        # imported when the command runs, so that `urma --help` does not pay it
         from ..evaluate.onnx_export import export_policy
         from ..evaluate.policy import Policy
-        from ..evaluate.runs import refuse_pretrained_output, resolve_run
         from ..registry import load_robot
 
         refuse_pretrained_output(out, "ONNX file")

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from contextlib import closing
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.console import Console
+
+from ..errors import UrmaError
+from ..evaluate.runs import resolve_run
+from ..learn.stop import STOP
+from .training_view import live_progress, report_end
 
 console = Console()
 
@@ -26,37 +31,40 @@ Without --from the newest run under runs/ is used. --from pretrained uses the sh
 def register(app: typer.Typer) -> None:
     @app.command("finetune", help=HELP)
     def finetune(
-        target: Optional[str] = typer.Option(None, "--target", "-t", help="robots to fine-tune on: NAME[,NAME] or a group"),
-        from_: Optional[Path] = typer.Option(None, "--from",
-                                              help="source run: a run folder, runs/NAME, or pretrained / "
-                                                   "pretrained:NAME (a shipped, read-only run) "
-                                                   "(default: newest under runs/)"),
-        steps: Optional[int] = typer.Option(None, "--steps", help="fine-tuning budget, steps per robot (default: by preset)"),
-        run_dir: Optional[Path] = typer.Option(None, "--run-dir",
-                                               help="new run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>-finetune, "
-                                                    "also for a pretrained source)"),
-        envs_per_robot: Optional[int] = typer.Option(None, "--envs-per-robot", help="parallel envs per robot (default: the parent's)"),
-        rollout_steps: Optional[int] = typer.Option(None, "--rollout-steps", help="steps per env per iteration (default: the parent's)"),
-        checkpoint_every: Optional[int] = typer.Option(None, "--checkpoint-every", help="steps per robot between checkpoints"),
-        seed: Optional[int] = typer.Option(None, "--seed", help="random seed (default: the parent's)"),
-        threads: Optional[int] = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
+        target: str | None = typer.Option(None, "--target", "-t",
+                                          help="robots to fine-tune on: NAME[,NAME] or a group"),
+        from_: Path | None = typer.Option(None, "--from",
+                                          help="source run: a run folder, runs/NAME, or pretrained / "
+                                               "pretrained:NAME (a shipped, read-only run) "
+                                               "(default: newest under runs/)"),
+        steps: int | None = typer.Option(None, "--steps",
+                                         help="fine-tuning budget, steps per robot (default: by preset)"),
+        run_dir: Path | None = typer.Option(None, "--run-dir",
+                                            help="new run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>-finetune, "
+                                                 "also for a pretrained source)"),
+        envs_per_robot: int | None = typer.Option(None, "--envs-per-robot",
+                                                  help="parallel envs per robot (default: the parent's)"),
+        rollout_steps: int | None = typer.Option(None, "--rollout-steps",
+                                                 help="steps per env per iteration (default: the parent's)"),
+        checkpoint_every: int | None = typer.Option(None, "--checkpoint-every",
+                                                    help="steps per robot between checkpoints"),
+        seed: int | None = typer.Option(None, "--seed", help="random seed (default: the parent's)"),
+        threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
-        max_iterations: Optional[int] = typer.Option(None, "--max-iterations", hidden=True),
+        max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
-        backend: Optional[str] = typer.Option(None, "--backend",
-                                              help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted) | "
-                                                   "auto (mjx on a GPU); default: the source run's backend"),
+        backend: str | None = typer.Option(None, "--backend",
+                                           help="cpu (MuJoCo C engine) | mjx (MJX, whole iteration jitted) | "
+                                                "auto (mjx on a GPU); default: the source run's backend"),
     ) -> None:
-        from ..commands.train import finish, run_training
-        from ..errors import UrmaError
+        # evaluate.finetune and learn.run load JAX and MuJoCo (about 3 s, measured with python -X
+        # importtime): imported when the command runs, so that `urma --help` does not pay it
+        from ..env.factory import resolve_backend
         from ..evaluate.finetune import default_finetune_dir, plan_finetune, resume_finetune, start_finetune
-        from ..evaluate.runs import resolve_run
-        from ..learn.stop import STOP
+        from ..learn import run
         from ..registry import resolve_robot_set
 
         if backend is not None:
-            from ..env.factory import resolve_backend
-
             resolve_backend(backend)  # an unknown name fails before anything is built
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             if resume:
@@ -86,8 +94,6 @@ def register(app: typer.Typer) -> None:
                 trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
                 console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
                               highlight=False)
-            try:
-                status = run_training(trainer, quiet=quiet, max_iterations=max_iterations)
-            finally:
-                trainer.close()
-            finish(console, trainer, status, run_dir, "urma finetune")
+            with closing(trainer), live_progress(console, trainer, quiet=quiet) as progress:
+                outcome = run.train(trainer, progress, max_iterations=max_iterations)
+            report_end(console, outcome, run_dir, "urma finetune")

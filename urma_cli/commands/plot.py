@@ -3,10 +3,18 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 from rich.console import Console
+
+from ..errors import UrmaError
+from ..evaluate.runs import (
+    is_pretrained_path,
+    pretrained_name,
+    pretrained_run_dir,
+    refuse_pretrained_output,
+    resolve_run,
+)
 
 console = Console()
 
@@ -20,14 +28,11 @@ Without RUN the newest run under runs/ is plotted. RUN may also be pretrained or
 def register(app: typer.Typer) -> None:
     @app.command("plot", help=HELP)
     def plot(
-        runs: Optional[List[Path]] = typer.Argument(None, help="run folders (or pretrained[:NAME])"),
-        out: Optional[Path] = typer.Option(None, "--out", "-o", help="PNG file to write"),
-        labels: Optional[str] = typer.Option(None, "--labels", help="comma-separated legend labels, one per run"),
+        runs: list[Path] | None = typer.Argument(None, help="run folders (or pretrained[:NAME])"),
+        out: Path | None = typer.Option(None, "--out", "-o", help="PNG file to write"),
+        labels: str | None = typer.Option(None, "--labels", help="comma-separated legend labels, one per run"),
     ) -> None:
-        from ..errors import UrmaError
-        from ..evaluate.plotting import plot_runs
-        from ..evaluate.runs import (is_pretrained_path, pretrained_name, pretrained_run_dir,
-                                     refuse_pretrained_output, resolve_run)
+        from ..evaluate.plotting import plot_runs  # numpy (metrics.csv, registry): not for `urma --help`
 
         refuse_pretrained_output(out, "plot")
 

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+from ..evaluate.runs import refuse_pretrained_output, resolve_run
 
 console = Console()
 
@@ -21,25 +22,24 @@ Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on 
 def register(app: typer.Typer) -> None:
     @app.command("render", help=HELP)
     def render(
-        from_: Optional[Path] = typer.Option(None, "--from",
-                                              help="run folder, runs/NAME, or pretrained / pretrained:NAME "
-                                                   "(a shipped, read-only run) (default: newest under runs/)"),
-        robot: Optional[str] = typer.Option(None, "--robot", help="robot to render (default: the run's first)"),
+        from_: Path | None = typer.Option(None, "--from",
+                                          help="run folder, runs/NAME, or pretrained / pretrained:NAME "
+                                               "(a shipped, read-only run) (default: newest under runs/)"),
+        robot: str | None = typer.Option(None, "--robot", help="robot to render (default: the run's first)"),
         out: Path = typer.Option(Path("policy.mp4"), "--out", "-o", help="video file (.mp4 or .gif)"),
         seconds: float = typer.Option(5.0, "--seconds", help="video length in seconds"),
-        command: Optional[str] = typer.Option(None, "--command", help="VX,VY,YAW (m/s, m/s, rad/s) (default: 0.5,0,0)"),
+        command: str | None = typer.Option(None, "--command", help="VX,VY,YAW (m/s, m/s, rad/s) (default: 0.5,0,0)"),
         fps: int = typer.Option(25, "--fps", help="frames per second (at most 50, the control rate)"),
         width: int = typer.Option(640, "--width", help="frame width in pixels"),
         height: int = typer.Option(480, "--height", help="frame height in pixels"),
         seed: int = typer.Option(0, "--seed", help="env seed"),
     ) -> None:
-        from ..evaluate.render import parse_command, select_backend, validate_video
-        from ..evaluate.runs import refuse_pretrained_output, resolve_run
+        from ..evaluate.render import parse_command, select_backend, validate_video  # numpy: not for --help
 
         cmd = parse_command(command)
         validate_video(out, seconds, fps, width, height)
         refuse_pretrained_output(out, "video")
-        backend = select_backend()  # before MuJoCo is imported
+        backend = select_backend()  # sets MUJOCO_GL, which MuJoCo reads when first imported: so after it
         from ..evaluate.policy import Policy
         from ..evaluate.render import render_video
         from ..registry import load_robot

@@ -5,8 +5,12 @@ from __future__ import annotations
 import json
 
 import typer
+from rich import box
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
+
+from ..errors import UrmaError
 
 
 def _short(source: str) -> str:
@@ -16,8 +20,7 @@ def _short(source: str) -> str:
 
 def _rows() -> tuple[list[dict], list[dict]]:
     """(valid robots' summaries, invalid folders as {name, path, error})."""
-    from ..errors import UrmaError
-    from ..registry import load_robot, robot_path, robot_names
+    from ..registry import load_robot, robot_names, robot_path  # numpy: not for `urma --help`
 
     rows, broken = [], []
     for n in robot_names():
@@ -27,9 +30,9 @@ def _rows() -> tuple[list[dict], list[dict]]:
             broken.append({"name": n, "path": str(robot_path(n)), "error": str(exc)})
             continue
         row = r.summary()
-        row["trunk"] = r.info.get("trunk")
-        row["nominal_height"] = round(float(r.info["nominal_height"]), 3)
-        row["can_stand"] = r.info.get("can_stand")
+        row["trunk"] = r.info.trunk
+        row["nominal_height"] = round(float(r.info.nominal_height), 3)
+        row["can_stand"] = r.info.can_stand
         row["error"] = None
         rows.append(row)
     return rows, broken
@@ -44,9 +47,6 @@ def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON lis
     if json_out:
         typer.echo(json.dumps(rows + broken, indent=2))
         return
-    from rich import box
-    from rich.markup import escape
-
     console = Console()
     wide = console.width >= 100  # at 80 columns (a pipe, a small terminal) the source column is dropped
     invalid = f", {len(broken)} invalid" if broken else ""
@@ -72,30 +72,29 @@ def robots(json_out: bool = typer.Option(False, "--json", help="Print a JSON lis
 
 def describe_data(name: str) -> dict:
     """Raw description values and the normalised vectors (descriptors.joint_vectors/foot_vectors)."""
-    import numpy as np
+    import numpy as np  # numpy (descriptors, registry): not for `urma --help`
 
     from descriptors import foot_vectors, joint_vectors
 
-    from ..errors import UrmaError
     from ..registry import load_robot
 
     r = load_robot(name)
     d, c = r.description, r.control
     try:
-        bmin = np.asarray(d["bbox"]["min"], float)
-        bsize = np.asarray(d["bbox"]["max"], float) - bmin
-        js = d["joints"]
-        kp, kd, sig = float(c["kp"]), float(c["kd"]), float(c["sigma_a"])
-        col = lambda k: np.array([float(j[k]) for j in js])  # noqa: E731
+        bmin = np.asarray(d.bbox.min, float)
+        bsize = np.asarray(d.bbox.max, float) - bmin
+        js = d.joints
+        kp, kd, sig = float(c.kp), float(c.kd), float(c.sigma_a)
+        col = lambda k: np.array([float(getattr(j, k)) for j in js])  # noqa: E731
         jv = joint_vectors(
-            position=np.array([j["position"] for j in js], float), axis=np.array([j["axis"] for j in js], float),
+            position=np.array([j.position for j in js], float), axis=np.array([j.axis for j in js], float),
             child_joints=col("child_joints"), nominal=col("nominal"), torque_limit=col("torque_limit"),
             velocity_limit=col("velocity_limit"), damping=col("damping"), armature=col("armature"),
             stiffness=col("stiffness"), friction=col("friction"),
-            range_lo=np.array([float(j["range"][0]) for j in js]), range_hi=np.array([float(j["range"][1]) for j in js]),
+            range_lo=np.array([float(j.range[0]) for j in js]), range_hi=np.array([float(j.range[1]) for j in js]),
             kp=kp, kd=kd, sigma_a=sig, mass=r.mass, size=np.asarray(r.size), bbox_min=bmin, bbox_size=bsize)
-        fs = d.get("feet", [])
-        fv = foot_vectors(position=np.array([f["position"] for f in fs], float).reshape(-1, 3), kp=kp, kd=kd,
+        fs = d.feet
+        fv = foot_vectors(position=np.array([f.position for f in fs], float).reshape(-1, 3), kp=kp, kd=kd,
                           sigma_a=sig, mass=r.mass, size=np.asarray(r.size), bbox_min=bmin, bbox_size=bsize)
     except (KeyError, TypeError, ValueError, IndexError) as exc:
         raise UrmaError(f"description data incomplete ({exc})", path=r.path / "description.yaml") from None
@@ -103,10 +102,10 @@ def describe_data(name: str) -> dict:
                 "armature", "stiffness", "friction", "range")
     return {
         "robot": r.name,
-        "trunk": r.info.get("trunk"),
-        "joints": [{"name": j["name"], "raw": {k: j[k] for k in raw_keys}, "vector": [round(float(x), 6) for x in v]}
-                   for j, v in zip(js, jv)],
-        "feet": [{"name": f["name"], "raw": {"position": f["position"]}, "vector": [round(float(x), 6) for x in v]}
+        "trunk": r.info.trunk,
+        "joints": [{"name": j.name, "raw": {k: raw[k] for k in raw_keys}, "vector": [round(float(x), 6) for x in v]}
+                   for j, raw, v in zip(js, (j.to_dict() for j in js), jv)],
+        "feet": [{"name": f.name, "raw": {"position": list(f.position)}, "vector": [round(float(x), 6) for x in v]}
                  for f, v in zip(fs, fv)],
         "general": {"kp": kp, "kd": kd, "sigma_a": sig, "mass": r.mass, "size": r.size},
     }
@@ -142,7 +141,7 @@ def describe(
     def table(title, rows, columns):
         t = Table(title=title, caption="each cell: raw value, then [dim]normalised[/] (descriptors)")
         t.add_column("name", no_wrap=True)
-        for col, n in columns:
+        for col, _ in columns:
             t.add_column(col.replace("_", " "), justify="right")
         for row in rows:
             cells, k = [], 0

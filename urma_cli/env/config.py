@@ -77,16 +77,16 @@ class EnvConfig:
         return bool(getattr(self, group))
 
     @classmethod
-    def unrandomized(cls, **overrides) -> "EnvConfig":
+    def unrandomized(cls, **overrides) -> EnvConfig:
         """Every randomisation group off, observation noise and dropout included."""
         return cls(**{**{g: False for g in GROUPS}, **overrides})
 
     @classmethod
-    def evaluation(cls, **overrides) -> "EnvConfig":
+    def evaluation(cls, **overrides) -> EnvConfig:
         """All randomisation, noise and dropout off; final penalty coefficients."""
         return cls.unrandomized(**{"curriculum": False, **overrides})
 
-    def with_groups(self, on: bool, groups=GROUPS) -> "EnvConfig":
+    def with_groups(self, on: bool, groups=GROUPS) -> EnvConfig:
         return replace(self, **{g: on for g in groups})
 
     def to_dict(self) -> dict:

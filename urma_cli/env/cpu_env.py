@@ -291,13 +291,13 @@ class MultiRobotEnv:
         for s in self.slots:
             if not s.spec.on("pushes"):
                 continue
-            g = s.spec.groups["pushes"]
-            rows = np.nonzero(u[s.rows] < float(g["probability"]))[0]
+            g = s.spec.ranges.pushes
+            rows = np.nonzero(u[s.rows] < float(g.probability))[0]
             if not len(rows):
                 continue
-            lo, hi = g["velocity"]
+            lo, hi = g.velocity
             v = self.streams.rows(np.arange(B)[s.rows][rows]).uniform(lo, hi, size=(len(rows), 2))
-            modes = list(g.get("modes", ["set", "add"]))
+            modes = list(g.modes)
             pick = (mode[s.rows][rows] * len(modes)).astype(int)
             add = np.array([modes[i] == "add" for i in pick])
             ph = s.phys

@@ -23,7 +23,8 @@ The PD law runs inside the physics step: actuators are MuJoCo position actuators
 ``gainprm[0] = kp``, ``biasprm[1:3] = (-kp, -kd)``, ``forcerange = +-torque limit``; the env
 writes ``ctrl = q_target``. A :class:`Stepper` (one persistent ``mujoco.rollout.Rollout``
 thread pool) runs all robots of a policy step in consecutive calls, one per robot (models in
-one call must have the same sizes), ``nstep = substeps``. Models are shared by all environments of a robot unless a randomisation
+one call must have the same sizes), ``nstep = substeps``. Models are shared by all
+environments of a robot unless a randomisation
 group changes model parameters; then each environment has its own MjModel copy (the list form
 of ``rollout``). Warm starts are zero at each policy step, which keeps results independent of
 which thread ran an environment (deterministic).
@@ -132,20 +133,22 @@ class RobotPhysics:
     def _find_trunk_and_feet(self, base: mujoco.MjModel) -> None:
         """The trunk body and its free joint, foot geoms, collision geoms and collision bodies."""
         robot = self.robot
-        trunk_name = robot.info.get("trunk") or mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, 1)
+        trunk_name = robot.info.trunk or mujoco.mj_id2name(base, mujoco.mjtObj.mjOBJ_BODY, 1)
         self.trunk_body = self._id(base, mujoco.mjtObj.mjOBJ_BODY, trunk_name)
         free = [j for j in range(base.njnt) if base.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         if not free or base.jnt_bodyid[free[0]] != self.trunk_body:
             raise UrmaError(f"the trunk body '{trunk_name}' must carry the free joint", path=robot.model_path)
         self.free_qadr = int(base.jnt_qposadr[free[0]])
         self.free_dadr = int(base.jnt_dofadr[free[0]])
-        self.foot_geoms = np.array([self._id(base, mujoco.mjtObj.mjOBJ_GEOM, f["geom"]) for f in robot.feet], dtype=np.int64)
+        self.foot_geoms = np.array([self._id(base, mujoco.mjtObj.mjOBJ_GEOM, f.geom) for f in robot.feet],
+                                   dtype=np.int64)
         robot_geoms = [g for g in range(base.ngeom)
                        if base.geom_bodyid[g] != 0 and (base.geom_contype[g] or base.geom_conaffinity[g])]
         foot_set = set(self.foot_geoms.tolist())
         self.collision_geoms = np.array([g for g in robot_geoms if g not in foot_set], dtype=np.int64)
         # collision bodies: bodies with a non-foot collision geom, the trunk first
-        bodies = [self.trunk_body] + sorted({int(base.geom_bodyid[g]) for g in self.collision_geoms} - {self.trunk_body})
+        bodies = [self.trunk_body] + sorted({int(base.geom_bodyid[g]) for g in self.collision_geoms}
+                                            - {self.trunk_body})
         self.collision_bodies = np.array(bodies, dtype=np.int64)
         # feet_on_body[k, f] = 1 if foot geom f belongs to collision body k (its contacts are subtracted)
         self.feet_on_body = np.array([[1.0 if int(base.geom_bodyid[g]) == b else 0.0 for g in self.foot_geoms]
@@ -275,7 +278,7 @@ class RobotPhysics:
         """Take the final substep's state as the new state."""
         self.state[:] = self.out_state[:, -1]
 
-    def step(self, stepper: "Stepper", ctrl: np.ndarray) -> None:
+    def step(self, stepper: Stepper, ctrl: np.ndarray) -> None:
         """Advance all N environments by ``substeps`` physics steps with ``ctrl`` [N, nu]."""
         self.prepare(ctrl)
         stepper.run([self], self.substeps)

@@ -38,7 +38,7 @@ def resolve_backend(name: str | None) -> str:
 
 
 def make_env(robots: list[Robot], cfg: EnvConfig | None = None, seed: int = 0, backend: str | None = None,
-             mjx_cfg: "MjxConfig | None" = None) -> BatchedEnv:
+             mjx_cfg: MjxConfig | None = None) -> BatchedEnv:
     """The environment of the chosen backend (``cpu``: MultiRobotEnv, ``mjx``: MjxMultiRobotEnv)."""
     if resolve_backend(backend) == "cpu":
         return MultiRobotEnv(robots, cfg, seed)

@@ -472,10 +472,10 @@ def _push(p: RobotModel, d, key, n: int):
 
     g = p.pushes
     k1, k2, k3 = jax.random.split(key, 3)
-    push = jax.random.uniform(k1, (n,)) < float(g["probability"])
-    lo, hi = g["velocity"]
+    push = jax.random.uniform(k1, (n,)) < float(g.probability)
+    lo, hi = g.velocity
     v = jax.random.uniform(k2, (n, 2), minval=lo, maxval=hi)
-    modes = list(g.get("modes", ["set", "add"]))
+    modes = list(g.modes)
     pick = jnp.floor(jax.random.uniform(k3, (n,)) * len(modes)).astype(jnp.int32)
     is_add = jnp.asarray([m == "add" for m in modes])[jnp.clip(pick, 0, len(modes) - 1)]
     idx = p.free_dadr

@@ -165,7 +165,7 @@ class RobotModel:
         self.qpos0 = jnp.asarray(phys.state0[phys.qpos_i:phys.qpos_i + phys.nq], jnp.float32)
         self.resample_prob = float(spec.resample_probability)
         self.resample_params = bool(model_randomized(spec) or spec.on("delay"))
-        self.pushes = spec.groups["pushes"] if spec.on("pushes") else None
+        self.pushes = spec.ranges.pushes if spec.on("pushes") else None
         self.random_init = self.K > 1
         self._substeps = int(cfg.substeps)
 

@@ -3,8 +3,9 @@
 The file's groups (written by ``urma add-robot`` from ``templates/<morphology>.yaml``) are
 ``terrain, trunk, feet, joints, control, control_unseen, delay, pushes, initial_state,
 observation_noise, observation_dropout``, each with ``enabled`` and ranges ``[lo, hi]``; a
-missing group or key falls back to the SPEC §7 value in :data:`DEFAULTS`. A group is sampled
-only when it is enabled both in the file and in :class:`~urma_cli.env.config.EnvConfig`;
+missing group or key is the SPEC §7 value, the default of its field in the record
+:class:`urma_cli.robot_records.Randomization` (read once by ``registry.load_robot``). A group is
+sampled only when it is enabled both in the file and in :class:`~urma_cli.env.config.EnvConfig`;
 otherwise the nominal value (``description.yaml`` / ``control.yaml``) is used.
 
 Choices where SPEC is silent:
@@ -33,78 +34,31 @@ Choices where SPEC is silent:
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
-from urma_cli.errors import UrmaError
-
-DEFAULTS: dict[str, dict[str, Any]] = {
-    "terrain": {"friction": [0.001, 2.0], "contact_stiffness": [500.0, 1500.0],
-                "contact_damping": [30.0, 130.0], "gravity": [8.81, 10.81]},
-    "trunk": {"added_mass": [-0.8, 0.8], "com_shift": [-0.0025, 0.0025]},
-    "feet": {"size_scale": [0.97, 1.03]},
-    "joints": {"torque_limit_scale": [0.5, 1.5], "velocity_limit_scale": [0.85, 1.15],
-               "nominal_offset": [-0.01, 0.01], "range_offset": [-0.05, 0.05],
-               "damping": [0.0, 0.2], "armature": [0.009, 0.02], "stiffness": [0.0, 0.5],
-               "friction_loss": [0.0, 0.65]},
-    "control": {"kp_offset": [-3.0, 3.0], "kd_offset": [-0.1, 0.1], "sigma_a_offset": [-0.03, 0.03]},
-    "control_unseen": {"trunk_mass_scale": [0.75, 1.25], "kp_scale": [0.75, 1.25],
-                       "kd_scale": [0.75, 1.25], "motor_strength_scale": [0.75, 1.25],
-                       "joint_position_offset": [-0.05, 0.05]},
-    "delay": {"action_delay_steps": [0, 1]},
-    "pushes": {"probability": 0.002, "modes": ["set", "add"], "velocity": [-1.0, 1.0]},
-    "initial_state": {"roll_pitch": [-np.pi / 16, np.pi / 16], "yaw": [-np.pi, np.pi],
-                      "joint_position_scale": [0.5, 1.5], "joint_velocity": [-0.5, 0.5],
-                      "trunk_linear_velocity": [-0.5, 0.5], "trunk_angular_velocity": [-0.5, 0.5]},
-    "observation_noise": {"joint_position": 0.01, "joint_velocity": 1.5, "angular_velocity": 0.2,
-                          "gravity": 0.05},
-    "observation_dropout": {"joint_probability": 0.05, "foot_probability": 0.05},
-}
+from urma_cli.robot_records import RANDOMIZATION_GROUPS, Randomization
 
 
-@dataclass
+@dataclass(frozen=True)
 class RandomizationSpec:
-    """One robot's randomisation ranges, with the EnvConfig switches folded in."""
+    """One robot's randomisation ranges (its record), with the EnvConfig switches folded in."""
 
     resample_probability: float
-    groups: dict[str, dict[str, Any]]
-    active: dict[str, bool]
+    ranges: Randomization
+    active: Mapping[str, bool]
 
     @classmethod
-    def from_robot(cls, robot, cfg) -> "RandomizationSpec":
-        raw = robot.randomization or {}
-        path = robot.path / "randomization.yaml"
-        if not isinstance(raw, dict):
-            raise UrmaError("randomization.yaml must be a mapping of groups", path=path)
-        if "randomization" in raw and isinstance(raw["randomization"], dict):
-            raw = raw["randomization"]
-        groups: dict[str, dict[str, Any]] = {}
-        active: dict[str, bool] = {}
-        for name, defaults in DEFAULTS.items():
-            g = raw.get(name, {}) or {}
-            if not isinstance(g, dict):
-                raise UrmaError(f"group '{name}' must be a mapping", path=path)
-            merged = {**defaults, **{k: v for k, v in g.items() if k != "enabled"}}
-            for k, v in merged.items():
-                if isinstance(defaults.get(k), list) and k != "modes":
-                    if not (isinstance(v, (list, tuple)) and len(v) == 2):
-                        raise UrmaError(f"{name}.{k} must be a range [lo, hi]", path=path)
-                    lo, hi = float(v[0]), float(v[1])
-                    if hi < lo:
-                        raise UrmaError(f"{name}.{k} has lo > hi", path=path)
-                    merged[k] = (lo, hi)
-            groups[name] = merged
-            active[name] = bool(g.get("enabled", True)) and cfg.group_on(name)
-        prob = float(raw.get("resample_probability", cfg.randomization_resample_prob))
-        return cls(resample_probability=prob, groups=groups, active=active)
+    def from_robot(cls, robot, cfg) -> RandomizationSpec:
+        rec: Randomization = robot.randomization
+        active = {name: rec.group(name).enabled and cfg.group_on(name) for name in RANDOMIZATION_GROUPS}
+        prob = cfg.randomization_resample_prob if rec.resample_probability is None else rec.resample_probability
+        return cls(resample_probability=float(prob), ranges=rec, active=active)
 
     def on(self, group: str) -> bool:
         return self.active[group]
-
-    def get(self, group: str, key: str):
-        return self.groups[group][key]
 
 
 def _u(rng: np.random.Generator, rng_range, shape):
@@ -157,13 +111,14 @@ def sample_parameters(rng: np.random.Generator, n: int, nom: Nominal, spec: Rand
     J = nom.nominal.shape[0]
     F = nom.n_feet
     p: dict[str, np.ndarray] = {}
+    r = spec.ranges
     ones = np.ones(n)
     # terrain
     if spec.on("terrain"):
-        p["ground_friction"] = _u(rng, spec.get("terrain", "friction"), n)
-        p["contact_stiffness"] = _u(rng, spec.get("terrain", "contact_stiffness"), n)
-        p["contact_damping"] = _u(rng, spec.get("terrain", "contact_damping"), n)
-        p["gravity"] = _u(rng, spec.get("terrain", "gravity"), n)
+        p["ground_friction"] = _u(rng, r.terrain.friction, n)
+        p["contact_stiffness"] = _u(rng, r.terrain.contact_stiffness, n)
+        p["contact_damping"] = _u(rng, r.terrain.contact_damping, n)
+        p["gravity"] = _u(rng, r.terrain.gravity, n)
     else:
         p["ground_friction"] = ones * nom.friction_ground
         p["contact_stiffness"] = ones * np.nan  # nan: keep the model's solref
@@ -171,54 +126,54 @@ def sample_parameters(rng: np.random.Generator, n: int, nom: Nominal, spec: Rand
         p["gravity"] = ones * nom.gravity
     # trunk
     if spec.on("trunk"):
-        p["added_mass"] = _u(rng, spec.get("trunk", "added_mass"), n)
+        p["added_mass"] = _u(rng, r.trunk.added_mass, n)
         p["added_mass"] = np.maximum(p["added_mass"], -0.5 * nom.trunk_mass)
-        p["com_shift"] = _u(rng, spec.get("trunk", "com_shift"), (n, 3))
+        p["com_shift"] = _u(rng, r.trunk.com_shift, (n, 3))
     else:
         p["added_mass"] = np.zeros(n)
         p["com_shift"] = np.zeros((n, 3))
     # feet
-    p["foot_scale"] = _u(rng, spec.get("feet", "size_scale"), (n, F)) if spec.on("feet") else np.ones((n, F))
+    p["foot_scale"] = _u(rng, r.feet.size_scale, (n, F)) if spec.on("feet") else np.ones((n, F))
     # joints (seen)
     tile = lambda v: np.broadcast_to(v, (n, J)).copy()  # noqa: E731
     if spec.on("joints"):
-        g = "joints"
-        p["torque_limit"] = nom.torque_limit * _u(rng, spec.get(g, "torque_limit_scale"), (n, J))
-        p["velocity_limit"] = nom.velocity_limit * _u(rng, spec.get(g, "velocity_limit_scale"), (n, J))
-        p["nominal"] = nom.nominal + _u(rng, spec.get(g, "nominal_offset"), (n, J))
-        lo = nom.range_lo + _u(rng, spec.get(g, "range_offset"), (n, J))
-        hi = nom.range_hi + _u(rng, spec.get(g, "range_offset"), (n, J))
+        g = r.joints
+        p["torque_limit"] = nom.torque_limit * _u(rng, g.torque_limit_scale, (n, J))
+        p["velocity_limit"] = nom.velocity_limit * _u(rng, g.velocity_limit_scale, (n, J))
+        p["nominal"] = nom.nominal + _u(rng, g.nominal_offset, (n, J))
+        lo = nom.range_lo + _u(rng, g.range_offset, (n, J))
+        hi = nom.range_hi + _u(rng, g.range_offset, (n, J))
         hi = np.maximum(hi, lo + 0.01)
         p["range_lo"], p["range_hi"] = lo, hi
-        p["damping"] = _u(rng, spec.get(g, "damping"), (n, J))
-        p["armature"] = _u(rng, spec.get(g, "armature"), (n, J))
-        p["stiffness"] = _u(rng, spec.get(g, "stiffness"), (n, J))
-        p["friction"] = _u(rng, spec.get(g, "friction_loss"), (n, J))
+        p["damping"] = _u(rng, g.damping, (n, J))
+        p["armature"] = _u(rng, g.armature, (n, J))
+        p["stiffness"] = _u(rng, g.stiffness, (n, J))
+        p["friction"] = _u(rng, g.friction_loss, (n, J))
     else:
         for k in ("torque_limit", "velocity_limit", "nominal", "range_lo", "range_hi", "damping",
                   "armature", "stiffness", "friction"):
             p[k] = tile(getattr(nom, k))
     # control (seen): kp, kd are per joint arrays [n, J] (offset is per env)
     if spec.on("control"):
-        p["kp"] = np.maximum(nom.kp + _u(rng, spec.get("control", "kp_offset"), n)[:, None], 0.1 * nom.kp)
-        p["kd"] = np.maximum(nom.kd + _u(rng, spec.get("control", "kd_offset"), n)[:, None], 0.0)
-        p["sigma_a"] = np.maximum(nom.sigma_a + _u(rng, spec.get("control", "sigma_a_offset"), n), 1e-3)
+        p["kp"] = np.maximum(nom.kp + _u(rng, r.control.kp_offset, n)[:, None], 0.1 * nom.kp)
+        p["kd"] = np.maximum(nom.kd + _u(rng, r.control.kd_offset, n)[:, None], 0.0)
+        p["sigma_a"] = np.maximum(nom.sigma_a + _u(rng, r.control.sigma_a_offset, n), 1e-3)
     else:
         p["kp"], p["kd"], p["sigma_a"] = tile(nom.kp), tile(nom.kd), ones * nom.sigma_a
     # control (unseen)
     if spec.on("control_unseen"):
-        g = "control_unseen"
-        p["trunk_mass_scale"] = _u(rng, spec.get(g, "trunk_mass_scale"), n)
-        p["kp_scale"] = _u(rng, spec.get(g, "kp_scale"), (n, J))
-        p["kd_scale"] = _u(rng, spec.get(g, "kd_scale"), (n, J))
-        p["strength"] = _u(rng, spec.get(g, "motor_strength_scale"), (n, J))
-        p["joint_offset"] = _u(rng, spec.get(g, "joint_position_offset"), (n, J))
+        g = r.control_unseen
+        p["trunk_mass_scale"] = _u(rng, g.trunk_mass_scale, n)
+        p["kp_scale"] = _u(rng, g.kp_scale, (n, J))
+        p["kd_scale"] = _u(rng, g.kd_scale, (n, J))
+        p["strength"] = _u(rng, g.motor_strength_scale, (n, J))
+        p["joint_offset"] = _u(rng, g.joint_position_offset, (n, J))
     else:
         p["trunk_mass_scale"] = ones.copy()
         p["kp_scale"], p["kd_scale"], p["strength"] = np.ones((n, J)), np.ones((n, J)), np.ones((n, J))
         p["joint_offset"] = np.zeros((n, J))
     if spec.on("delay"):
-        lo, hi = spec.get("delay", "action_delay_steps")
+        lo, hi = r.delay.action_delay_steps
         p["delay"] = rng.integers(int(lo), int(hi) + 1, size=n)
     else:
         p["delay"] = np.zeros(n, dtype=np.int64)
@@ -234,10 +189,10 @@ def observation_noise_rows(specs: list[RandomizationSpec], envs_per_robot: int) 
     for i, spec in enumerate(specs):
         rows = slice(i * n, (i + 1) * n)
         if spec.on("observation_noise"):
-            g = spec.groups["observation_noise"]
-            scale[rows] = [float(g["joint_position"]), float(g["joint_velocity"]),
-                           float(g["angular_velocity"]), float(g["gravity"])]
+            g = spec.ranges.observation_noise
+            scale[rows] = [float(g.joint_position), float(g.joint_velocity), float(g.angular_velocity),
+                           float(g.gravity)]
         if spec.on("observation_dropout"):
-            g = spec.groups["observation_dropout"]
-            prob[rows] = [float(g["joint_probability"]), float(g["foot_probability"])]
+            g = spec.ranges.observation_dropout
+            prob[rows] = [float(g.joint_probability), float(g.foot_probability)]
     return scale, prob

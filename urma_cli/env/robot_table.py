@@ -52,88 +52,54 @@ def _arr(values, n, what, path):
 
 
 def _pairs(robot: Robot, feet: list[str]) -> np.ndarray:
-    raw = robot.info.get("symmetry_pairs") or []
-    if isinstance(raw, str):
-        raw = []
-    out = []
-    for p in raw:
-        if isinstance(p, dict):
-            p = [p.get("left"), p.get("right")]
-        if not isinstance(p, (list, tuple)) or len(p) != 2:
-            raise UrmaError("symmetry_pairs must be a list of [left_foot, right_foot]", path=robot.path / "robot.yaml")
-        idx = []
-        for f in p:
-            if isinstance(f, int):
-                idx.append(f)
-            elif f in feet:
-                idx.append(feet.index(f))
-            else:
-                raise UrmaError(f"symmetry_pairs names an unknown foot '{f}'", path=robot.path / "robot.yaml")
-        out.append(idx)
-    return np.array(out, dtype=np.int64).reshape(-1, 2)
+    """robot.yaml's symmetry pairs as foot indices [P, 2] (a name, or an index into feet)."""
+    idx = [[f if isinstance(f, int) else feet.index(f) for f in pair] for pair in robot.info.symmetry_pairs]
+    return np.array(idx, dtype=np.int64).reshape(-1, 2)
 
 
 def build_table(robot: Robot, physics) -> RobotTable:
     """Read a robot's static arrays; ``physics`` (RobotPhysics) gives model-side nominal values."""
     path = robot.path
     desc = robot.description
-    joints = robot.joints
-    J = len(joints)
-    by_name = {j["name"]: j for j in desc.get("joints", [])}
-    missing = [j for j in joints if j not in by_name]
-    if missing:
-        raise UrmaError(f"description.yaml has no entry for joint(s) {', '.join(missing)}", path=path / "description.yaml")
-    jd = [by_name[j] for j in joints]
-    col = lambda key: np.array([float(j[key]) for j in jd])  # noqa: E731
-    feet = [f["name"] for f in robot.feet]
-    fpos_by = {f["name"]: f["position"] for f in desc.get("feet", [])}
-    foot_position = np.array([fpos_by.get(f, [0.0, 0.0, 0.0]) for f in feet], dtype=np.float64).reshape(-1, 3)
-    bmin = np.asarray(desc["bbox"]["min"], dtype=np.float64)
-    bmax = np.asarray(desc["bbox"]["max"], dtype=np.float64)
+    J = len(robot.joints)
+    jd = desc.joints  # robot.yaml's order (registry.load_robot checks it)
+    col = lambda key: np.array([float(getattr(j, key)) for j in jd])  # noqa: E731
+    feet = [f.name for f in robot.feet]
+    foot_position = np.array([f.position for f in desc.feet], dtype=np.float64).reshape(-1, 3)
+    bmin = np.asarray(desc.bbox.min, dtype=np.float64)
+    bmax = np.asarray(desc.bbox.max, dtype=np.float64)
     ctrl = robot.control
-    kp = _arr(ctrl["kp"], J, "kp", path / "control.yaml")
-    kd = _arr(ctrl["kd"], J, "kd", path / "control.yaml")
-    rng = np.array([[float(v) for v in j["range"]] for j in jd])
+    kp = _arr(ctrl.kp, J, "kp", path / "control.yaml")
+    kd = _arr(ctrl.kd, J, "kd", path / "control.yaml")
+    rng = np.array([[float(v) for v in j.range] for j in jd])
     m = physics.model
     nominal = Nominal(
-        kp=kp, kd=kd, sigma_a=float(ctrl["sigma_a"]),
+        kp=kp, kd=kd, sigma_a=float(ctrl.sigma_a),
         torque_limit=col("torque_limit"), velocity_limit=col("velocity_limit"),
         nominal=np.asarray(robot.nominal_qpos, dtype=np.float64),
         range_lo=rng[:, 0], range_hi=rng[:, 1],
         damping=col("damping"), armature=col("armature"), stiffness=col("stiffness"), friction=col("friction"),
-        mass=float(desc["mass"]), trunk_mass=physics.trunk_mass0, n_feet=len(feet),
+        mass=float(desc.mass), trunk_mass=physics.trunk_mass0, n_feet=len(feet),
         friction_ground=float(m.geom_friction[physics.floor_geom, 0]),
         solref=(float(m.geom_solref[physics.floor_geom, 0]), float(m.geom_solref[physics.floor_geom, 1])),
         gravity=float(-m.opt.gravity[2]),
     )
-    coefs = robot.rewards.get("coefficients", robot.rewards)
-    miss = [t for t in REWARD_TERMS if t not in coefs]
-    if miss:
-        raise UrmaError(f"rewards.yaml lacks coefficient(s) {', '.join(miss)}", path=path / "rewards.yaml")
-    term = robot.info.get("termination", {}) or {}
-    kind = term.get("kind", "trunk_contact")
-    if kind not in ("trunk_contact", "height"):
-        raise UrmaError(f"termination kind '{kind}' is not trunk_contact or height", path=path / "robot.yaml")
-    h_nom = float(robot.info.get("nominal_height", 0.0))
-    if kind == "height":
-        min_h = term.get("min_height")
-        if min_h is None:
-            min_h = float(term.get("min_height_ratio", 0.5)) * h_nom
-    else:
-        min_h = 0.0
+    coefs = robot.rewards.coefficients
+    term = robot.info.termination
+    h_nom = float(robot.info.nominal_height)
     return RobotTable(
         name=robot.name, J=J, F=len(feet), morph_group=MORPH_GROUP.get(robot.morphology, 2),
-        foot_observations=bool(robot.info.get("foot_observations", True)),
-        joint_position=np.array([j["position"] for j in jd], dtype=np.float64).reshape(J, 3),
-        joint_axis=np.array([j["axis"] for j in jd], dtype=np.float64).reshape(J, 3),
+        foot_observations=robot.info.foot_observations,
+        joint_position=np.array([j.position for j in jd], dtype=np.float64).reshape(J, 3),
+        joint_axis=np.array([j.axis for j in jd], dtype=np.float64).reshape(J, 3),
         child_joints=col("child_joints"),
         foot_position=foot_position,
         bbox_min=bmin, bbox_size=np.maximum(bmax - bmin, 1e-6),
-        size=np.asarray(desc["size"], dtype=np.float64),
+        size=np.asarray(desc.size, dtype=np.float64),
         nominal=nominal,
         coefficients=np.array([float(coefs[t]) for t in REWARD_TERMS]),
-        curriculum_steps=float(robot.rewards.get("curriculum_steps", 0.0)),
-        nominal_height=h_nom, height_termination=kind == "height", min_height=float(min_h),
+        curriculum_steps=float(robot.rewards.curriculum_steps),
+        nominal_height=h_nom, height_termination=term.kind == "height", min_height=term.height_limit(h_nom),
         pairs=_pairs(robot, feet),
     )
 

@@ -86,15 +86,15 @@ def initial_states(rng, phys: RobotPhysics, table: RobotTable, spec: Randomizati
     qpos[:, f:f + 2] = 0.0
     qpos[:, f + 2] = table.nominal_height if table.nominal_height > 0 else qpos[:, f + 2]
     if spec.on("initial_state"):
-        ig = spec.groups["initial_state"]
-        rp = rng.uniform(*ig["roll_pitch"], size=(n, 2))
-        yaw = rng.uniform(*ig["yaw"], size=n)
+        ig = spec.ranges.initial_state
+        rp = rng.uniform(*ig.roll_pitch, size=(n, 2))
+        yaw = rng.uniform(*ig.yaw, size=n)
         qpos[:, f + 3:f + 7] = task.quat_from_euler(np, rp[:, 0], rp[:, 1], yaw)
-        qj = q_nominal * rng.uniform(*ig["joint_position_scale"], size=(n, J))
+        qj = q_nominal * rng.uniform(*ig.joint_position_scale, size=(n, J))
         qpos[:, ph.qadr] = np.clip(qj, range_lo, range_hi)
-        qvel[:, ph.dadr] = rng.uniform(*ig["joint_velocity"], size=(n, J))
-        qvel[:, d:d + 3] = rng.uniform(*ig["trunk_linear_velocity"], size=(n, 3))
-        qvel[:, d + 3:d + 6] = rng.uniform(*ig["trunk_angular_velocity"], size=(n, 3))
+        qvel[:, ph.dadr] = rng.uniform(*ig.joint_velocity, size=(n, J))
+        qvel[:, d:d + 3] = rng.uniform(*ig.trunk_linear_velocity, size=(n, 3))
+        qvel[:, d + 3:d + 6] = rng.uniform(*ig.trunk_angular_velocity, size=(n, 3))
     else:
         qpos[:, f + 3:f + 7] = [1.0, 0.0, 0.0, 0.0]
         qpos[:, ph.qadr] = q_nominal

@@ -61,7 +61,7 @@ class EnvStreams:
         self._counter[rows] = c + np.uint64(m)
         return (z >> _S11).astype(np.float64) * _TO_UNIT
 
-    def rows(self, rows=None) -> "RowGenerator":
+    def rows(self, rows=None) -> RowGenerator:
         """A ``numpy.random.Generator``-like view whose draws' first axis is ``rows`` (default: all)."""
         return RowGenerator(self, np.arange(len(self)) if rows is None else np.asarray(rows))
 

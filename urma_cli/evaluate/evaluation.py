@@ -36,12 +36,16 @@ Protocol (choices where SPEC is silent):
 
 from __future__ import annotations
 
-
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
 
 import numpy as np
 
+from ..env import EnvConfig
+from ..env.factory import make_env as make_backend_env
+from ..env.factory import resolve_backend
+from ..env.task import OBS_SCALES
+from ..env.types import critic_columns, general_columns
 from ..errors import UrmaError
 from .transforms import ObservationTransform, TransformConfig
 
@@ -72,7 +76,6 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
-        from ..env.factory import resolve_backend
 
         resolve_backend(self.backend)  # an unknown name is the user's error
 
@@ -92,9 +95,6 @@ def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float 
 
 def with_command(obs, command: np.ndarray):
     """``obs`` with the command columns of the actor and critic general observations replaced."""
-    from ..env.task import OBS_SCALES
-    from ..env.types import critic_columns, general_columns
-
     c = (np.asarray(command) * OBS_SCALES["command"]).astype(np.float32)
     general = np.array(obs.general, copy=True)
     general[:, general_columns("command")] = c
@@ -134,9 +134,6 @@ class RobotResult:
 
 def make_env(robots, cfg: EvalConfig):
     """The evaluation env of ``cfg.backend`` (CPU ``MultiRobotEnv`` or ``MjxMultiRobotEnv``)."""
-    from ..env import EnvConfig
-    from ..env.factory import make_env as make_backend_env
-
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
     ramp = cfg.curriculum_steps is not None
@@ -159,8 +156,6 @@ def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int,
 
 
 def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
-    from ..env.factory import resolve_backend
-
     names = [r.name for r in robots]
     policy.bind(names, env.J_max, env.F_max)
     transform = ObservationTransform(robots, env.robot_index, env.J_max, env.F_max, cfg.transform)

@@ -38,7 +38,13 @@ from typing import Any
 
 import numpy as np
 
+from ..env.factory import resolve_backend
 from ..errors import UrmaError
+from ..learn import distributed, ppo
+from ..learn.checkpoint import load_checkpoint, read_meta
+from ..learn.config import TrainConfig, validate
+from ..learn.jax_trainer import MjxTrainer
+from ..learn.trainer import Trainer, _default_env_factory, load_run_config
 from ..yamlio import load_yaml, write_yaml
 from .policy import pad_observation
 from .runs import RunInfo, refuse_pretrained_output
@@ -91,9 +97,6 @@ class FinetuneEnv:
 
 def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml)."""
-    from ..learn.checkpoint import read_meta
-    from ..learn.config import TrainConfig, validate
-
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
@@ -139,8 +142,6 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
 
 
 def _env_factory(record: dict[str, Any]):
-    from ..learn.trainer import _default_env_factory
-
     pad = record["arch"] != "urma"
 
     def factory(robots, cfg, seed):
@@ -163,12 +164,8 @@ def run_backend(config: dict[str, Any] | None) -> str:
 
 def _make_trainer(cfg, run_dir: Path, record: dict[str, Any], resume: bool, backend: str):
     """The trainer of ``backend`` whose env continues the parent's curriculum (and pads, on cpu)."""
-    from ..env.factory import resolve_backend
-    from ..learn.trainer import Trainer
-
     if resolve_backend(backend) == "cpu":
         return Trainer(cfg, run_dir, resume=resume, env_factory=_env_factory(record))
-    from ..learn.jax_trainer import MjxTrainer
 
     trainer = MjxTrainer(cfg, run_dir, resume=resume)
     env = trainer.env
@@ -185,9 +182,6 @@ def _make_trainer(cfg, run_dir: Path, record: dict[str, Any], resume: bool, back
 def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, backend: str | None = None):
     """A trainer for the new run (``backend``: cpu | mjx | auto; None: the parent's),
     initialised with the parent's parameters."""
-    from ..learn import ppo
-    from ..learn.checkpoint import load_checkpoint
-
     run_dir = Path(run_dir)
     refuse_pretrained_output(run_dir, "fine-tuning run")
     if run_dir.resolve().is_relative_to(parent.path.resolve()):
@@ -200,7 +194,6 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
         state, _ = load_checkpoint(parent.checkpoint, trainer.state)
         trainer.state = ppo.TrainState(state.params, trainer.optimizer.init(state.params))
         if getattr(trainer, "mesh", None) is not None:  # MjxTrainer: parameters replicated over its devices
-            from ..learn import distributed
 
             trainer.state = distributed.put_replicated(trainer.state, trainer.mesh)
         _record(run_dir, record)
@@ -213,8 +206,6 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
 def resume_finetune(run_dir: Path, backend: str | None = None):
     """A trainer continuing an interrupted fine-tuning run (its own newest checkpoint) on
     ``backend`` (None: the run's own)."""
-    from ..learn.trainer import load_run_config
-
     run_dir = Path(run_dir)
     refuse_pretrained_output(run_dir, "fine-tuning run")
     conf = load_yaml(run_dir / "config.yaml")

@@ -32,12 +32,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import jax
 import numpy as np
 
 import descriptors
 
+from ..env import MISSING, EnvConfig, MultiRobotEnv
+from ..env.task import AIR_TIME_OBS_CLIP, OBS_SCALES
 from ..env.types import FOOT_DESC_DIM, FOOT_OBS_DIM, GENERAL_DIM, JOINT_DESC_DIM, JOINT_OBS_DIM, general_columns
 from ..errors import UrmaError
+from ..yamlio import write_yaml
 
 OPSET = 17
 IR_VERSION = 8
@@ -83,7 +87,8 @@ class _Graph:
         return self.op("Add", [y, self.const(p["bias"], f"{hint}_b")], hint)
 
     def layer_norm(self, x: str, p: dict, hint: str) -> str:
-        return self.op("LayerNormalization", [x, self.const(p["scale"], f"{hint}_g"), self.const(p["bias"], f"{hint}_b")],
+        return self.op("LayerNormalization",
+                       [x, self.const(p["scale"], f"{hint}_g"), self.const(p["bias"], f"{hint}_b")],
                        hint, axis=-1, epsilon=LN_EPS)
 
     def elu(self, x: str) -> str:
@@ -99,8 +104,6 @@ class _Graph:
 
 
 def _np_tree(tree):
-    import jax
-
     return jax.tree_util.tree_map(lambda a: np.asarray(a, dtype=np.float32), tree)
 
 
@@ -179,7 +182,8 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
                                     name="action"))
     g.nodes.append(helper.make_node(
         "Add", [g.const(np.asarray(nominal, np.float32), "q_nominal"),
-                g.op("Mul", ["action", g.const(np.float32(sigma_a), "sigma_a")])], ["joint_target"], name="joint_target"))
+                g.op("Mul", ["action", g.const(np.float32(sigma_a), "sigma_a")])],
+        ["joint_target"], name="joint_target"))
     outputs = [helper.make_tensor_value_info("action", TensorProto.FLOAT, ["batch", J]),
                helper.make_tensor_value_info("joint_target", TensorProto.FLOAT, ["batch", J])]
     graph = helper.make_graph(g.nodes, "urma_actor", inputs, outputs, initializer=g.inits)
@@ -193,8 +197,6 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
 def robot_descriptions(robot) -> dict[str, np.ndarray]:
     """The descriptions and general vector the network sees for ``robot`` (nominal values,
     randomisation off), straight from the environment so they are exactly the training ones."""
-    from ..env import EnvConfig, MultiRobotEnv
-
     env = MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1, threads=1), seed=0)
     try:
         obs = env.reset()
@@ -209,8 +211,6 @@ def robot_descriptions(robot) -> dict[str, np.ndarray]:
 def sample_inputs(robot, steps: int = 30, seed: int = 0) -> tuple[Any, dict[str, np.ndarray]]:
     """A batch of real observations of ``robot`` (random actions from a randomised env), as an
     ``Observation`` and as the ONNX input dictionary."""
-    from ..env import EnvConfig, MultiRobotEnv
-
     env = MultiRobotEnv([robot], EnvConfig(envs_per_robot=4, threads=1), seed=seed)
     rng = np.random.default_rng(seed)
     try:
@@ -233,12 +233,10 @@ def onnx_inputs(obs, J: int, F: int, feet_observed: bool) -> dict[str, np.ndarra
 
 
 def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | None) -> dict[str, Any]:
-    from ..env import MISSING
-    from ..env.task import AIR_TIME_OBS_CLIP, OBS_SCALES
     import descriptors
 
     ctl = robot.control
-    dj = {j["name"]: j for j in robot.description["joints"]}
+    dj = {j.name: j for j in robot.description.joints}
     J, F = len(robot.joints), len(robot.feet)
     inputs = [
         {"name": "joint_obs", "shape": ["batch", J, JOINT_OBS_DIM],
@@ -253,7 +251,7 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
     inputs.append({"name": "general", "shape": ["batch", GENERAL_DIM], "content": "observation.general.layout"})
     return {
         "robot": robot.name,
-        "display_name": robot.info.get("display_name", robot.name),
+        "display_name": robot.display_name,
         "morphology": robot.morphology,
         "policy": {"onnx": onnx_path.name, "opset": OPSET, "run": str(policy.run.path),
                    "checkpoint": policy.run.checkpoint.name, "arch": policy.arch,
@@ -264,15 +262,16 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
                                 "content": "q_nominal + sigma_a * action (rad), the PD position target"}]},
         "control": {
             "rate_hz": 50, "physics_timestep": 0.005,
-            "law": "tau = kp * (q_target - q) - kd * qdot, clipped to +-torque_limit; q_target = q_nominal + sigma_a * action",
-            "kp": float(ctl["kp"]), "kd": float(ctl["kd"]), "sigma_a": float(ctl["sigma_a"]),
+            "law": ("tau = kp * (q_target - q) - kd * qdot, clipped to +-torque_limit; "
+                    "q_target = q_nominal + sigma_a * action"),
+            "kp": float(ctl.kp), "kd": float(ctl.kd), "sigma_a": float(ctl.sigma_a),
         },
         "joints": [{"name": n, "nominal": float(robot.nominal_qpos[i]),
-                    "range": [float(v) for v in dj[n]["range"]] if n in dj else None,
-                    "torque_limit": float(dj[n]["torque_limit"]) if n in dj else None,
-                    "velocity_limit": float(dj[n]["velocity_limit"]) if n in dj else None}
+                    "range": [float(v) for v in dj[n].range] if n in dj else None,
+                    "torque_limit": float(dj[n].torque_limit) if n in dj else None,
+                    "velocity_limit": float(dj[n].velocity_limit) if n in dj else None}
                    for i, n in enumerate(robot.joints)],
-        "feet": [f["name"] for f in robot.feet],
+        "feet": [f.name for f in robot.feet],
         "foot_observations": desc["feet_observed"],
         "observation": {
             "missing_value": float(MISSING),
@@ -303,8 +302,6 @@ def export_policy(policy, robot, out: Path, verify: bool = True) -> dict[str, An
     """Write ``out`` (.onnx) and ``out`` with suffix ``.yaml`` (the manifest). Returns a report."""
     import onnx
 
-    from ..yamlio import write_yaml
-
     if policy.arch != "urma":
         raise UrmaError(f"export writes URMA actors only; the run {policy.run.label} is a '{policy.arch}' baseline")
     out = Path(out)
@@ -315,7 +312,7 @@ def export_policy(policy, robot, out: Path, verify: bool = True) -> dict[str, An
     ln = bool(policy.cfg.layer_norm)
     doc = f"URMA actor of {policy.run.path} ({policy.run.checkpoint.name}) for {robot.name}; see the manifest YAML."
     model = build_urma_graph(policy.actor_params, J, F, desc["feet_observed"], robot.nominal_qpos,
-                             float(robot.control["sigma_a"]), layer_norm=ln, doc=doc)
+                             float(robot.control.sigma_a), layer_norm=ln, doc=doc)
     out.parent.mkdir(parents=True, exist_ok=True)
     onnx.save(model, str(out))
     verification = None

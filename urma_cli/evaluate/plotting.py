@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from ..errors import UrmaError
+from ..learn.runlog import read_metrics
+from ..yamlio import load_yaml
 
 CURVE_PANELS = (
     ("episode return", "mean_return", "return/{}"),
@@ -48,9 +50,6 @@ def _save(fig, out: Path) -> Path:
 
 def plot_runs(runs: Sequence[Path], out: Path, labels: Sequence[str] | None = None) -> Path:
     """Training curves of ``runs`` (run folders) on one figure."""
-    from ..learn.runlog import read_metrics
-    from ..yamlio import load_yaml
-
     plt = _pyplot()
     fig, axes = plt.subplots(1, len(CURVE_PANELS), figsize=(6 * len(CURVE_PANELS), 4.5))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]

@@ -18,17 +18,23 @@ Robots outside the training set:
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
+import flax.serialization
+import jax
 import numpy as np
 
+from ..env.types import Observation, observation_shapes
 from ..errors import UrmaError
+from ..learn import networks
+from ..learn.checkpoint import read_meta, read_weights
+from ..learn.config import TrainConfig
 from .runs import RunInfo
+
 
 def zero_observation(batch: int, j: int, f: int):
     """An all-zero ``Observation`` of the given padded sizes (network initialisation)."""
-    from ..env.types import Observation, observation_shapes
-
     shape = observation_shapes(batch, j, f)
     masks = {"joint_mask": np.ones(shape["joint_mask"], bool), "foot_mask": np.ones(shape["foot_mask"], bool),
              "robot_id": np.zeros(batch, np.int32), "morph_group": np.zeros(batch, np.int32)}
@@ -60,10 +66,6 @@ def pad_observation(obs, j_max: int, f_max: int, robot_id: np.ndarray | None = N
 def load_params(checkpoint, meta: dict | None = None) -> dict:
     """The network parameters of a checkpoint (msgpack, SHA-256 checked), without building
     an optimiser or initialising a network (initialisers compile one by one on CPU)."""
-    import flax.serialization
-
-    from ..learn.checkpoint import read_meta, read_weights
-
     meta = meta if meta is not None else read_meta(checkpoint)
     pack, blob = read_weights(checkpoint, meta)
     try:
@@ -91,12 +93,6 @@ class Policy:
     """Deterministic actor of a run: ``policy.bind(robot_names, J, F)`` then ``policy(obs)``."""
 
     def __init__(self, run: RunInfo):
-        import jax
-
-        from ..learn import networks
-        from ..learn.checkpoint import read_meta
-        from ..learn.config import TrainConfig
-
         self.run = run
         self.cfg = TrainConfig.from_dict(run.train)
         meta = read_meta(run.checkpoint)
@@ -152,7 +148,7 @@ class Policy:
                                 f"({', '.join(self.train_robots)}); it cannot act for {', '.join(unknown)} "
                                 "(URMA can: it needs no robot id)")
 
-    def bind(self, robots: Sequence[str], j: int, f: int) -> "Policy":
+    def bind(self, robots: Sequence[str], j: int, f: int) -> Policy:
         """Prepare acting for envs of ``robots`` (env order) with ``j``/``f`` padded joints/feet."""
         self.check_robots(robots, j, f)
         remap = np.array([self.train_robots.index(r) if r in self.train_robots else 0 for r in robots], np.int32)

@@ -28,11 +28,13 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import UrmaError
+from ..registry import load_spec
 
 CONTROL_HZ = 50
 BACKENDS = ("egl", "osmesa")
 _PROBE = ("import mujoco\n"
-          "m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom type=\"sphere\" size=\".1\"/></worldbody></mujoco>')\n"
+          "m = mujoco.MjModel.from_xml_string("
+          "'<mujoco><worldbody><geom type=\"sphere\" size=\".1\"/></worldbody></mujoco>')\n"
           "r = mujoco.Renderer(m, 16, 16)\nd = mujoco.MjData(m)\nr.update_scene(d)\nr.render()\nr.close()\n")
 
 
@@ -162,9 +164,7 @@ class RenderScene:
     def __init__(self, robot, width: int, height: int, backend: str | None = None):
         import mujoco
 
-        from ..registry import load_spec
-
-        trunk = robot.info.get("trunk")
+        trunk = robot.info.trunk
         spec = load_spec(robot.model_path, visual=True)
         add_look(spec, trunk)
         try:
@@ -221,6 +221,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
     out = Path(out)
     validate_video(out, seconds, fps, width, height)
     backend = select_backend()
+    # MuJoCo reads MUJOCO_GL when first imported: the env (which imports it) only after select_backend
     from ..env import EnvConfig, MultiRobotEnv
     from .evaluation import with_command
 
@@ -297,9 +298,9 @@ def _write(out: Path, frames: list[np.ndarray], fps: int) -> None:
             import imageio_ffmpeg  # noqa: F401
         except ImportError:
             raise UrmaError("mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg), or write a .gif") from None
-        import imageio.v2 as iio2
-
         import warnings
+
+        import imageio.v2 as iio2
 
         with warnings.catch_warnings():  # ffmpeg is fork+exec'd at once: JAX's fork warning does not apply
             warnings.filterwarnings("ignore", message=r"os\.fork\(\) was called", category=RuntimeWarning)
@@ -335,9 +336,9 @@ def _has_pyav() -> bool:
 
 
 def _ffmpeg_count(path: Path) -> int:
-    import imageio.v2 as iio2
-
     import warnings
+
+    import imageio.v2 as iio2
 
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message=r"os\.fork\(\) was called", category=RuntimeWarning)

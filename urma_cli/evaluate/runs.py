@@ -19,11 +19,13 @@ folder of all shipped runs, not a run.)
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from ..errors import UrmaError
+from ..paths import pretrained_dir
 from ..yamlio import load_yaml
 
 RUNS_ROOT = Path("runs")
@@ -68,8 +70,6 @@ def pretrained_name(run: Path | str) -> str | None:
 
 def pretrained_names() -> list[str]:
     """The shipped pretrained runs (folders with a config.yaml under the pretrained folder)."""
-    from ..paths import pretrained_dir
-
     root = pretrained_dir()
     if not root.is_dir():
         return []
@@ -79,8 +79,6 @@ def pretrained_names() -> list[str]:
 def pretrained_run_dir(name: str) -> Path:
     """The folder of the shipped pretrained run ``name``; a one-line error listing the shipped
     ones when there is none of that name."""
-    from ..paths import pretrained_dir
-
     if not name or "/" in name or "\\" in name or name.startswith("."):
         raise UrmaError(f"'{PRETRAINED}:{name}': a shipped run is named {PRETRAINED}:NAME, NAME a plain folder name")
     path = pretrained_dir() / name
@@ -92,8 +90,6 @@ def pretrained_run_dir(name: str) -> Path:
 
 def is_pretrained_path(path: Path | str) -> bool:
     """Whether ``path`` lies in the pretrained folder (read-only shipped data)."""
-    from ..paths import pretrained_dir
-
     try:
         Path(path).resolve().relative_to(pretrained_dir().resolve())
     except ValueError:
@@ -110,6 +106,8 @@ def refuse_pretrained_output(path: Path | str | None, what: str = "output") -> N
 def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=None) -> RunInfo:
     """The run ``--from`` names (a folder, ``runs/NAME``, ``pretrained``, ``pretrained:NAME``),
     or the newest run under ``root`` (``announce(path)`` is told)."""
+    # learn/ loads JAX (about 2.5 s, measured with python -X importtime), and every command imports
+    # this module at start-up for refuse_pretrained_output: so learn/ is imported here, when a run is read
     from ..learn.checkpoint import list_checkpoints, newest_valid_checkpoint
     from ..learn.trainer import newest_run_dir
 
@@ -145,7 +143,7 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
     config = load_yaml(cfg_path)
     if not isinstance(config, dict) or not isinstance(config.get("train"), dict) or "robots" not in config["train"]:
         raise UrmaError("not a run configuration (no 'train' section with robots)", path=cfg_path)
-    from ..learn.config import TrainConfig
+    from ..learn.config import TrainConfig  # (JAX: see above)
 
     TrainConfig.from_dict(config["train"], path=cfg_path)  # types, robot names, known keys: one line
     if not list_checkpoints(path / "checkpoints"):
@@ -158,6 +156,4 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
 
 
 def _warn(message: str) -> None:
-    import sys
-
     print(f"urma: warning: {message}", file=sys.stderr)

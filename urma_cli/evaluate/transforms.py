@@ -21,14 +21,15 @@
 from __future__ import annotations
 
 import fnmatch
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
 import descriptors
 from descriptors import vectors as dv
 
+from ..env import MISSING
 from ..errors import UrmaError
 
 # joint_vectors keyword, source column, index inside the column
@@ -177,8 +178,6 @@ class ObservationTransform:
     (rows grouped by robot, ``robot_index[B]`` into ``robots``)."""
 
     def __init__(self, robots, robot_index: np.ndarray, j_max: int, f_max: int, cfg: TransformConfig):
-        from ..env import MISSING
-
         self.cfg = cfg
         self.missing = float(MISSING)
         self.robot_index = np.asarray(robot_index)
@@ -190,7 +189,7 @@ class ObservationTransform:
             hit = False
             for r_i, r in enumerate(robots):
                 rows = self.robot_index == r_i
-                feet = [f["name"] for f in r.feet]
+                feet = [f.name for f in r.feet]
                 if item == "feet":
                     self.foot_drop[np.ix_(rows, np.arange(len(feet)))] = True
                     hit = hit or bool(feet)
@@ -207,7 +206,7 @@ class ObservationTransform:
             if not hit:
                 unmatched.append(item)
         if unmatched:
-            names = sorted({n for r in robots for n in r.joints + [f["name"] for f in r.feet]})
+            names = sorted({n for r in robots for n in r.joints + [f.name for f in r.feet]})
             raise UrmaError(f"--drop: {', '.join(unmatched)} matches no joint or foot of "
                             f"{', '.join(r.name for r in robots)} (names: {', '.join(names[:40])}"
                             f"{' ...' if len(names) > 40 else ''})")
@@ -216,8 +215,8 @@ class ObservationTransform:
         self.perm = np.tile(np.arange(j_max), (B, 1))
         for r_i, r in enumerate(robots):
             rows = self.robot_index == r_i
-            bmin = np.asarray(r.description["bbox"]["min"], np.float64)
-            bmax = np.asarray(r.description["bbox"]["max"], np.float64)
+            bmin = np.asarray(r.description.bbox.min, np.float64)
+            bmax = np.asarray(r.description.bbox.max, np.float64)
             self.bbox_min[rows] = bmin
             self.bbox_size[rows] = np.maximum(bmax - bmin, 1e-6)
             if cfg.shuffle_descriptions:

@@ -71,7 +71,10 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+import jax
+
 from ..errors import UrmaError
+from ..registry import robot_names
 from ..robot_schema import finite_number
 from .networks import ARCHS, STD_HEADS
 from .ppo import PPOConfig
@@ -136,12 +139,10 @@ class TrainConfig:
         return d
 
     @classmethod
-    def from_dict(cls, d: Any, path: str | Path = "config.yaml") -> "TrainConfig":
+    def from_dict(cls, d: Any, path: str | Path = "config.yaml") -> TrainConfig:
         """The ``train`` section of a run's config.yaml, checked: every key known, every value of
         its field's type, the robots registered, then :func:`validate`; each refusal is one line
         naming ``path`` and the field."""
-        from ..registry import robot_names
-
         kw = _typed_fields(cls, d, path, "train", ignore=DERIVED_KEYS)
         robots = kw.get("robots")
         if not (isinstance(robots, (list, tuple)) and robots and all(isinstance(r, str) for r in robots)):
@@ -217,8 +218,6 @@ def preset_config(preset: str, robots: list[str] | tuple[str, ...], arch: str = 
 
 def default_preset() -> str:
     """``paper`` on an accelerator, ``cpu`` when JAX runs on the CPU."""
-    import jax
-
     return "cpu" if jax.default_backend() == "cpu" else "paper"
 
 

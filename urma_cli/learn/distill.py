@@ -29,11 +29,18 @@ import functools
 from pathlib import Path
 from typing import Any, NamedTuple
 
+import jax
+import jax.numpy as jnp
 import numpy as np
+import optax
 
 from ..errors import UrmaError
+from ..evaluate.policy import Policy
+from ..evaluate.runs import resolve_run
+from ..registry import load_robot
 from ..yamlio import write_yaml
 from .config import TrainConfig
+from .ppo import TrainState, learning_rate_at
 from .trainer import Trainer, rollout_rows
 
 LOG_STD_COEF = 0.1
@@ -51,10 +58,6 @@ class Teacher(NamedTuple):
 
 def load_teachers(runs: list[str | Path]) -> dict[str, Teacher]:
     """``{robot: Teacher}``: each run must have been trained on exactly one robot, one run per robot."""
-    from ..evaluate.policy import Policy
-    from ..evaluate.runs import resolve_run
-    from ..registry import load_robot
-
     teachers: dict[str, Teacher] = {}
     for spec in runs:
         info = resolve_run(spec)
@@ -113,8 +116,6 @@ class DistillTrainer(Trainer):
         continues it: the distillation's were estimated on the regression loss, whose gradients
         are far smaller once the student imitates well, and the first PPO step divided by them
         moved the Go2 policy by approx KL 0.65 (the KL control then cut the lr to 0.06x)."""
-        from .ppo import TrainState
-
         kept = self.state
         self.state = TrainState(kept.params, self.optimizer.init(kept.params))
         try:
@@ -130,13 +131,11 @@ class DistillTrainer(Trainer):
 
     def teacher_means(self, obs) -> np.ndarray:
         """Each row's teacher mean action [B, J_max] (0 on padding)."""
-        import jax
-
         out = np.zeros((self.env.num_envs, self.j_max), np.float32)
         for name, rows in self._rows.items():
             t = self.teachers[name]
             j, f = t.policy._bound["j"], t.policy._bound["f"]
-            sub = jax.tree_util.tree_map(lambda x: np.asarray(x)[rows], obs)
+            sub = jax.tree_util.tree_map(lambda x, rows=rows: np.asarray(x)[rows], obs)
             sub = sub._replace(joint_obs=sub.joint_obs[:, :j], joint_desc=sub.joint_desc[:, :j],
                                joint_mask=sub.joint_mask[:, :j], foot_obs=sub.foot_obs[:, :f],
                                foot_desc=sub.foot_desc[:, :f], foot_mask=sub.foot_mask[:, :f],
@@ -146,11 +145,6 @@ class DistillTrainer(Trainer):
 
     def iterate(self) -> dict[str, Any]:
         import time
-
-        import jax
-        import jax.numpy as jnp
-
-        from .ppo import learning_rate_at
 
         labels: list[np.ndarray] = []
         teacher_rows = self.np_rng.random(self.env.num_envs) < self.beta
@@ -191,12 +185,6 @@ class DistillTrainer(Trainer):
 def make_distill_update_fn(net, optimizer, ppo_cfg, epochs: int, minibatches: int):
     """Jitted ``update(state, batch, target_mean, target_log_std, lr, key) -> (state, metrics)``:
     ``epochs`` x ``minibatches`` regression steps (module doc) with the PPO optimiser."""
-    import jax
-    import jax.numpy as jnp
-    import optax
-
-    from .ppo import TrainState
-
     def loss_fn(params, mb, target, target_log_std, tables):
         obs, desc_index = mb._replace(joint_desc_table=tables[0], foot_desc_table=tables[1]).network_inputs()
         mean, log_std, value, _ = net.apply(params, obs, desc_index)

@@ -33,7 +33,8 @@ reduced the same way: the per-robot advantage mean and std (``ppo.normalize_adva
 (and, after the iteration, the KL-adaptive lr factor), and every logged metric; each kind in
 one packed collective per minibatch step (four in all), not one per parameter array. Adam
 then applies the same step to the same parameters on every device, so the replicas, equal at
-the start (process 0's initial or resumed state is broadcast), stay equal. Result: the parameters after ``N`` iterations equal the one-process
+the start (process 0's initial or resumed state is broadcast), stay equal. Result: the
+parameters after ``N`` iterations equal the one-process
 run's up to float reassociation (tests/test_distributed.py).
 
 **Rollout statistics.** The CPU trainer gathers the per-environment episode ends, returns,
@@ -81,9 +82,11 @@ import atexit
 import json
 import os
 import sys
+from collections.abc import Callable
 from contextlib import contextmanager
-from typing import Any, Callable
+from typing import Any
 
+import jax
 import numpy as np
 
 from ..errors import UrmaError
@@ -119,7 +122,6 @@ def initialize(flag: bool = False) -> bool:
         return False
     if _initialized:
         return True
-    import jax
 
     num, pid = _env_int("JAX_NUM_PROCESSES", None), _env_int("JAX_PROCESS_ID", None)
     heartbeat = _env_int("URMA_HEARTBEAT_TIMEOUT", HEARTBEAT_TIMEOUT_S)
@@ -153,14 +155,10 @@ def _first_line(exc: BaseException) -> str:
 
 
 def process_count() -> int:
-    import jax
-
     return jax.process_count()
 
 
 def process_index() -> int:
-    import jax
-
     return jax.process_index()
 
 
@@ -199,8 +197,6 @@ _PEER_MARKERS = ("gloo", "nccl", "connection", "unavailable", "deadline_exceeded
 
 
 def _is_peer_failure(exc: BaseException) -> bool:
-    import jax
-
     text = str(exc).lower()
     runtime = isinstance(exc, getattr(jax.errors, "JaxRuntimeError", RuntimeError))
     return runtime or any(m in text for m in _PEER_MARKERS)
@@ -209,7 +205,6 @@ def _is_peer_failure(exc: BaseException) -> bool:
 # ---------------------------------------------------------------------- mesh and shardings
 def make_mesh(num_devices: int | None = None):
     """A 1-D mesh ``('env',)`` over the first ``num_devices`` devices (default: all, all processes)."""
-    import jax
     from jax.sharding import Mesh
 
     devices = jax.devices()
@@ -244,8 +239,6 @@ def put_replicated(tree, mesh):
     """The same host values (every process passes them) as arrays replicated over ``mesh``;
     across processes through ``make_array_from_process_local_data`` (``device_put`` only
     accepts shardings of this process's devices)."""
-    import jax
-
     sharding = replicated(mesh)
     if sharding.is_fully_addressable:
         return jax.device_put(tree, sharding)
@@ -263,8 +256,6 @@ def put_replicated(tree, mesh):
 
 def put_env_sharded(tree, mesh):
     """Host values of the whole env batch, split over ``mesh`` (one process; tests)."""
-    import jax
-
     return jax.device_put(tree, env_sharding(mesh))
 
 
@@ -322,7 +313,6 @@ def any_process(flag: bool) -> bool:
 # ---------------------------------------------------------------------- agreement and broadcast
 def broadcast_json(obj: Any) -> Any:
     """Process 0's JSON-serialisable ``obj`` on every process (the others pass anything)."""
-    import jax
     from jax.experimental import multihost_utils
 
     if jax.process_count() == 1:
@@ -355,8 +345,6 @@ def check_same(obj: Any, what: str) -> None:
 
 def agree(fn: Callable[[], Any]) -> Any:
     """``fn()`` on process 0, its result (JSON) or its refusal (UrmaError) on every process."""
-    import jax
-
     if jax.process_count() == 1:
         return fn()
     msg: dict[str, Any] = {}
@@ -378,7 +366,6 @@ def agree(fn: Callable[[], Any]) -> Any:
 
 def broadcast_tree(tree):
     """Process 0's arrays of ``tree`` on every process (same structure and shapes everywhere)."""
-    import jax
     from jax.experimental import multihost_utils
 
     if jax.process_count() == 1:
@@ -391,7 +378,6 @@ def broadcast_tree(tree):
 def _batch_specs(batch):
     """Shard specs of a batch whose samples are ``[T, B, ...]``: split along B (the environments);
     description tables (tiled, one copy per device) along their rows."""
-    import jax
     from jax.sharding import PartitionSpec as P
 
     def spec(name, x):
@@ -407,7 +393,6 @@ def _batch_specs(batch):
 def _shard_map(body, mesh, batch):
     """``body`` under ``shard_map``; the batch's samples arrive ``[T, B, ...]`` and are flattened
     back to this shard's ``[T * B_shard, ...]`` (time-major, what ``body`` expects)."""
-    import jax
     from jax.sharding import PartitionSpec as P
 
     def shard(state, batch, lr, key_data, env_ids):
@@ -424,8 +409,6 @@ def _shard_map(body, mesh, batch):
 
 def _unflatten(batch, num_envs: int):
     """Samples ``[T * B, ...]`` (time-major) -> ``[T, B, ...]``; tables unchanged."""
-    import jax
-
     return batch._replace(**{name: jax.tree_util.tree_map(lambda a: a.reshape((-1, num_envs) + a.shape[1:]), x)
                              for name, x in zip(batch._fields, batch) if x is not None and not name.endswith("_table")})
 
@@ -435,8 +418,6 @@ def shard_mapped_update(body, mesh):
     (``ppo.make_update_fn(..., axis_name=ENV_AXIS)``) under ``shard_map`` over ``mesh``, with
     state, lr and key replicated and the flat ``[T * B]`` batch and ``env_ids`` [B] split along
     the environments (each device gets all ``T`` steps of its environments)."""
-    import jax
-
     def update(state, batch, lr, key, env_ids):
         batch = _unflatten(batch, env_ids.shape[0])
         return _shard_map(body, mesh, batch)(state, batch, lr, jax.random.key_data(key), env_ids)
@@ -453,15 +434,12 @@ class DataParallel:
     runs the update and returns the (replicated) new state and metrics as local values."""
 
     def __init__(self, body, mesh):
-        import jax
-
         self.mesh, self.body = mesh, body
         me = jax.process_index()
         self.local_devices = sum(1 for d in mesh.devices.flat if d.process_index == me)
         self._fns: dict = {}
 
     def update(self, state, batch, lr, key, env_ids):
-        import jax
         from jax.sharding import NamedSharding
 
         env_ids = np.asarray(env_ids, np.int32)

@@ -34,11 +34,16 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, NamedTuple
 
+import jax
+import jax.numpy as jnp
 import numpy as np
 
+from ..env import EnvConfig
+from ..env.mjx_env import MjxMultiRobotEnv
 from ..registry import REWARD_TERMS
-from . import distributed
+from . import distributed, ppo
 from .config import TrainConfig
+from .ppo import learning_rate_at
 from .stop import STOP
 from .trainer import TRACKING_SIGMA, Trainer, adapt_lr_scale
 
@@ -64,11 +69,6 @@ def make_iteration_fn(env, net, update_fn, cfg: TrainConfig, mesh=None):
 
     ``update_fn(state, batch, lr, key, env_ids)``: the PPO update on the flat ``[T, B]`` batch
     (``ppo.make_update_fn``, under ``distributed.shard_mapped_update``)."""
-    import jax
-    import jax.numpy as jnp
-
-    from . import ppo
-
     T = cfg.rollout_steps
     gamma, lam = float(cfg.ppo.gamma), float(cfg.ppo.gae_lambda)
 
@@ -125,12 +125,6 @@ class MjxTrainer(Trainer):
 
     def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, mesh=None, env_cfg=None,
                  mjx_cfg=None):
-        import jax
-
-        from ..env import EnvConfig
-        from ..env.mjx_env import MjxMultiRobotEnv
-        from . import ppo
-
         self.mesh = mesh if mesh is not None else distributed.make_mesh()
         distributed.check_divisible(cfg.envs_per_robot, self.mesh)
         hosts = jax.process_count()
@@ -171,11 +165,6 @@ class MjxTrainer(Trainer):
         return self.env.num_envs * self.cfg.rollout_steps
 
     def iterate(self) -> dict[str, Any]:
-        import jax
-        import jax.numpy as jnp
-
-        from .ppo import learning_rate_at
-
         t0 = time.perf_counter()
         # the CPU trainer's KL-adaptive factor on the annealed rate
         lr = learning_rate_at(self.cfg.ppo, self.steps_per_robot, self.cfg.steps) * self.lr_scale

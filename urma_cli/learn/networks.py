@@ -47,8 +47,9 @@ tests/test_networks.py):
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import flax.linen as nn
 import jax
@@ -194,7 +195,7 @@ class ConcatDense(nn.Module):
         return per_sample[:, None, :] + emb @ kernel[c:c + e] + _gather(g @ kernel[c + e:], desc_index)
 
 
-def _encoders(c: "NetworkConfig", obs, desc_index=None):
+def _encoders(c: NetworkConfig, obs, desc_index=None):
     """The joint and foot attention encoders of an URMA actor or critic (called inside its
     compact ``__call__``, so the submodules are that module's ``joint_encoder`` and
     ``foot_encoder``): ((z_joints, f_psi(o_j), tau_j), (z_feet, f_psi(o_f), tau_f))."""

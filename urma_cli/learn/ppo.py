@@ -14,7 +14,8 @@ Choices where SPEC and paper are silent:
 - Minibatches are drawn per environment when the update is given ``env_ids`` (both trainers
   do): the batch is the rollout's ``[T, B]`` flattened (sample ``i`` is step ``i // B`` of
   environment ``i % B``, ``B = len(env_ids)``), each epoch permutes every environment's ``T``
-  steps with a key folded with the environment's global id, and minibatch ``m`` holds ``T // minibatches`` steps of *every*
+  steps with a key folded with the environment's global id, and minibatch ``m`` holds
+  ``T // minibatches`` steps of *every*
   environment (``T % minibatches`` steps per environment and epoch are left out, as the flat
   scheme leaves out ``N % minibatches`` samples). Every robot then has the same share of every
   minibatch, and the minibatches do not depend on how the environments are split over
@@ -64,8 +65,9 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable, NamedTuple
+from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp

@@ -12,6 +12,9 @@ import math
 from pathlib import Path
 from typing import Any
 
+from ..errors import UrmaError
+from ..registry import REWARD_TERMS
+
 GLOBAL_COLUMNS = [
     "iteration", "global_step", "steps_per_robot", "wall_time", "steps_per_second",
     "mean_return", "mean_episode_length", "episode_length_fraction", "xy_tracking", "xy_tracking_fraction",
@@ -26,8 +29,6 @@ def columns(robots: list[str]) -> list[str]:
     """Global columns, the 14 weighted reward terms (per-step means as the env returns them:
     coefficient x curriculum x dt x term; ``step_reward`` is the clipped total incl. bootstrap),
     then the per-robot columns."""
-    from ..registry import REWARD_TERMS
-
     return (GLOBAL_COLUMNS + ["step_reward"] + [f"reward/{t}" for t in REWARD_TERMS]
             + [f"{m}/{r}" for m in ROBOT_METRICS for r in robots])
 
@@ -66,8 +67,6 @@ def _fmt(v):
 def read_metrics(path: Path) -> list[dict[str, float]]:
     """Rows of a metrics.csv as floats (empty or unparsable cells: NaN). One clear error for a
     file that is not text."""
-    from ..errors import UrmaError
-
     try:
         with open(path, newline="", encoding="utf-8") as fh:
             return [{k: _float(v) for k, v in r.items() if k is not None} for r in csv.DictReader(fh)]

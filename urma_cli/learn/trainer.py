@@ -39,14 +39,27 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+import jax
+import jax.numpy as jnp
 import numpy as np
 
+from ..env import EnvConfig, MultiRobotEnv
 from ..errors import UrmaError
+from ..registry import load_robot
 from ..yamlio import load_yaml, write_yaml
-from . import distributed
-from .checkpoint import (key_from_json, key_to_json, list_checkpoints, load_checkpoint, newest_valid_checkpoint,
-                         read_meta, save_checkpoint)
+from . import distributed, networks, ppo
+from .checkpoint import (
+    key_from_json,
+    key_to_json,
+    list_checkpoints,
+    load_checkpoint,
+    newest_valid_checkpoint,
+    read_meta,
+    save_checkpoint,
+)
 from .config import TrainConfig
+from .descriptions import tabled_batch
+from .ppo import Batch, learning_rate_at
 from .runlock import RunLock
 from .runlog import MetricsCSV, TensorBoard, plot_curves
 from .stop import STOP
@@ -84,8 +97,6 @@ class Trainer:
     """Owns the env, the network, the PPO state and the run folder."""
 
     def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, env_factory=None):
-        import jax
-
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.ckpt_dir = self.run_dir / "checkpoints"
@@ -99,11 +110,6 @@ class Trainer:
             raise
 
     def _setup(self, cfg: TrainConfig, resume: bool, env_factory) -> None:
-        import jax
-
-        from ..registry import load_robot
-        from . import networks, ppo
-
         if cfg.rollout_steps < cfg.ppo.minibatches:
             raise UrmaError(f"--rollout-steps ({cfg.rollout_steps}) must be at least --minibatches "
                             f"({cfg.ppo.minibatches}): every minibatch holds steps of every environment")
@@ -303,12 +309,6 @@ class Trainer:
     def collect(self):
         """T steps of this process's envs with the current policy. Returns the flat PPO batch
         ([T, B] time-major) + rollout stats of the whole run's envs."""
-        import jax
-        import jax.numpy as jnp
-
-        from .descriptions import tabled_batch
-        from .ppo import Batch
-
         T, B, gamma = self.cfg.rollout_steps, self.env.num_envs, self.cfg.ppo.gamma
         params = self.state.params
         obs_buf = jax.tree_util.tree_map(lambda x: np.empty((T,) + np.shape(x), np.asarray(x).dtype), self.obs)
@@ -384,11 +384,6 @@ class Trainer:
         return batch, roll
 
     def iterate(self) -> dict[str, Any]:
-        import jax
-        import jax.numpy as jnp
-
-        from .ppo import learning_rate_at
-
         t0 = time.perf_counter()
         batch, roll = self.collect()
         t1 = time.perf_counter()
@@ -437,8 +432,6 @@ class Trainer:
                         f"({where}); {kept}", path=self.run_dir)
 
     def _robots_with_nonfinite_data(self, batch) -> list[str]:
-        import jax
-
         if batch is None:  # the fused MJX iteration keeps its rollout on the device
             return []
         rows_ok = np.isfinite(np.asarray(batch.advantages)) & np.isfinite(np.asarray(batch.returns))
@@ -451,8 +444,6 @@ class Trainer:
         return sorted({self.robot_names[self.local_robot_index[e]] for e in bad_envs})
 
     def _row(self, m, roll, t_roll, t_upd) -> dict[str, Any]:
-        import jax
-
         row: dict[str, Any] = {
             "iteration": self.iteration, "global_step": self.global_step, "steps_per_robot": self.steps_per_robot,
             "wall_time": round(self.wall_time, 2), "steps_per_second": self.cfg.batch_size / max(t_roll + t_upd, 1e-9),
@@ -560,10 +551,6 @@ def learner_functions(net, ppo_cfg, num_robots: int | None = None):
     """(optimizer, act, value, update, gae) for a network and PPO config, built once per process
     so that a resumed or repeated run in the same process reuses the compiled functions.
     ``num_robots``: robots of the env (per-robot advantage normalisation; default the net's)."""
-    import jax
-
-    from . import ppo
-
     optimizer = ppo.make_optimizer(ppo_cfg)
     return (optimizer, ppo.make_act_fn(net), ppo.make_value_fn(net),
             ppo.make_update_fn(net, optimizer, ppo_cfg, num_robots), jax.jit(ppo.compute_gae, static_argnums=(4, 5)))
@@ -572,8 +559,6 @@ def learner_functions(net, ppo_cfg, num_robots: int | None = None):
 @functools.lru_cache(maxsize=8)
 def _data_parallel(net, ppo_cfg, num_robots: int, mesh):
     """The update as one ``shard_map`` over ``mesh`` (learn/distributed.py), built once per process."""
-    from . import ppo
-
     body = ppo.make_update_fn(net, ppo.make_optimizer(ppo_cfg), ppo_cfg, num_robots, axis_name=distributed.ENV_AXIS)
     return distributed.DataParallel(body, mesh)
 
@@ -603,26 +588,17 @@ def _all_finite(tree) -> bool:
 
 @functools.lru_cache(maxsize=1)
 def _jitted_all_finite():
-    import jax
-    import jax.numpy as jnp
-
     return jax.jit(lambda tree: jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree_util.tree_leaves(tree)])))
 
 
 @functools.lru_cache(maxsize=8)
 def _jitted_init(net):
-    import jax
-
     return jax.jit(net.init)
 
 
 def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None):
     """The training env; ``randomize=False`` switches every randomisation group off
     (``TrainConfig.randomize_after``); ``shard`` (distributed.Shard): this process's share."""
-    try:
-        from ..env import EnvConfig, MultiRobotEnv
-    except ImportError as exc:
-        raise UrmaError(f"the environment is not available ({exc})") from None
     make = EnvConfig if randomize else EnvConfig.unrandomized
     n, first = (cfg.envs_per_robot, 0) if shard is None else (shard.local_envs, shard.first_env)
     return MultiRobotEnv(robots, make(envs_per_robot=n, threads=cfg.env_threads,

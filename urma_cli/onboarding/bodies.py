@@ -69,7 +69,8 @@ def _cluster(body: Body, children_of: dict[str, list[Joint]], locked: dict[str, 
         link = stack.pop(0)
         for cj in children_of.get(link, []):
             if cj.kind == "fixed" or cj.name in locked:
-                body.link_T[cj.child] = body.link_T[link] @ cj.origin @ joint_motion(cj.kind, cj.axis, locked.get(cj.name, 0.0))
+                body.link_T[cj.child] = (body.link_T[link] @ cj.origin
+                                         @ joint_motion(cj.kind, cj.axis, locked.get(cj.name, 0.0)))
                 stack.append(cj.child)
             else:
                 pending.append((link, cj))

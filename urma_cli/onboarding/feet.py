@@ -180,5 +180,6 @@ def find_feet(src: SourceRobot, tree: PosedTree, link_geoms: dict[str, list[Geom
         link_geoms[gl] = []  # the foot geom replaces the foot link's collision
         feet.append(Foot(name=fname, link=gl, body=bi, geom=geom))
     if len({f.name for f in feet}) != len(feet):
-        raise UrmaError(f"two feet share a link ({', '.join(f.name for f in feet)}); name them with --feet", path=src.path)
+        raise UrmaError(f"two feet share a link ({', '.join(f.name for f in feet)}); name them with --feet",
+                        path=src.path)
     return feet

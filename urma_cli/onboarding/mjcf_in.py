@@ -158,7 +158,8 @@ def _body_link(m, b: int, name: str, offset: np.ndarray) -> tuple[Link, list[tup
     mass = float(m.body_mass[b])
     R = quat_to_mat(m.body_iquat[b])
     inertia = R @ np.diag(m.body_inertia[b]) @ R.T
-    link = Link(name=name, inertial=Inertial(mass=mass, com=m.body_ipos[b] - offset, inertia=inertia) if mass > 0 else None)
+    link = Link(name=name,
+                inertial=Inertial(mass=mass, com=m.body_ipos[b] - offset, inertia=inertia) if mass > 0 else None)
     pairs = []
     for g in np.flatnonzero(m.geom_bodyid == b):
         if m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0:

@@ -73,8 +73,16 @@ from .kinematics import describe, urdf_pinocchio
 from .mjcf_in import read_mjcf
 from .mjcf_out import write_mjcf
 from .models import structure_pinocchio
-from .pose import (ALT_FRACTIONS, MIN_LEGS, STANCE_FRACTION, clip_into, find_srdf, has_group_states, leg_stance,
-                   read_group_state)
+from .pose import (
+    ALT_FRACTIONS,
+    MIN_LEGS,
+    STANCE_FRACTION,
+    clip_into,
+    find_srdf,
+    has_group_states,
+    leg_stance,
+    read_group_state,
+)
 from .scaffold import SAG_MAX, ScaffoldResult, apply_gravity_floor, scaffold
 from .source import Joint, Link, Shape
 from .structure import Structure, build
@@ -162,10 +170,13 @@ def _source_pose(src, opts: AddRobotOptions, notes: list[str]) -> tuple[dict[str
     srdf = Path(opts.srdf) if opts.srdf else (find_srdf(src.path) if src.format == "urdf" else None)
     if srdf is None and src.keyframes:  # MJCF keyframes
         if opts.pose is not None and opts.pose not in src.keyframes:
-            raise UrmaError(f"--pose {opts.pose}: no keyframe of that name (has: {', '.join(src.keyframes)})", path=src.path)
-        key = opts.pose or next((k for k in ("home", "standing", "stand") if k in src.keyframes), next(iter(src.keyframes)))
+            raise UrmaError(f"--pose {opts.pose}: no keyframe of that name (has: {', '.join(src.keyframes)})",
+                            path=src.path)
+        key = opts.pose or next((k for k in ("home", "standing", "stand") if k in src.keyframes),
+                                next(iter(src.keyframes)))
         values = src.keyframes[key]
-        return {j.name: clip_into(values.get(j.name, j.ref), j.lower, j.upper) for j in src.movable()}, f"keyframe {key}"
+        return ({j.name: clip_into(values.get(j.name, j.ref), j.lower, j.upper) for j in src.movable()},
+                f"keyframe {key}")
     if opts.pose and srdf is None:
         raise UrmaError(f"--pose {opts.pose}: no SRDF found beside the model (give --srdf)", path=src.path)
     values: dict[str, float] = {}

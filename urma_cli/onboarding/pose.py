@@ -178,7 +178,8 @@ def leg_stance(pm, st, fraction: float | None = None) -> Stance | None:
     offset, so the abduction joint stays near 0), at ``fraction`` of the stretched depth below
     the hip. The stretched depth is measured: the same IK towards a point far below the hip.
     The IK (damped least squares, Pinocchio, on ``pm``: Pinocchio's model of the meshless
-    model.xml written from ``st``, :func:`.models.structure_pinocchio`) keeps every leg joint within :data:`RANGE_BAND` of its range; it starts from
+    model.xml written from ``st``, :func:`.models.structure_pinocchio`) keeps every leg joint
+    within :data:`RANGE_BAND` of its range; it starts from
     both the current pose and the middle of the ranges and keeps the solution whose joint values
     are nearest to the middle (that picks the knee direction the limits allow). None when the
     robot has fewer than :data:`MIN_LEGS` feet or a foot cannot be found in the model.

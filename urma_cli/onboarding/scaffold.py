@@ -178,9 +178,9 @@ def _registry_entry(path: str, signature: tuple) -> KnownRobot | None:
         return KnownRobot(
             name=r.name, origin="registry", morphology=r.morphology, joints=len(r.joints),
             mass=r.mass, size=tuple(r.size),  # type: ignore[arg-type]
-            kp=float(ctl["kp"]), kd=float(ctl["kd"]), sigma_a=float(ctl["sigma_a"]),
-            coefficients=_coefficients(rew.get("coefficients"), str(r.path / "rewards.yaml")),
-            curriculum_steps=int(rew["curriculum_steps"]),
+            kp=float(ctl.kp), kd=float(ctl.kd), sigma_a=float(ctl.sigma_a),
+            coefficients=_coefficients(dict(rew.coefficients), str(r.path / "rewards.yaml")),
+            curriculum_steps=int(rew.curriculum_steps),
         )
     except (UrmaError, KeyError, TypeError, ValueError, AttributeError):
         return None  # an unreadable folder is `urma check`'s business, not the scaffolder's

@@ -25,8 +25,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import UrmaError
-from .bodies import (VIRTUAL_INERTIA, VIRTUAL_MASS, Body, Foot, Geom, PosedTree, merge_inertials,
-                     principal_inertia, rigid_bodies, subtree_of)
+from .bodies import (
+    VIRTUAL_INERTIA,
+    VIRTUAL_MASS,
+    Body,
+    Foot,
+    Geom,
+    PosedTree,
+    merge_inertials,
+    principal_inertia,
+    rigid_bodies,
+    subtree_of,
+)
 from .collisions import link_primitives
 from .feet import find_feet
 from .geometry import lowest_point
@@ -70,7 +80,7 @@ class Structure:
     passive: list[ControlledJoint] = field(default_factory=list)  # simulated, not controlled
     equalities: list[Equality] = field(default_factory=list)  # names are model.xml joints / bodies
 
-    def hinge_chain(self, foot: "Foot") -> list[ControlledJoint]:
+    def hinge_chain(self, foot: Foot) -> list[ControlledJoint]:
         """The controlled hinge joints on the path from the trunk down to ``foot``."""
         by_body = {j.body: j for j in self.joints}
         chain, i = [], foot.body
@@ -203,7 +213,8 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
     nominal_height = _drop_height(tree, feet, notes)
     merge_inertials(bodies, src, repairs)
     total_mass = float(sum(b.mass for b in bodies))
-    passive = [_passive(b.joint, i, nominal) for i, b in enumerate(bodies) if b.joint is not None and not b.joint.actuated]
+    passive = [_passive(b.joint, i, nominal) for i, b in enumerate(bodies)
+               if b.joint is not None and not b.joint.actuated]
     joints = _controlled_joints(bodies, nominal, total_mass, notes)
     morphology = morphology_override or _morphology(bodies, feet)
     equalities = [e for e in (_equality(eq, bodies, locked, notes, src) for eq in src.equalities) if e is not None]

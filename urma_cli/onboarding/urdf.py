@@ -93,7 +93,8 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             str(path), build_scene_graph=False, load_meshes=False,
             build_collision_scene_graph=False, load_collision_meshes=False)
     except Exception as exc:
-        raise UrmaError(f"cannot read the URDF ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})", path=path) from None
+        raise UrmaError(f"cannot read the URDF ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})",
+                        path=path) from None
     r = u.robot
 
     links: dict[str, Link] = {}

@@ -14,7 +14,8 @@ computed reason: the check's first failure, and whether 10x stiffer PD without t
 holds the pose for a second (a gain problem) or not (a model problem), for two-legged robots on
 soles the inverted-pendulum numbers (:func:`stiff_hold`: ``urma check``'s hold run,
 :func:`urma_cli.physics.hold.simulate`, with stiffened gains). A robot on two point feet is
-``can_stand: false`` even when it holds: its support is a line, statically unstable in pitch. With the verdict written, the
+``can_stand: false`` even when it holds: its support is a line, statically unstable in pitch.
+With the verdict written, the
 check is run once more as ``urma check`` will run it (for ``can_stand: false`` a 0.5 s hold and
 only numerics in the zero-action test) and its result is reported, so the two commands agree.
 When add-robot chose the pose itself, a failed verdict is followed by its other heuristic poses

@@ -22,7 +22,6 @@ import defusedxml.ElementTree as SafeET
 
 from ..errors import UrmaError
 
-
 MAX_DEPTH = 256  # joints/bodies from the root: a legged robot has a few tens
 
 

@@ -2,10 +2,10 @@
 
 A :class:`Stance` is what the statics and the hold test need besides the compiled model: the
 controlled joints (actuator order), their nominal values, the trunk height of the nominal pose,
-the feet (name and geom) and the trunk body. It is read from a robot record, the dicts of
-``robot.yaml`` and ``description.yaml`` (of a registry folder, or of a folder being onboarded,
-in memory). The functions below look the names up in a model and refuse a missing one with a
-one-line :class:`~urma_cli.errors.UrmaError` naming the file.
+the feet (name and geom) and the trunk body. It is read from a robot's records of
+``robot.yaml`` and ``description.yaml`` (:mod:`urma_cli.robot_records`; of a registry robot, or
+of a folder being onboarded, in memory). The functions below look the names up in a model and
+refuse a missing one with a one-line :class:`~urma_cli.errors.UrmaError` naming the file.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import mujoco
 import numpy as np
 
 from ..errors import UrmaError
+from ..robot_records import Description, RobotInfo
 
 
 @dataclass(frozen=True)
@@ -36,23 +37,22 @@ class Stance:
     torque_limits: Mapping[str, float] = field(default_factory=dict)  # description.yaml, per joint
 
     @classmethod
-    def from_record(cls, info: Mapping[str, Any], description: Mapping[str, Any], folder: Path) -> Stance:
-        """From robot.yaml (``info``) and description.yaml of the robot folder ``folder``."""
-        joints = tuple(str(j) for j in info["joints"])
-        pose = info["nominal_pose"]
-        trunk = info.get("trunk")
-        if isinstance(trunk, dict):
-            trunk = trunk.get("body") or trunk.get("name")
-        feet = list(info.get("feet", []))
-        limits = {j.get("name"): float(j["torque_limit"]) for j in description.get("joints", [])
-                  if isinstance(j, dict) and j.get("torque_limit")}
-        height = info.get("nominal_height")
-        return cls(joints=joints, nominal=tuple(float(pose[j]) for j in joints),
-                   height=None if height is None else float(height),
-                   feet=tuple(str(f.get("name", k)) for k, f in enumerate(feet)),
-                   foot_geoms=tuple(str(f.get("geom") or "") for f in feet),
-                   trunk=str(trunk) if trunk else None, model_file=Path(folder) / "model.xml",
-                   record_file=Path(folder) / "robot.yaml", torque_limits=limits)
+    def from_record(cls, info: RobotInfo | Mapping[str, Any], description: Description | Mapping[str, Any],
+                    folder: Path) -> Stance:
+        """From robot.yaml (``info``) and description.yaml of the robot folder ``folder``: their
+        records, or (a folder being onboarded) the mappings their files will hold, read into
+        records by the same schema."""
+        folder = Path(folder)
+        if isinstance(info, Mapping):
+            info = RobotInfo.read(dict(info), folder / "robot.yaml")
+        if isinstance(description, Mapping):
+            description = Description.read(dict(description), folder / "description.yaml")
+        joints = tuple(info.joints)
+        return cls(joints=joints, nominal=tuple(float(info.nominal_pose[j]) for j in joints),
+                   height=float(info.nominal_height),
+                   feet=tuple(f.name for f in info.feet), foot_geoms=tuple(f.geom for f in info.feet),
+                   trunk=info.trunk, model_file=folder / "model.xml", record_file=folder / "robot.yaml",
+                   torque_limits={j.name: float(j.torque_limit) for j in description.joints})
 
     @property
     def nominal_array(self) -> np.ndarray:

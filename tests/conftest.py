@@ -1,0 +1,65 @@
+"""Shared fixtures of the tests.
+
+``tiny_run`` makes real run folders: a URMA policy (or a baseline) trained for a couple of PPO
+iterations on registry robots (a few seconds of environment time; most of the cost is JAX
+compiling the update once), cached for the whole pytest session so that every test module
+shares them. The tests of ``urma eval/finetune/export/render/distill`` and of the fault
+handling start from these.
+
+Tests slower than about 15 s on the project's 2-core machine are marked ``slow``
+(``python -m pytest -m "not slow"`` leaves them out; CI runs everything).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+TINY_ENVS_PER_ROBOT = 4
+TINY_ROLLOUT_STEPS = 16
+
+
+def make_tiny_run(root: Path, robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", iterations: int = 2,
+                  train: bool = True, readout: bool = False, contrast: bool = False) -> Path:
+    """A run folder ``<root>/runs/<...>`` with a checkpoint: ``iterations`` PPO iterations of 4
+    envs per robot x 16 steps (``train=False``: the initial parameters, saved without training;
+    ``readout``, ``contrast``: URMA's ``--readout`` and ``--desc-contrast`` variants)."""
+    # the trainer loads JAX (about 2.5 s): only test sessions that make a run pay it
+    from urma_cli.learn.config import preset_config, with_overrides
+    from urma_cli.learn.trainer import Trainer
+
+    envs, rollout = TINY_ENVS_PER_ROBOT, TINY_ROLLOUT_STEPS
+    cfg = preset_config("cpu", list(robots), arch)
+    cfg = with_overrides(cfg, steps=envs * rollout * iterations, envs_per_robot=envs, rollout_steps=rollout,
+                         epochs=1, minibatches=2, env_threads=1, checkpoint_every=10**9,
+                         decoder_readout=readout or None, desc_contrast=contrast or None)
+    run_dir = root / "runs" / f"20000101-000000-{arch}"
+    trainer = Trainer(cfg, run_dir)
+    try:
+        if train:
+            trainer.train()
+        else:
+            trainer.save()
+    finally:
+        trainer.close()
+    return run_dir
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory) -> Callable[..., Path]:
+    """``tiny_run(robots=("unitree_go1",), arch="urma", iterations=2, train=True, readout=False,
+    contrast=False)``: the run folder of :func:`make_tiny_run` for these arguments, made once per
+    session (tests that change a run copy it first)."""
+    cache: dict[tuple, Path] = {}
+
+    def get(robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", iterations: int = 2,
+            train: bool = True, readout: bool = False, contrast: bool = False) -> Path:
+        key = (tuple(robots), arch, iterations, train, readout, contrast)
+        if key not in cache:
+            root = tmp_path_factory.mktemp(f"{len(cache):02d}-{arch}-{'-'.join(robots)}")
+            cache[key] = make_tiny_run(root, tuple(robots), arch, iterations, train, readout, contrast)
+        return cache[key]
+
+    return get
