@@ -7,8 +7,8 @@ Each probe breaks something on purpose — a second writer on a run folder, a si
 awkward moment, a corrupt checkpoint, a NaN in a robot file, a full disk — runs real `urma`
 commands on a tiny real run of unitree_a1 and checks the outcome: the exit code and one line
 naming the file and problem, no traceback, nothing half-written. The full-disk and read-only
-probes mount a small tmpfs and need root (skipped otherwise). tests/test_faults.py and
-tests/test_robot_validation.py keep the same behaviours fixed in CI without mounts.
+probes mount a small tmpfs and need root (skipped otherwise). tests/learn/test_faults.py and
+tests/registry/test_robot_validation.py keep the same behaviours fixed in CI without mounts.
 """
 
 from __future__ import annotations

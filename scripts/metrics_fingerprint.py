@@ -86,7 +86,9 @@ def main() -> int:
     print(f"wrote {a.out}: {sum(len(c) for c in result.values())} columns over {len(result)} runs")
     if a.compare is None:
         return 0
-    diffs = differences(json.loads(a.compare.read_text(encoding="utf-8")), result, a.rtol, a.atol)
+    old = json.loads(a.compare.read_text(encoding="utf-8"))
+    old = {run: cols for run, cols in old.items() if run in result}  # only the runs asked for (--runs)
+    diffs = differences(old, result, a.rtol, a.atol)
     for d in diffs:
         print("DIFF", d)
     print("identical to tolerance" if not diffs else f"{len(diffs)} differences")

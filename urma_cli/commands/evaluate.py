@@ -72,6 +72,8 @@ def _label(k: int) -> str:
 
 
 def register(app: typer.Typer) -> None:
+    """Add ``urma eval``; long because the command declares every option inline (typer's style)."""
+
     @app.command("eval", help=HELP)
     def eval_(
         from_: Path | None = typer.Option(None, "--from",

@@ -28,6 +28,8 @@ Explicit options override the preset. The run folder holds config.yaml, metrics.
 
 
 def register(app: typer.Typer) -> None:
+    """Add ``urma train``; long because the command declares every option inline (typer's style)."""
+
     @app.command("train", help=HELP)
     def train(
         robots: str = typer.Option("all", "--robots", "-r",
@@ -86,6 +88,7 @@ def register(app: typer.Typer) -> None:
                                               "split over the processes; process 0 writes the run folder "
                                               "(README: Training on several machines)"),
     ) -> None:
+        """The command (help text: HELP); long because of its option declarations, the body is short."""
         # numpy, JAX and MuJoCo (learn.run: about 3 s, measured with python -X importtime) are
         # imported when the command runs, so that `urma --help` does not pay them
         from ..learn import distributed as dist

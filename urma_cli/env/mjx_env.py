@@ -38,7 +38,7 @@ automatic reset is returned (``StepOut.final_obs``, every row; ``info["final_obs
 host when a row was truncated) for value bootstrapping.
 
 Precision: JAX's default float32 (MuJoCo's C engine runs in float64); see
-tests/test_mjx_parity.py for the measured agreement.
+tests/env/test_mjx_parity.py for the measured agreement.
 """
 
 from __future__ import annotations

@@ -35,7 +35,7 @@ one packed collective per minibatch step (four in all), not one per parameter ar
 then applies the same step to the same parameters on every device, so the replicas, equal at
 the start (process 0's initial or resumed state is broadcast), stay equal. Result: the
 parameters after ``N`` iterations equal the one-process
-run's up to float reassociation (tests/test_distributed.py).
+run's up to float reassociation (tests/learn/test_distributed.py).
 
 **Rollout statistics.** The CPU trainer gathers the per-environment episode ends, returns,
 lengths, tracking sums and reward terms of every process once per iteration
@@ -69,7 +69,7 @@ others. Either way no process waits forever.
 from JAX's cluster detection (SLURM, Open MPI). On CPU the collectives are gloo
 (``jax_cpu_collectives_implementation``); on GPUs JAX uses NCCL.
 
-Tested here (tests/test_distributed.py): two processes on one machine over 127.0.0.1 (CPU
+Tested here (tests/learn/test_distributed.py): two processes on one machine over 127.0.0.1 (CPU
 backend, gloo) against one process, and a killed process; the MJX mesh on two CPU devices of
 one process. Checked by hand once: the MJX trainer in two processes (MJX on CPU) against one
 (parameters within 1.3e-7 after 2 iterations). Not tested: several machines, GPUs, NCCL,

@@ -9,7 +9,7 @@ meaningless and are masked out by the learner (log-probabilities and entropies s
 real joint.
 
 Choices made where SPEC and paper are silent (documented here, tested in
-tests/test_networks.py):
+tests/learn/test_networks.py):
 
 - The learnable temperature is stored as ``log tau`` (so that it stays positive) and
   initialised to ``log 1.0``; the softmax divides by ``exp(log tau) + 0.015``.

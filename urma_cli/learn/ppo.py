@@ -229,7 +229,10 @@ def make_update_fn(net, optimizer: optax.GradientTransformation, cfg: PPOConfig,
     batch is ``[T, B]`` flattened (``T = N // B`` steps of each environment, time-major) and
     minibatches are drawn per environment (module docs). Jitted; with ``axis_name`` it is the per-shard
     function to run under ``shard_map`` (learn/distributed.py), not jitted, and every
-    reduction over samples is also taken over the axis."""
+    reduction over samples is also taken over the axis.
+
+    Longer than 80 lines on purpose: the PPO update (advantages, loss, minibatch and epoch loops,
+    statistics) reads top to bottom in one place, CleanRL-style."""
     groups = int(num_robots if num_robots is not None else getattr(net, "num_robots", 1))
     groups = groups if cfg.per_robot_advantages else 1
     if axis_name is None:

@@ -110,10 +110,32 @@ class Trainer:
             raise
 
     def _setup(self, cfg: TrainConfig, resume: bool, env_factory) -> None:
+        """Everything ``__init__`` builds, in order (the order fixes the RNG draws and process agreement)."""
+        self._check_options(cfg, resume)
+        self.robot_names = list(cfg.robots)
+        self.robots = [load_robot(n) for n in self.robot_names]
+        self._env_factory = env_factory or _default_env_factory
+        self._reset_counters(cfg)
+        latest, meta = self._find_resume_checkpoint(cfg) if resume else (None, None)
+        # this process's share of every robot's environments (all of them in a one-process run;
+        # a global env, sharded on devices, for subclasses with GLOBAL_ENV)
+        sharded = jax.process_count() > 1 and not self.GLOBAL_ENV
+        self._build_env(cfg, env_factory, meta, sharded)
+        meta = self._build_learner(cfg, latest, meta, sharded)
+        if latest is not None:
+            self._restore_counters(meta)
+        self.policy_params = networks.policy_param_count(self.state.params)
+        self.stats = {n: RobotStats() for n in self.robot_names}
+        self.last_checkpoint_step = self.steps_per_robot
+        self.resumed_from = latest
+        self._open_run_folder(resume)
+        self.env.set_global_step(self.steps_per_robot)
+
+    def _check_options(self, cfg: TrainConfig, resume: bool) -> None:
+        """Refuse inconsistent options, options that differ between processes, and a new run in a used folder."""
         if cfg.rollout_steps < cfg.ppo.minibatches:
             raise UrmaError(f"--rollout-steps ({cfg.rollout_steps}) must be at least --minibatches "
                             f"({cfg.ppo.minibatches}): every minibatch holds steps of every environment")
-        procs = jax.process_count()
 
         def check_new_run():
             if list_checkpoints(self.ckpt_dir) or (self.run_dir / "metrics.csv").is_file():
@@ -124,11 +146,9 @@ class Trainer:
         distributed.check_same({**cfg.to_dict(), "env_threads": 0}, "training options")
         if not resume:
             distributed.agree(check_new_run)  # process 0 reads the folder, every process gets its answer
-        self.robot_names = list(cfg.robots)
-        self.robots = [load_robot(n) for n in self.robot_names]
-        self._env_factory = env_factory or _default_env_factory
 
-        # counters and RNG (overwritten on resume)
+    def _reset_counters(self, cfg: TrainConfig) -> None:
+        """Counters and RNG of a new run (overwritten on resume)."""
         self.iteration = 0
         self.global_step = 0
         self.wall_time = 0.0
@@ -136,31 +156,32 @@ class Trainer:
         self.lr_scale = 1.0  # KL-adaptive factor on the annealed lr (ppo.adaptive_kl)
         self.np_rng = np.random.default_rng(cfg.seed)
 
-        meta = None
-        latest = None
-        if resume:
-            def find_checkpoint():
-                if not list_checkpoints(self.ckpt_dir):
-                    raise UrmaError("no checkpoint to resume from", path=self.ckpt_dir)
-                path = newest_valid_checkpoint(self.ckpt_dir, warn=lambda m: print(f"urma: warning: {m}"))
-                if path is None:
-                    raise UrmaError("no checkpoint of the run is readable (every one is corrupt or incomplete)",
-                                    path=self.ckpt_dir)
-                found = read_meta(path)
-                if found.get("arch") != cfg.arch:
-                    raise UrmaError(f"checkpoint architecture is '{found.get('arch')}', not '{cfg.arch}'", path=path)
-                if list(found.get("robots", [])) != self.robot_names:
-                    raise UrmaError(f"checkpoint was trained on {','.join(found.get('robots', []))}, "
-                                    f"not {','.join(self.robot_names)}", path=path)
-                return {"path": str(path), "meta": found}
+    def _find_resume_checkpoint(self, cfg: TrainConfig) -> tuple[Path, dict]:
+        """The newest readable checkpoint of the run and its metadata; restores the numpy RNG from it."""
+        def find_checkpoint():
+            if not list_checkpoints(self.ckpt_dir):
+                raise UrmaError("no checkpoint to resume from", path=self.ckpt_dir)
+            path = newest_valid_checkpoint(self.ckpt_dir, warn=lambda m: print(f"urma: warning: {m}"))
+            if path is None:
+                raise UrmaError("no checkpoint of the run is readable (every one is corrupt or incomplete)",
+                                path=self.ckpt_dir)
+            found = read_meta(path)
+            if found.get("arch") != cfg.arch:
+                raise UrmaError(f"checkpoint architecture is '{found.get('arch')}', not '{cfg.arch}'", path=path)
+            if list(found.get("robots", [])) != self.robot_names:
+                raise UrmaError(f"checkpoint was trained on {','.join(found.get('robots', []))}, "
+                                f"not {','.join(self.robot_names)}", path=path)
+            return {"path": str(path), "meta": found}
 
-            # process 0 reads the folder; the others get the checkpoint's metadata (and below its state)
-            found = distributed.agree(find_checkpoint)
-            latest, meta = Path(found["path"]), found["meta"]
-            self.np_rng.bit_generator.state = meta["numpy_rng"]
-        # this process's share of every robot's environments (all of them in a one-process run;
-        # a global env, sharded on devices, for subclasses with GLOBAL_ENV)
-        sharded = procs > 1 and not self.GLOBAL_ENV
+        # process 0 reads the folder; the others get the checkpoint's metadata (and later its state)
+        found = distributed.agree(find_checkpoint)
+        latest, meta = Path(found["path"]), found["meta"]
+        self.np_rng.bit_generator.state = meta["numpy_rng"]
+        return latest, meta
+
+    def _build_env(self, cfg: TrainConfig, env_factory, meta: dict | None, sharded: bool) -> None:
+        """This process's shard, the environment and its row bookkeeping."""
+        procs = jax.process_count()
         self.shard = distributed.Shard(cfg.envs_per_robot, len(self.robot_names),
                                        jax.process_index() if sharded else 0, procs if sharded else 1)
 
@@ -180,6 +201,8 @@ class Trainer:
         self.stop_signal = 0  # its signal number (distributed runs)
         self.episode_steps = int(getattr(getattr(self.env, "cfg", None), "episode_steps", 1000))
 
+    def _build_learner(self, cfg: TrainConfig, latest: Path | None, meta: dict | None, sharded: bool) -> dict | None:
+        """First observation, network, PPO functions and train state (resumed, broadcast); returns the metadata."""
         self.obs = self.env.reset()
         sample = jax.tree_util.tree_map(lambda x: np.asarray(x)[:2], self.obs)
         self.net_cfg = networks.budget_config(networks.NetworkConfig(arch=cfg.arch, layer_norm=cfg.layer_norm,
@@ -199,24 +222,25 @@ class Trainer:
         self.state = ppo.TrainState(params, self.optimizer.init(params))
         if latest is not None and self.writer:
             self.state, meta = load_checkpoint(latest, self.state)
-        if procs > 1:  # process 0's parameters (initial or resumed) on every process
+        if jax.process_count() > 1:  # process 0's parameters (initial or resumed) on every process
             self.state = jax.tree_util.tree_map(jax.numpy.asarray, distributed.broadcast_tree(self.state))
         self.dp = None
         if sharded:
             mesh = distributed.make_mesh()
             distributed.check_divisible(cfg.envs_per_robot, mesh)
             self.dp = _data_parallel(self.net, cfg.ppo, len(self.robots), mesh)
-        if latest is not None:
-            self.iteration = int(meta["iteration"])
-            self.global_step = int(meta["global_step"])
-            self.wall_time = float(meta.get("wall_time", 0.0))
-            self.key = key_from_json(meta["jax_key"])
-            self.lr_scale = float(meta.get("lr_scale", 1.0))
-        self.policy_params = networks.policy_param_count(self.state.params)
-        self.stats = {n: RobotStats() for n in self.robot_names}
-        self.last_checkpoint_step = self.steps_per_robot
-        self.resumed_from = latest
+        return meta
 
+    def _restore_counters(self, meta: dict) -> None:
+        """Counters and the JAX key of the checkpoint resumed from."""
+        self.iteration = int(meta["iteration"])
+        self.global_step = int(meta["global_step"])
+        self.wall_time = float(meta.get("wall_time", 0.0))
+        self.key = key_from_json(meta["jax_key"])
+        self.lr_scale = float(meta.get("lr_scale", 1.0))
+
+    def _open_run_folder(self, resume: bool) -> None:
+        """config.yaml, metrics.csv and TensorBoard on process 0; discarding sinks on the others."""
         if self.writer:
             self.run_dir.mkdir(parents=True, exist_ok=True)
             # (re)written on resume too: a resumed run may extend --steps or change --checkpoint-every
@@ -226,7 +250,6 @@ class Trainer:
             self.tb = TensorBoard(self.run_dir / "tensorboard", purge_step=self.steps_per_robot if resume else None)
         else:  # the other processes of a distributed run never write the run folder
             self.csv = self.tb = _Discard()
-        self.env.set_global_step(self.steps_per_robot)
 
     GLOBAL_ENV = False  # True: the env is the whole run's on every process (MJX: sharded over devices)
 

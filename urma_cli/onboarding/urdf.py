@@ -54,9 +54,29 @@ def _visual_uri(uri: str, file: Path) -> str:
 
 
 def read_urdf(path: Path, xml_root) -> SourceRobot:
-    import yourdfpy
+    root = _check_tree(path, xml_root)
+    r = _load_yourdfpy(path)
+    links: dict[str, Link] = {}
+    files: list[tuple[str, Path]] = []
+    converted: dict[Path, int | None] = {}  # visual file -> its colours (None: cannot be converted)
+    visual_notes: list[str] = []
+    for l in r.links:
+        link = Link(name=l.name, inertial=_inertial(l, path))
+        _add_collisions(link, l, path, files)
+        _add_visuals(link, l, path, files, converted, visual_notes)
+        links[l.name] = link
+    joints = [_joint(j, path) for j in r.joints]
+    for jt in joints:
+        _finite([jt.effort, jt.velocity, jt.damping, jt.friction], f"joint '{jt.name}': limits/dynamics", path)
+    src = SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=root, links=links, joints=joints)
+    src.notes.extend(visual_notes + _converted_note(converted))
+    src.equalities = _mimics(r, joints, path)
+    src.files = files
+    return src
 
-    # sanity on the raw tree before yourdfpy (clear messages for the common breakages)
+
+def _check_tree(path: Path, xml_root) -> str:
+    """Sanity on the raw tree before yourdfpy (clear messages for the common breakages); the root link."""
     link_names = [l.get("name") for l in xml_root.findall("link")]
     if not link_names:
         raise UrmaError("URDF has no <link>", path=path)
@@ -87,6 +107,12 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
             f"the links form {len(roots)} separate trees (roots: {', '.join(roots[:4])}) or a cycle",
             path=path)
     check_depth(tree_depth(parents), "link tree", path)
+    return roots[0]
+
+
+def _load_yourdfpy(path: Path):
+    """The parsed ``yourdfpy`` robot (no meshes loaded, no scene graph)."""
+    import yourdfpy
 
     try:
         u = yourdfpy.URDF.load(
@@ -95,97 +121,99 @@ def read_urdf(path: Path, xml_root) -> SourceRobot:
     except Exception as exc:
         raise UrmaError(f"cannot read the URDF ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})",
                         path=path) from None
-    r = u.robot
+    return u.robot
 
-    links: dict[str, Link] = {}
-    files: list[tuple[str, Path]] = []
-    converted: dict[Path, int | None] = {}  # visual file -> its colours (None: cannot be converted)
-    visual_notes: list[str] = []
-    for l in r.links:
-        inertial = None
-        if l.inertial is not None:
-            m = float(l.inertial.mass if l.inertial.mass is not None else 0.0)
-            I = np.asarray(l.inertial.inertia if l.inertial.inertia is not None else np.zeros((3, 3)), dtype=float)
-            T = np.asarray(l.inertial.origin if l.inertial.origin is not None else np.eye(4), dtype=float)
-            _finite([m], f"link '{l.name}': mass", path)
-            _finite(I, f"link '{l.name}': inertia", path)
-            _finite(T, f"link '{l.name}': inertial origin", path)
-            if m < 0:
-                raise UrmaError(f"link '{l.name}': negative mass {m:g}", path=path)
-            R = T[:3, :3]
-            inertial = Inertial(mass=m, com=T[:3, 3].copy(), inertia=R @ I @ R.T)
-        link = Link(name=l.name, inertial=inertial)
-        for c in l.collisions:
-            T = np.asarray(c.origin if c.origin is not None else np.eye(4), dtype=float)
-            _finite(T, f"link '{l.name}': collision origin", path)
-            g = c.geometry
-            if g.box is not None:
-                size = tuple(float(s) / 2 for s in g.box.size)
-                link.shapes.append(Shape("box", T, size))
-            elif g.sphere is not None:
-                link.shapes.append(Shape("sphere", T, (float(g.sphere.radius),)))
-            elif g.cylinder is not None:
-                link.shapes.append(Shape("cylinder", T, (float(g.cylinder.radius), float(g.cylinder.length) / 2)))
-            elif g.mesh is not None:
-                f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': collision", files)
-                scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
-                if len(scale) == 1:
-                    scale = scale * 3
-                link.shapes.append(Shape("mesh", T, (), file=f, uri=g.mesh.filename, scale=scale))
-            for s in link.shapes[-1:]:
-                _finite(s.size, f"link '{l.name}': collision size", path)
-        for v in l.visuals:
-            g = v.geometry
-            if g is None or g.mesh is None:
-                continue
-            f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual", files)
-            if not _visual_usable(f, g.mesh.filename, converted, visual_notes):
-                continue
-            T = np.asarray(v.origin if v.origin is not None else np.eye(4), dtype=float)
-            scale = tuple(float(s) for s in (g.mesh.scale if g.mesh.scale is not None else (1, 1, 1)))
-            if len(scale) == 1:
-                scale = scale * 3
-            link.visuals.append(Visual(pose=T, uri=_visual_uri(g.mesh.filename, f), file=f, scale=scale))
-        links[l.name] = link
 
-    joints: list[Joint] = []
-    for j in r.joints:
-        kind = _KINDS[j.type]
-        T = np.asarray(j.origin if j.origin is not None else np.eye(4), dtype=float)
-        _finite(T, f"joint '{j.name}': origin", path)
-        axis = np.asarray(j.axis if j.axis is not None else (1.0, 0.0, 0.0), dtype=float)
-        _finite(axis, f"joint '{j.name}': axis", path)
-        if kind != "fixed":
-            n = float(np.linalg.norm(axis))
-            if n < 1e-9:
-                raise UrmaError(f"joint '{j.name}': zero axis", path=path)
-            axis = axis / n
-        lim, dyn = j.limit, j.dynamics
-        lower = upper = None
-        effort = velocity = 0.0
-        if lim is not None:
-            effort = float(lim.effort or 0.0)
-            velocity = float(lim.velocity or 0.0)
-            if j.type != "continuous" and lim.lower is not None and lim.upper is not None:
-                lower, upper = float(lim.lower), float(lim.upper)
-                if not (math.isfinite(lower) and math.isfinite(upper)) or lower > upper:
-                    raise UrmaError(f"joint '{j.name}': bad limits [{lower}, {upper}]", path=path)
-                if lower == upper and kind != "fixed":
-                    lower = upper = None  # 0/0 limits mean "not given" in many exporters
-        joints.append(Joint(
-            name=j.name, kind=kind, parent=j.parent, child=j.child, origin=T, axis=axis,
-            lower=lower, upper=upper, effort=abs(effort), velocity=abs(velocity),
-            damping=float(getattr(dyn, "damping", 0.0) or 0.0) if dyn is not None else 0.0,
-            friction=float(getattr(dyn, "friction", 0.0) or 0.0) if dyn is not None else 0.0,
-            continuous=j.type == "continuous",
-        ))
-    for jt in joints:
-        _finite([jt.effort, jt.velocity, jt.damping, jt.friction], f"joint '{jt.name}': limits/dynamics", path)
-    src = SourceRobot(name=r.name or path.stem, path=path, format="urdf", root=roots[0], links=links, joints=joints)
-    src.notes.extend(visual_notes + _converted_note(converted))
-    src.equalities = _mimics(r, joints, path)
-    src.files = files
-    return src
+def _pose(origin) -> np.ndarray:
+    return np.asarray(origin if origin is not None else np.eye(4), dtype=float)
+
+
+def _mesh_scale(mesh) -> tuple[float, ...]:
+    scale = tuple(float(s) for s in (mesh.scale if mesh.scale is not None else (1, 1, 1)))
+    return scale * 3 if len(scale) == 1 else scale
+
+
+def _inertial(l, path: Path) -> Inertial | None:
+    """A link's inertial in the link frame (inertia rotated out of the inertial origin), checked."""
+    if l.inertial is None:
+        return None
+    m = float(l.inertial.mass if l.inertial.mass is not None else 0.0)
+    I = np.asarray(l.inertial.inertia if l.inertial.inertia is not None else np.zeros((3, 3)), dtype=float)
+    T = _pose(l.inertial.origin)
+    _finite([m], f"link '{l.name}': mass", path)
+    _finite(I, f"link '{l.name}': inertia", path)
+    _finite(T, f"link '{l.name}': inertial origin", path)
+    if m < 0:
+        raise UrmaError(f"link '{l.name}': negative mass {m:g}", path=path)
+    R = T[:3, :3]
+    return Inertial(mass=m, com=T[:3, 3].copy(), inertia=R @ I @ R.T)
+
+
+def _add_collisions(link: Link, l, path: Path, files: list[tuple[str, Path]]) -> None:
+    """The link's collision boxes, spheres, cylinders (half sizes) and meshes (files checked)."""
+    for c in l.collisions:
+        T = _pose(c.origin)
+        _finite(T, f"link '{l.name}': collision origin", path)
+        g = c.geometry
+        if g.box is not None:
+            size = tuple(float(s) / 2 for s in g.box.size)
+            link.shapes.append(Shape("box", T, size))
+        elif g.sphere is not None:
+            link.shapes.append(Shape("sphere", T, (float(g.sphere.radius),)))
+        elif g.cylinder is not None:
+            link.shapes.append(Shape("cylinder", T, (float(g.cylinder.radius), float(g.cylinder.length) / 2)))
+        elif g.mesh is not None:
+            f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': collision", files)
+            link.shapes.append(Shape("mesh", T, (), file=f, uri=g.mesh.filename, scale=_mesh_scale(g.mesh)))
+        for s in link.shapes[-1:]:
+            _finite(s.size, f"link '{l.name}': collision size", path)
+
+
+def _add_visuals(link: Link, l, path: Path, files: list[tuple[str, Path]],
+                 converted: dict[Path, int | None], notes: list[str]) -> None:
+    """The link's visual meshes that MuJoCo can render (converted ones included; see :func:`_visual_usable`)."""
+    for v in l.visuals:
+        g = v.geometry
+        if g is None or g.mesh is None:
+            continue
+        f = _mesh_file(g.mesh.filename, path, f"link '{l.name}': visual", files)
+        if not _visual_usable(f, g.mesh.filename, converted, notes):
+            continue
+        link.visuals.append(Visual(pose=_pose(v.origin), uri=_visual_uri(g.mesh.filename, f), file=f,
+                                   scale=_mesh_scale(g.mesh)))
+
+
+def _joint(j, path: Path) -> Joint:
+    """One URDF joint: unit axis, limits (0/0 and continuous: none), effort, velocity, dynamics."""
+    kind = _KINDS[j.type]
+    T = _pose(j.origin)
+    _finite(T, f"joint '{j.name}': origin", path)
+    axis = np.asarray(j.axis if j.axis is not None else (1.0, 0.0, 0.0), dtype=float)
+    _finite(axis, f"joint '{j.name}': axis", path)
+    if kind != "fixed":
+        n = float(np.linalg.norm(axis))
+        if n < 1e-9:
+            raise UrmaError(f"joint '{j.name}': zero axis", path=path)
+        axis = axis / n
+    lim, dyn = j.limit, j.dynamics
+    lower = upper = None
+    effort = velocity = 0.0
+    if lim is not None:
+        effort = float(lim.effort or 0.0)
+        velocity = float(lim.velocity or 0.0)
+        if j.type != "continuous" and lim.lower is not None and lim.upper is not None:
+            lower, upper = float(lim.lower), float(lim.upper)
+            if not (math.isfinite(lower) and math.isfinite(upper)) or lower > upper:
+                raise UrmaError(f"joint '{j.name}': bad limits [{lower}, {upper}]", path=path)
+            if lower == upper and kind != "fixed":
+                lower = upper = None  # 0/0 limits mean "not given" in many exporters
+    return Joint(
+        name=j.name, kind=kind, parent=j.parent, child=j.child, origin=T, axis=axis,
+        lower=lower, upper=upper, effort=abs(effort), velocity=abs(velocity),
+        damping=float(getattr(dyn, "damping", 0.0) or 0.0) if dyn is not None else 0.0,
+        friction=float(getattr(dyn, "friction", 0.0) or 0.0) if dyn is not None else 0.0,
+        continuous=j.type == "continuous",
+    )
 
 
 def _visual_usable(file: Path, uri: str, converted: dict[Path, int | None], notes: list[str]) -> bool:

@@ -15,7 +15,7 @@ import pytest
 from urma_cli.paths import sources_dir
 from urma_cli.yamlio import load_yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PAPER = load_yaml(ROOT / "templates" / "paper_robots.yaml")["robots"]
 ROBOTS = ["silver_badger", "hexapod", "honey_badger"]
 N_FEET = {"silver_badger": 4, "hexapod": 6, "honey_badger": 4}

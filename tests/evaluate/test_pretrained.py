@@ -22,7 +22,7 @@ from urma_cli.yamlio import load_yaml
 pytestmark = pytest.mark.skipif("unitree_a1" not in set(robot_names()),
                                 reason="registry robot unitree_a1 not onboarded")
 
-SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "ship_pretrained.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "ship_pretrained.py"
 TRAIN_CMD = ["train", "--robots", "unitree_a1", "--preset", "cpu", "--steps", "64", "--envs-per-robot", "4",
              "--rollout-steps", "8", "--epochs", "1", "--minibatches", "2", "--checkpoint-every", "32",
              "--threads", "1", "--quiet"]

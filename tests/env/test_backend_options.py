@@ -15,7 +15,7 @@ from urma_cli.registry import load_robot, robot_names
 
 pytestmark = pytest.mark.skipif("unitree_a1" not in robot_names(), reason="registry robot unitree_a1 not onboarded")
 
-# MJX runs in float32, MuJoCo in float64 (tests/test_mjx_parity.py: ~1e-3 rad over 50 steps);
+# MJX runs in float32, MuJoCo in float64 (tests/env/test_mjx_parity.py: ~1e-3 rad over 50 steps);
 # over 10 policy steps the per-episode metrics agree to well under these bounds (measured on
 # unitree_a1: |return difference| ~1e-5 over 50 steps).
 RETURN_TOL = 1e-3
