@@ -52,3 +52,16 @@ def test_refused_naming_the_unsupported_element(src, element, tmp_path, monkeypa
     assert len(lines) == 1 and lines[0].startswith(f"urma: error: {src}: ") and "Traceback" not in err, err
     assert re.search(element, lines[0]), lines[0]
     assert not any(tmp_path.iterdir())  # nothing half-written
+
+
+def test_feet_above_the_trunk_are_refused(tmp_path, monkeypatch, capsys):
+    """dm_control's CMU humanoid with --feet lfoot,rfoot: in its zero pose the named feet are not
+    below the trunk, so the trunk would stand on the floor; refused in one line, not a failed
+    validation of a file add-robot was writing."""
+    src = DM / "suite" / "humanoid_CMU.xml"
+    code, out, err = add_robot(src, tmp_path, "cmu", monkeypatch, capsys, "--feet", "lfoot,rfoot")
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"urma: error: {src}: "), err
+    assert re.search(r"the feet \(lfoot, rfoot\) are not below the trunk 'root'", lines[0]), lines[0]
+    assert not any(tmp_path.iterdir())

@@ -211,6 +211,11 @@ def build(src: SourceRobot, nominal: dict[str, float], fix: list[str], feet_over
     feet = find_feet(src, tree, link_geoms, mesh_points, locked, feet_override)
     _attach_geometry(src, bodies, link_geoms, feet)
     nominal_height = _drop_height(tree, feet, notes)
+    if not nominal_height > 0:  # the trunk would stand on or below the floor: not a legged stance
+        raise UrmaError(
+            f"the feet ({', '.join(f.name for f in feet)}) are not below the trunk '{trunk_body.name}' in the "
+            f"nominal pose (lowest foot point {-nominal_height:.3g} m above the trunk origin): name other --feet "
+            f"or --trunk, or give a standing pose (--pose, a keyframe)", path=src.path)
     merge_inertials(bodies, src, repairs)
     total_mass = float(sum(b.mass for b in bodies))
     passive = [_passive(b.joint, i, nominal) for i, b in enumerate(bodies)
