@@ -236,12 +236,20 @@ def load_spec(model_path: str | Path, visual: bool = False):
         spec.meshdir = ""  # every file is resolved now
         expand_spec(spec)
     else:
-        for geom in list(spec.geoms):
-            if geom.type == mujoco.mjtGeom.mjGEOM_MESH:
-                spec.delete(geom)
-        for mesh in list(spec.meshes):
-            spec.delete(mesh)
+        strip_meshes(spec)
     return spec
+
+
+def strip_meshes(spec) -> None:
+    """Delete every mesh geom and mesh asset of ``spec`` in place: collisions are primitives, so
+    this is the model training, the statics and the hold test simulate (and compiles fast)."""
+    import mujoco
+
+    for geom in list(spec.geoms):
+        if geom.type == mujoco.mjtGeom.mjGEOM_MESH:
+            spec.delete(geom)
+    for mesh in list(spec.meshes):
+        spec.delete(mesh)
 
 
 def load_model(model_path: str | Path, visual: bool = False):

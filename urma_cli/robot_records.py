@@ -69,7 +69,18 @@ PROBABILITY = number(ge=0, le=1)
 
 
 class Record:
-    """``to_dict()`` for the records below."""
+    """``read()`` and ``to_dict()`` for the records below."""
+
+    @classmethod
+    def read(cls, data: Any, path: Path) -> Any:
+        """The record of the YAML mapping ``data`` (file ``path``): every field by its rule, then
+        :meth:`check` across fields; one-line UrmaError naming the file and field."""
+        record = read_record(cls, data, path)
+        record.check(path)
+        return record
+
+    def check(self, path: Path) -> None:
+        """Checks across fields, once each field passed its own rule (none by default)."""
 
     def to_dict(self) -> dict[str, Any]:
         """The record as the plain mapping its YAML file holds (None fields left out)."""
@@ -146,11 +157,8 @@ class RobotInfo(Record):
     repairs: tuple[str, ...] = entry(strings, ())        # what onboarding repaired in the source
     notes: tuple[str, ...] = entry(strings, ())
 
-    @classmethod
-    def read(cls, data: Any, path: Path) -> RobotInfo:
-        info = read_record(cls, data, path)
-        check_robot_info(info, path)
-        return info
+    def check(self, path: Path) -> None:
+        check_robot_info(self, path)
 
 
 # ---- description.yaml -----------------------------------------------------------------------
@@ -197,11 +205,8 @@ class Description(Record):
     joints: tuple[JointDescription, ...] = entry(sequence, read=items(JointDescription))  # robot.yaml order
     feet: tuple[FootDescription, ...] = entry(sequence, (), read=items(FootDescription))  # robot.yaml order
 
-    @classmethod
-    def read(cls, data: Any, path: Path) -> Description:
-        desc = read_record(cls, data, path)
-        check_bbox(desc, path)
-        return desc
+    def check(self, path: Path) -> None:
+        check_bbox(self, path)
 
 
 # ---- control.yaml, rewards.yaml -------------------------------------------------------------
@@ -213,10 +218,6 @@ class Control(Record):
     kp: float | tuple[float, ...] = entry(per_joint_gain)
     kd: float | tuple[float, ...] = entry(per_joint_gain)
     sigma_a: float = entry(number(gt=0))
-
-    @classmethod
-    def read(cls, data: Any, path: Path) -> Control:
-        return read_record(cls, data, path)
 
 
 def _coefficients(v: dict, path: Path, label: str) -> Mapping[str, float]:
@@ -242,10 +243,6 @@ class Rewards(Record):
     coefficients: Mapping[str, float] = entry(mapping, read=_coefficients)
     curriculum_steps: float = entry(number(ge=0))        # ramp length T of the penalty factor
     scaffolded_from: str | None = entry(string, None)
-
-    @classmethod
-    def read(cls, data: Any, path: Path) -> Rewards:
-        return read_record(cls, data, path)
 
 
 # ---- randomization.yaml (SPEC §7; a missing key is the SPEC value below) ---------------------
@@ -365,7 +362,7 @@ class Randomization(Record):
     def read(cls, data: Any, path: Path) -> Randomization:
         if isinstance(data, dict) and isinstance(data.get("randomization"), dict):
             data = data["randomization"]  # a template's layout: {randomization: {...}}
-        return read_record(cls, data, path)
+        return super().read(data, path)
 
     def group(self, name: str) -> Any:
         """The group ``name`` (one of :data:`RANDOMIZATION_GROUPS`)."""

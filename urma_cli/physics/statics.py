@@ -35,6 +35,7 @@ import mujoco
 import numpy as np
 
 from ..errors import UrmaError
+from ..registry import strip_meshes
 from .stance import Stance, actuator_joints, foot_geom_ids, free_joint, nominal_qpos
 
 
@@ -70,11 +71,7 @@ def meshless_spec(xml: str) -> mujoco.MjSpec:
         spec = mujoco.MjSpec.from_string(xml)
     except Exception as exc:  # mujoco raises ValueError with its own message
         raise UrmaError(f"MuJoCo cannot read the model: {str(exc).splitlines()[0]}") from None
-    for geom in list(spec.geoms):
-        if geom.type == mujoco.mjtGeom.mjGEOM_MESH:
-            spec.delete(geom)
-    for mesh in list(spec.meshes):
-        spec.delete(mesh)
+    strip_meshes(spec)
     return spec
 
 
