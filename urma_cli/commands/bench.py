@@ -1,6 +1,6 @@
 """`urma bench ...`: speed figures. `urma bench env` measures the environment against raw
-batched MuJoCo physics; further benchmarks (e.g. `urma bench learner`) add commands to
-``bench_app`` below."""
+batched MuJoCo physics, `urma bench train` whole training iterations of several architectures
+side by side; further benchmarks add commands to ``bench_app`` below."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from rich.table import Table
 
 bench_app = typer.Typer(
     name="bench",
-    help="Speed benchmarks (environment, ...). Figures, never pass/fail tests.",
+    help="Speed benchmarks (environment, training). Figures, never pass/fail tests.",
     no_args_is_help=True,
     add_completion=False,
 )
@@ -87,6 +87,57 @@ def _bench_mjx(robot_list, envs_per_robot: int, seconds: float, seed: int, json_
     Console().print(t)
     if res.unstable:
         err.print(f"[yellow]{res.unstable} unstable environment(s) were reset during the run[/]")
+
+
+TRAIN_HELP = (
+    "End-to-end training speed (env steps/s of real `urma train` runs: rollout + PPO update) of each "
+    "--arch, run in alternating rounds on the CPU backend; each figure is the median over the iterations "
+    "after --skip, and each arch's ratio to the last --arch (the baseline) is formed within a round. "
+    "Run it on an otherwise idle machine."
+)
+
+
+@bench_app.command("train", help=TRAIN_HELP)
+def bench_train_cmd(
+    robots: str = typer.Option("unitree_go2", "--robots", "-r",
+                               help="Robot set: 'all', a group or a comma-separated list."),
+    arch: str = typer.Option("urma,single", "--arch",
+                             help="Comma-separated architectures; the last is the baseline of the ratios."),
+    preset: str = typer.Option("cpu", "--preset", help="paper | cpu"),
+    iterations: int = typer.Option(15, "--iterations", "-i", min=2, help="Training iterations per run."),
+    skip: int = typer.Option(3, "--skip", min=0, help="First iterations left out of the medians (compilation)."),
+    rounds: int = typer.Option(2, "--rounds", min=1, help="Alternating rounds (one run per arch each)."),
+    threads: int = typer.Option(0, "--threads", "-t", min=0, help="Physics threads (0 = all CPU cores)."),
+    envs_per_robot: int | None = typer.Option(None, "--envs-per-robot", min=1, help="Default: the preset's."),
+    rollout_steps: int | None = typer.Option(None, "--rollout-steps", min=1, help="Default: the preset's."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON object instead of a table."),
+) -> None:
+    from ..bench.train_speed import bench_train
+    from ..errors import UrmaError
+
+    archs = tuple(a.strip() for a in arch.split(",") if a.strip())
+    if not archs:
+        raise UrmaError("--arch: give at least one architecture")
+    if iterations <= skip:
+        raise UrmaError(f"--iterations ({iterations}) must be larger than --skip ({skip})")
+    err = Console(stderr=True)
+    progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))
+    res = bench_train(robots, archs, preset=preset, iterations=iterations, skip=skip, rounds=rounds,
+                      threads=threads, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps,
+                      progress=progress)
+    if json_out:
+        typer.echo(json.dumps(res.to_dict()))
+        return
+    t = Table(title=f"urma bench train: {', '.join(res.robots)}, preset {res.preset}, batch {res.batch_size}, "
+                    f"median of iterations {res.skip + 1}-{res.iterations}, {rounds} round(s)")
+    for col in ("arch", "env steps/s", "rollout s / iteration", "update s / iteration",
+                f"ratio to {res.baseline} (min-max)"):
+        t.add_column(col, justify="left" if col == "arch" else "right")
+    for a in res.archs:
+        s = a.summary()
+        t.add_row(a.arch, f"{s['steps_per_s']:,.0f}", f"{s['rollout_s']:.2f}", f"{s['update_s']:.2f}",
+                  f"{s['ratio']:.2f} ({s['ratio_min']:.2f}-{s['ratio_max']:.2f})")
+    Console().print(t)
 
 
 def register(app: typer.Typer) -> None:
