@@ -15,3 +15,17 @@ class UrmaError(Exception):
     def __init__(self, message: str, path: str | Path | None = None):
         self.path = None if path is None else str(path)
         super().__init__(f"{self.path}: {message}" if self.path else message)
+
+
+def read_bytes(path: str | Path, what: str | None = None) -> bytes:
+    """The bytes of ``path``, or a one-line UrmaError naming it when it is missing or cannot be
+    read. ``what`` names the kind of file in the message ("visual mesh": "visual mesh file not
+    found", "cannot read the visual mesh (...)"); without it, "file not found", "cannot read (...)"."""
+    path = Path(path)
+    try:
+        return path.read_bytes()
+    except FileNotFoundError:
+        raise UrmaError(f"{what} file not found" if what else "file not found", path=path) from None
+    except OSError as exc:
+        where = f" the {what}" if what else ""
+        raise UrmaError(f"cannot read{where} ({exc.strerror})", path=path) from None

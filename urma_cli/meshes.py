@@ -52,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UrmaError
+from .errors import UrmaError, read_bytes
 
 READABLE = (".stl", ".obj", ".msh")  # what MuJoCo's own mesh decoders read
 FORMAT = "urma-visual-mesh-4"  # part of the cache key: changes when the conversion does
@@ -110,12 +110,7 @@ def cached_parts(folder: Path) -> list[Part] | None:
 def convert(file: str | Path) -> list[Part]:
     """STL parts of a visual mesh file MuJoCo cannot read, from the cache or converted now."""
     file = Path(file)
-    try:
-        data = file.read_bytes()
-    except FileNotFoundError:
-        raise UrmaError("visual mesh file not found", path=file) from None
-    except OSError as exc:
-        raise UrmaError(f"cannot read the visual mesh ({exc.strerror})", path=file) from None
+    data = read_bytes(file, "visual mesh")
     folder = cache_dir() / content_key(data)
     parts = cached_parts(folder)
     if parts is not None:

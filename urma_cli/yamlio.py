@@ -7,7 +7,7 @@ from typing import Any
 
 import yaml
 
-from .errors import UrmaError
+from .errors import UrmaError, read_bytes
 
 # libyaml's C loader when PyYAML was built with it (same safe subset, several times faster)
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -15,12 +15,9 @@ _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 def load_yaml(path: str | Path) -> Any:
     path = Path(path)
+    data = read_bytes(path)
     try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise UrmaError("file not found", path=path) from None
-    except OSError as exc:
-        raise UrmaError(f"cannot read ({exc.strerror})", path=path) from None
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise UrmaError(f"not UTF-8 text (byte {exc.start})", path=path) from None
     try:

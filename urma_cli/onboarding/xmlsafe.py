@@ -20,7 +20,7 @@ from xml.etree.ElementTree import Element
 import defusedxml
 import defusedxml.ElementTree as SafeET
 
-from ..errors import UrmaError
+from ..errors import UrmaError, read_bytes
 
 MAX_DEPTH = 256  # joints/bodies from the root: a legged robot has a few tens
 
@@ -130,15 +130,8 @@ def xml_depth(root: Element, tag: str) -> int:
 def read_xml(path: str | Path, kind: str = "XML") -> Element:
     """Parse ``path`` safely and return its root element, or raise a one-line UrmaError."""
     path = Path(path)
-    check_file(path)
-    try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise UrmaError("file not found", path=path) from None
-    except IsADirectoryError:
-        raise UrmaError("is a folder, not a file", path=path) from None
-    except OSError as exc:
-        raise UrmaError(f"cannot read ({exc.strerror})", path=path) from None
+    check_file(path)  # missing, dangling or looping symlink, folder: refused with its own line
+    data = read_bytes(path)
     if not data.strip():
         raise UrmaError(f"empty file (expected {kind})", path=path)
     try:
