@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import UrmaError
 from ..learn import run
 from ..registry import resolve_robot_set
 
@@ -33,15 +34,10 @@ class ArchSpeed:
     steps_per_s: list[float] = field(default_factory=list)
     rollout_s: list[float] = field(default_factory=list)
     update_s: list[float] = field(default_factory=list)
-    ratios: list[float] = field(default_factory=list)  # to the baseline, round by round
 
-    def summary(self) -> dict:
-        def med(xs):
-            return float(np.median(xs)) if xs else float("nan")
-        return {"arch": self.arch, "steps_per_s": med(self.steps_per_s), "rollout_s": med(self.rollout_s),
-                "update_s": med(self.update_s), "ratio": med(self.ratios),
-                "ratio_min": min(self.ratios, default=float("nan")),
-                "ratio_max": max(self.ratios, default=float("nan")), "rounds": asdict(self)}
+
+def _median(xs: list[float]) -> float:
+    return float(np.median(xs)) if xs else float("nan")
 
 
 @dataclass
@@ -57,10 +53,24 @@ class TrainSpeed:
     def baseline(self) -> str:
         return self.archs[-1].arch
 
+    def summaries(self) -> list[dict]:
+        """Per arch: medians over the rounds, and the ratio to the baseline formed within each
+        round (its median, min and max; the rounds' figures under ``rounds``)."""
+        base = self.archs[-1].steps_per_s
+        out = []
+        for a in self.archs:
+            ratios = [x / b for x, b in zip(a.steps_per_s, base, strict=True)]
+            out.append({"arch": a.arch, "steps_per_s": _median(a.steps_per_s), "rollout_s": _median(a.rollout_s),
+                        "update_s": _median(a.update_s), "ratio": _median(ratios),
+                        "ratio_min": min(ratios, default=float("nan")),
+                        "ratio_max": max(ratios, default=float("nan")),
+                        "rounds": {**asdict(a), "ratios": ratios}})
+        return out
+
     def to_dict(self) -> dict:
         return {"robots": self.robots, "preset": self.preset, "batch_size": self.batch_size,
                 "iterations": self.iterations, "skip": self.skip, "baseline": self.baseline,
-                "archs": [a.summary() for a in self.archs]}
+                "archs": self.summaries()}
 
 
 def _one_run(robots: str, arch: str, preset: str, iterations: int, skip: int, folder: Path,
@@ -83,7 +93,7 @@ def bench_train(robots: str = "unitree_go2", archs: tuple[str, ...] = ("urma", "
     ``envs_per_robot`` / ``rollout_steps``: None keeps the preset's."""
     options = {"env_threads": threads or None, "envs_per_robot": envs_per_robot, "rollout_steps": rollout_steps}
     if iterations <= skip:
-        raise ValueError(f"iterations ({iterations}) must exceed skip ({skip})")
+        raise UrmaError(f"--iterations ({iterations}) must be larger than --skip ({skip})")
     names = [r.name for r in resolve_robot_set(robots)]  # refuses an unknown robot before any run
     results = [ArchSpeed(a) for a in archs]
     batch = 0
@@ -97,7 +107,4 @@ def bench_train(robots: str = "unitree_go2", archs: tuple[str, ...] = ("urma", "
                 res.steps_per_s.append(m["steps_per_second"])
                 res.rollout_s.append(m["rollout_seconds"])
                 res.update_s.append(m["update_seconds"])
-            base = results[-1].steps_per_s[-1]
-            for res in results:
-                res.ratios.append(res.steps_per_s[-1] / base)
     return TrainSpeed(names, preset, batch, iterations, skip, results)

@@ -118,8 +118,6 @@ def bench_train_cmd(
     archs = tuple(a.strip() for a in arch.split(",") if a.strip())
     if not archs:
         raise UrmaError("--arch: give at least one architecture")
-    if iterations <= skip:
-        raise UrmaError(f"--iterations ({iterations}) must be larger than --skip ({skip})")
     err = Console(stderr=True)
     progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))
     res = bench_train(robots, archs, preset=preset, iterations=iterations, skip=skip, rounds=rounds,
@@ -133,9 +131,8 @@ def bench_train_cmd(
     for col in ("arch", "env steps/s", "rollout s / iteration", "update s / iteration",
                 f"ratio to {res.baseline} (min-max)"):
         t.add_column(col, justify="left" if col == "arch" else "right")
-    for a in res.archs:
-        s = a.summary()
-        t.add_row(a.arch, f"{s['steps_per_s']:,.0f}", f"{s['rollout_s']:.2f}", f"{s['update_s']:.2f}",
+    for s in res.summaries():
+        t.add_row(s["arch"], f"{s['steps_per_s']:,.0f}", f"{s['rollout_s']:.2f}", f"{s['update_s']:.2f}",
                   f"{s['ratio']:.2f} ({s['ratio_min']:.2f}-{s['ratio_max']:.2f})")
     Console().print(t)
 
