@@ -126,6 +126,35 @@ def test_determinism_same_seed_same_actions(a1):
         assert not np.array_equal(env.reset().joint_desc, runs[0][0][0].joint_desc)
 
 
+def test_a_robot_sees_the_same_randomness_beside_any_other_robots(a1, other):
+    """The random streams are keyed by robot name, not position: the A1's environments get the
+    same randomised descriptions, commands, observations and rewards alone and behind another
+    robot (so ``urma eval --robots unitree_a1`` matches its rows of ``--robots all``)."""
+    J = len(a1.joints)
+    results = []
+    for robots in ([a1], [other, a1]):
+        with MultiRobotEnv(robots, EnvConfig(envs_per_robot=3, threads=1), seed=5) as env:
+            rows = np.nonzero(env.robot_index == robots.index(a1))[0]
+            seq = [env.reset()]
+            rng = np.random.default_rng(2)
+            rewards = []
+            for _ in range(30):
+                a1_actions = rng.normal(size=(len(rows), J)).astype(np.float32)
+                actions = np.zeros((env.num_envs, env.J_max), np.float32)
+                actions[rows, :J] = a1_actions
+                res = env.step(actions)
+                seq.append(res.obs)
+                rewards.append(res.reward[rows])
+            results.append(([(o.joint_desc[rows, :J], o.joint_obs[rows, :J], o.general[rows]) for o in seq],
+                            np.array(rewards), env.command[rows].copy()))
+    (obs_alone, rew_alone, cmd_alone), (obs_mixed, rew_mixed, cmd_mixed) = results
+    for a, b in zip(obs_alone, obs_mixed):
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x, y)
+    np.testing.assert_array_equal(rew_alone, rew_mixed)
+    np.testing.assert_array_equal(cmd_alone, cmd_mixed)
+
+
 def test_trunk_contact_terminates(a1):
     with MultiRobotEnv([a1], _only(envs_per_robot=2), seed=0) as env:
         env.reset()
@@ -247,6 +276,48 @@ def test_observation_noise_rates(a1):
             assert np.abs(d).max() <= amp * 1.001
             assert np.std(d) == pytest.approx(amp / np.sqrt(3), rel=0.08)   # uniform +-amp
             assert abs(np.mean(d)) < 0.05 * amp
+
+
+def test_randomization_strength_moves_towards_the_nominal_robot(a1):
+    """At strength s a sampled parameter is nominal + s * (draw - nominal) (the same draws: the
+    deviations halve at s = 0.5, vanish at 0), the per-episode groups' ranges keep their
+    midpoint and s times their width, and the env's observation noise follows
+    set_randomization_strength."""
+    from dataclasses import replace
+
+    from urma_cli.env.randomization import RandomizationSpec, sample_parameters, scaled
+
+    rec = a1.randomization
+    assert scaled(rec, 1.0) is rec
+    half = scaled(rec, 0.5)
+    assert half.initial_state.yaw == pytest.approx((0.5 * rec.initial_state.yaw[0], 0.5 * rec.initial_state.yaw[1]))
+    assert half.pushes.probability == pytest.approx(0.5 * rec.pushes.probability)
+    assert half.pushes.modes == rec.pushes.modes and half.terrain == rec.terrain and half.joints == rec.joints
+    with pytest.raises(ValueError, match="strength"):
+        scaled(rec, 1.5)
+    with MultiRobotEnv([a1], EnvConfig(envs_per_robot=1, threads=1), seed=0) as env:
+        nominal = env.slots[0].table.nominal
+    spec = RandomizationSpec.from_robot(a1, EnvConfig())
+    off = sample_parameters(None, 64, nominal, replace(spec, active=dict.fromkeys(spec.active, False)))
+    draws = {s: sample_parameters(np.random.default_rng(1), 64, nominal, replace(spec, strength=s))
+             for s in (1.0, 0.5, 0.0)}
+    for key in ("ground_friction", "torque_limit", "friction", "damping", "kp", "strength", "added_mass"):
+        np.testing.assert_allclose(draws[0.5][key] - off[key], 0.5 * (draws[1.0][key] - off[key]), atol=1e-12)
+        np.testing.assert_allclose(draws[0.0][key], off[key], atol=1e-12)
+        assert np.ptp(draws[1.0][key]) > 0
+    mid = 0.5 * sum(rec.terrain.contact_stiffness)
+    np.testing.assert_allclose(draws[0.0]["contact_stiffness"], mid)
+    assert set(draws[1.0]["delay"]) == {0, 1} and set(draws[0.0]["delay"]) == {0}
+    amp = rec.observation_noise.joint_velocity
+    with MultiRobotEnv([a1], _only("observation_noise", envs_per_robot=16, randomization_strength=0.5), seed=4) as env:
+        env.reset()
+        rng = np.random.default_rng(0)
+        for strength, scale in ((0.5, 0.5), (1.0, 1.0), (0.0, 0.0)):
+            env.set_randomization_strength(strength)
+            d = np.concatenate([env.step(_random_actions(env, rng)).obs.joint_obs[:, :, 1] / 0.1 - env.qd
+                                for _ in range(20)]).ravel()
+            assert np.abs(d).max() <= scale * amp * 1.001 + 1e-3
+            assert np.std(d) == pytest.approx(scale * amp / np.sqrt(3), rel=0.1, abs=1e-3)
 
 
 def test_observation_dropout_rate(a1):

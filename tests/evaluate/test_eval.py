@@ -170,6 +170,20 @@ def test_eval_json_schema_zero_shot_and_determinism(run_dir):
     assert [d["mean_abs_action"] for d in dropped] != [r["mean_abs_action"] for r in rows]
 
 
+@pytest.mark.parametrize("randomize", [False, True])
+def test_a_robot_scores_the_same_alone_and_beside_others(run_dir, randomize):
+    """A robot's row does not depend on which robots are evaluated with it (nor on their joint
+    counts): its environments draw from streams keyed by its name, and the policy acts on its
+    rows cut to its own joints and feet."""
+    extra = ["--randomize"] if randomize else []
+    alone = json.loads(_invoke("eval", "--from", str(run_dir), "--robots", "unitree_a1", "--json", *QUICK,
+                               *extra).stdout)
+    mixed = json.loads(_invoke("eval", "--from", str(run_dir), "--robots", "bolt,unitree_go1,unitree_a1", "--json",
+                               *QUICK, *extra).stdout)
+    assert [r["robot"] for r in mixed] == ["bolt", "unitree_go1", "unitree_a1"]
+    assert mixed[2] == alone[0]
+
+
 def test_eval_compare_plot_and_table(run_dir, tmp_path):
     png = tmp_path / "eval.png"
     res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",

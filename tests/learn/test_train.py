@@ -136,12 +136,39 @@ def test_randomization_starts_after_randomize_after(tmp_path):
     tr.train(max_iterations=1)
     tr.close()
     # each row says whether its iteration's data was randomised
-    assert [r["randomized"] for r in _rows(tmp_path / "run")] == ["0", "0", "1"]
+    assert [float(r["randomized"]) for r in _rows(tmp_path / "run")] == [0, 0, 1]
     tr = Trainer(cfg, tmp_path / "run", resume=True)
     assert tr.randomized and all(tr.env.cfg.group_on(g) for g in GROUPS)
     tr.close()
     with pytest.raises(UrmaError, match="randomize-after"):
         with_overrides(cfg, randomize_after=-1)
+
+
+def test_randomize_ramp_widens_the_ranges_step_by_step(tmp_path):
+    """With ``randomize_ramp`` the env is rebuilt at ``randomize_after`` with the ranges at
+    strength 0 (their midpoints); the strength then grows linearly to 1 over the ramp's steps,
+    metrics.csv's ``randomized`` column gives each iteration's strength, and a resumed run
+    rebuilds its env at the strength of its step count."""
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2", "bolt"]), steps=512, envs_per_robot=4,
+                         rollout_steps=32, epochs=2, minibatches=2, checkpoint_every=128, randomize_after=128,
+                         randomize_ramp=256)
+    tr = Trainer(cfg, tmp_path / "run")
+    tr.train(max_iterations=1)
+    assert tr.randomized and tr.env.cfg.randomization_strength == 0.0
+    tr.train(max_iterations=1)
+    assert tr.env.cfg.randomization_strength == 0.5
+    noise = tr.env.slots[0].spec.ranges.observation_noise.joint_velocity
+    assert noise == pytest.approx(0.5 * load_robot("unitree_go2").randomization.observation_noise.joint_velocity)
+    tr.close()
+    # iteration 1 unrandomised, 2 at strength 0 (midpoints), 3 at 0.5
+    tr = Trainer(cfg, tmp_path / "run", resume=True)
+    assert tr.steps_per_robot == 256 and tr.env.cfg.randomization_strength == 0.5
+    tr.train(max_iterations=2)
+    assert tr.env.cfg.randomization_strength == 1.0
+    tr.close()
+    assert [float(r["randomized"]) for r in _rows(tmp_path / "run")] == [0, 0, 0.5, 1]
+    with pytest.raises(UrmaError, match="randomize-ramp"):
+        with_overrides(cfg, randomize_ramp=-1)
 
 
 def test_user_errors(tmp_path):

@@ -75,6 +75,10 @@ def register(app: typer.Typer) -> None:
             None, "--randomize-after",
             help="steps per robot before domain randomisation, observation noise and dropout start "
                  "(cpu preset: 3M; paper: 0; the mjx backend always randomises from the start)"),
+        randomize_ramp: int | None = typer.Option(
+            None, "--randomize-ramp",
+            help="steps per robot over which the randomisation ranges then widen from their midpoints to "
+                 "their full width (noise, dropout and pushes grow with them; default 0: all at once)"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -106,7 +110,8 @@ def register(app: typer.Typer) -> None:
                                init_temperature=init_temperature, steps=steps, envs_per_robot=envs_per_robot,
                                rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
                                epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
-                               env_threads=threads, randomize_after=randomize_after, entropy_coef=entropy_coef)
+                               env_threads=threads, randomize_after=randomize_after, randomize_ramp=randomize_ramp,
+                               entropy_coef=entropy_coef)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             trainer = run.make_trainer(cfg, run_dir, resume=plan.resume, backend=backend)

@@ -63,6 +63,8 @@ class EnvConfig:
     observation_dropout: bool = True
     # instability guard: |qvel| or |qpos| above this (or NaN) resets the environment
     unstable_threshold: float = 1.0e3
+    # ranges narrowed about their midpoints, magnitudes scaled (randomization.scaled): 1 = as written
+    randomization_strength: float = 1.0
 
     @property
     def dt(self) -> float:
@@ -105,3 +107,5 @@ def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
         raise UrmaError("envs_per_robot must be >= 1")
     if first_env < 0:
         raise UrmaError("first_env must be >= 0")
+    if not 0.0 <= cfg.randomization_strength <= 1.0:
+        raise UrmaError(f"randomization_strength must be in [0, 1] (got {cfg.randomization_strength})")

@@ -21,15 +21,17 @@ feet are padded to ``J_max`` / ``F_max``. One step:
    dropout) and returned.
 
 Every random number comes from the stream of the environment row it is for (streams.py:
-counter-based, keyed by the seed, the robot's position in ``robots`` and the environment's
-index among that robot's environments), and the physics of a row depends on nothing but that
-row and is independent of thread scheduling. So the same seed and actions give the same
-observations, and an environment behaves the same in any batch: ``first_env=k * n`` builds
+counter-based, keyed by the seed, the robot's name and the environment's index among that
+robot's environments), and the physics of a row depends on nothing but that row and is
+independent of thread scheduling. So the same seed and actions give the same observations,
+and an environment behaves the same in any batch and beside any other robots: ``first_env=k * n`` builds
 exactly rows ``[k * n, (k + 1) * n)`` of each robot of the env with ``P * n`` environments per
 robot (process ``k``'s share in a data-parallel run, urma_cli/learn/distributed.py).
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -43,7 +45,7 @@ from .cpu_physics import RobotPhysics, Stepper
 from .randomization import RandomizationSpec, observation_noise_rows
 from .robot_table import RobotTable, batch_static, build_table, padded_sizes
 from .sampling import initial_states, model_randomized, sample_environments
-from .streams import EnvStreams
+from .streams import EnvStreams, robot_key
 from .types import Observation, StepResult, step_info
 
 
@@ -72,8 +74,8 @@ class MultiRobotEnv:
         n = cfg.envs_per_robot
         self.num_envs = n * len(robots)
         self.first_env = int(first_env)
-        # one random stream per row, keyed by (seed, robot, environment index of that robot)
-        self.streams = EnvStreams(seed, np.repeat(np.arange(len(robots)), n),
+        # one random stream per row, keyed by (seed, robot name, environment index of that robot)
+        self.streams = EnvStreams(seed, np.repeat([robot_key(r.name) for r in robots], n),
                                   first_env + np.tile(np.arange(n), len(robots)))
         self._all = self.streams.rows()
         self._stepper = Stepper(cfg.num_threads)
@@ -93,10 +95,7 @@ class MultiRobotEnv:
         self.coefficients, self.curriculum_steps = st.coefficients, st.curriculum_steps
         self.nominal_height, self.height_kind, self.min_height = st.nominal_height, st.height_kind, st.min_height
         self.global_step = np.zeros(self.num_envs)
-        # observation noise scales [B, 4] (q, qdot, ang vel, gravity) and dropout probabilities [B, 2]
-        self._noise_scale, self._drop_prob = observation_noise_rows([s.spec for s in self.slots], n)
-        self._noise_any = bool(self._noise_scale.any())
-        self._dropout_any = bool(self._drop_prob.any())
+        self._noise_rows()
         self._init_arrays()
         for s in self.slots:
             self._resample_parameters(s, np.arange(n))
@@ -189,6 +188,23 @@ class MultiRobotEnv:
         self._resample(B)
         self._obs = self._observe()
         return StepResult(self._obs, out.reward.astype(np.float32), out.terminated, out.truncated, info)
+
+    def set_randomization_strength(self, strength: float) -> None:
+        """Narrow (or widen back) every robot's randomisation ranges to ``strength`` in [0, 1]
+        (randomization.scaled). Pushes, noise and dropout follow at once, the parameters of an
+        environment when it next resamples them (``resample_probability`` per step)."""
+        self.cfg = replace(self.cfg, randomization_strength=float(strength))
+        check_batch(self.robots, self.cfg, self.first_env)
+        for s in self.slots:
+            s.spec = RandomizationSpec.from_robot(s.robot, self.cfg)
+        self._noise_rows()
+
+    def _noise_rows(self) -> None:
+        """Observation noise scales [B, 4] (q, qdot, ang vel, gravity) and dropout probabilities [B, 2]."""
+        self._noise_scale, self._drop_prob = observation_noise_rows([s.spec for s in self.slots],
+                                                                    self.cfg.envs_per_robot)
+        self._noise_any = bool(self._noise_scale.any())
+        self._dropout_any = bool(self._drop_prob.any())
 
     def set_commands(self, command) -> None:
         """Overwrite the commands [B, 3] (or [3] for all rows) used from the next step on (the

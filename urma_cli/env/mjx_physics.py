@@ -39,7 +39,7 @@ from .cpu_physics import RobotPhysics
 from .randomization import RandomizationSpec
 from .robot_table import RobotTable
 from .sampling import initial_states, model_randomized, sample_environments
-from .streams import EnvStreams
+from .streams import EnvStreams, robot_key
 
 
 @dataclass(frozen=True)
@@ -177,7 +177,7 @@ class RobotModel:
         K = self.K
         if model_randomized(spec):
             phys.make_per_env_models()
-        rng = EnvStreams(seed, np.full(K, self.index), np.arange(K)).rows()
+        rng = EnvStreams(seed, np.full(K, robot_key(self.robot.name)), np.arange(K)).rows()
         smp = sample_environments(rng, np.arange(K), phys, table, spec)
         p = smp.params
         qpos, qvel = initial_states(rng, phys, table, spec, p["nominal"], p["range_lo"], p["range_hi"])

@@ -29,17 +29,66 @@ Choices where SPEC is silent:
     height, lifted so that no geom penetrates the floor;
   * parameters (all groups above except noise/dropout/pushes/initial state) are resampled per
     environment with ``resample_probability`` per step, and once when the env is created;
-    commands are resampled with EnvConfig.command_resample_prob and at every reset.
+    commands are resampled with EnvConfig.command_resample_prob and at every reset;
+  * a strength ``s`` in [0, 1] (``EnvConfig.randomization_strength``, the trainer's
+    ``--randomize-ramp``) moves everything towards the nominal robot, which it is at ``s = 0``:
+    a sampled parameter is ``nominal + s * (draw - nominal)`` (the contact stiffness and
+    damping, which have no nominal value in MuJoCo's direct form, ``mid + s * (draw - mid)``
+    about their range's midpoint ``mid``; the action delay ``round(s * draw)``), and
+    :func:`scaled` narrows the per-episode and per-step groups (pushes, initial state, noise,
+    dropout), whose ranges are centred on the nominal state, to ``s`` times their width and
+    scales their magnitudes (push probability, noise scales, dropout probabilities) by ``s``.
+    Measured: the midpoints themselves are not nominal, the joints group's (friction loss 0.33,
+    damping 0.1, stiffness 0.25) made a policy trained without them fall in 88 % of Go2
+    episodes.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
 from urma_cli.robot_records import RANDOMIZATION_GROUPS, Randomization
+
+# groups drawn per episode or per step, with ranges centred on the nominal state
+EPISODE_GROUPS = ("pushes", "initial_state", "observation_noise", "observation_dropout")
+
+
+def _check_strength(strength: float) -> float:
+    s = float(strength)
+    if not 0.0 <= s <= 1.0:
+        raise ValueError(f"randomisation strength must be in [0, 1] (got {strength})")
+    return s
+
+
+def scaled(rec: Randomization, strength: float) -> Randomization:
+    """``rec`` with its :data:`EPISODE_GROUPS` at randomisation strength ``strength`` in [0, 1]
+    (module docs): their ranges keep the midpoint and ``strength`` times their width, their
+    scalar magnitudes are multiplied by ``strength``; switches, modes and the parameter groups
+    (interpolated from nominal in :func:`sample_parameters`) stay as written."""
+    s = _check_strength(strength)
+    if s == 1.0:
+        return rec
+
+    def narrow(value):
+        if isinstance(value, (bool, str)):
+            return value
+        if isinstance(value, (int, float)):
+            return value * s
+        if isinstance(value, tuple) and len(value) == 2 and all(isinstance(v, (int, float)) for v in value):
+            lo, hi = value
+            mid, half = 0.5 * (lo + hi), 0.5 * s * (hi - lo)
+            return (mid - half, mid + half)
+        return value  # e.g. the push modes
+
+    groups = {}
+    for name in EPISODE_GROUPS:
+        group = rec.group(name)
+        groups[name] = replace(group, **{f.name: narrow(getattr(group, f.name)) for f in fields(group)
+                                         if f.name != "enabled"})
+    return replace(rec, **groups)
 
 
 @dataclass(frozen=True)
@@ -49,13 +98,15 @@ class RandomizationSpec:
     resample_probability: float
     ranges: Randomization
     active: Mapping[str, bool]
+    strength: float = 1.0  # parameters nominal + strength * (draw - nominal); module docs
 
     @classmethod
     def from_robot(cls, robot, cfg) -> RandomizationSpec:
         rec: Randomization = robot.randomization
         active = {name: rec.group(name).enabled and cfg.group_on(name) for name in RANDOMIZATION_GROUPS}
         prob = cfg.randomization_resample_prob if rec.resample_probability is None else rec.resample_probability
-        return cls(resample_probability=float(prob), ranges=rec, active=active)
+        strength = _check_strength(cfg.randomization_strength)
+        return cls(resample_probability=float(prob), ranges=scaled(rec, strength), active=active, strength=strength)
 
     def on(self, group: str) -> bool:
         return self.active[group]
@@ -177,7 +228,18 @@ def sample_parameters(rng: np.random.Generator, n: int, nom: Nominal, spec: Rand
         p["delay"] = rng.integers(int(lo), int(hi) + 1, size=n)
     else:
         p["delay"] = np.zeros(n, dtype=np.int64)
-    return p
+    return p if spec.strength == 1.0 else _toward_nominal(p, n, nom, spec)
+
+
+def _toward_nominal(p: dict[str, np.ndarray], n: int, nom: Nominal, spec: RandomizationSpec) -> dict[str, np.ndarray]:
+    """The draws ``p`` moved towards the nominal values at ``spec.strength`` (module docs)."""
+    s = spec.strength
+    base = sample_parameters(None, n, nom, replace(spec, active=dict.fromkeys(spec.active, False), strength=1.0))
+    for key in ("contact_stiffness", "contact_damping"):  # nan = the model's solref: no nominal value
+        base[key] = np.full(n, 0.5 * sum(getattr(spec.ranges.terrain, key)))
+    out = {k: base[k] + s * (v - base[k]) for k, v in p.items() if k != "delay"}
+    out["delay"] = np.floor(s * p["delay"] + 0.5).astype(np.int64)
+    return out
 
 
 def observation_noise_rows(specs: list[RandomizationSpec], envs_per_robot: int) -> tuple[np.ndarray, np.ndarray]:

@@ -4,12 +4,15 @@ the batch it runs in.
 ``MultiRobotEnv`` draws every random number (commands, resets, pushes, randomised parameters,
 observation noise and dropout) from the stream of the environment row it is for. A stream is
 counter-based: draw ``c`` of environment ``(robot r, env e)`` at seed ``s`` is a fixed function
-of ``(s, r, e, c)`` (SplitMix64's finaliser, twice, over a per-environment key from
-``numpy.random.SeedSequence(s)``), and the counter of a row only moves when that row draws. So
-environment ``e`` of robot ``r`` sees the same numbers whether it is simulated in a batch of
-4 or 4,096 environments, alone in a process or as process ``k``'s share of a distributed run
-(``urma_cli/learn/distributed.py``): the environments of process ``k`` are exactly the rows
-``[k * n, (k + 1) * n)`` of each robot in the one-process environment.
+of ``(s, key(r), e, c)`` (SplitMix64's finaliser, twice, over a per-environment key from
+``numpy.random.SeedSequence(s)``), and the counter of a row only moves when that row draws.
+``key(r)`` is :func:`robot_key`, a hash of the robot's *name*, not its position in the env's
+robot list. So environment ``e`` of robot ``r`` sees the same numbers whether it is simulated
+in a batch of 4 or 4,096 environments, beside any other robots (``urma eval --robots go2`` and
+``urma eval --robots all`` give go2 the same commands, resets and pushes), alone in a process
+or as process ``k``'s share of a distributed run (``urma_cli/learn/distributed.py``): the
+environments of process ``k`` are exactly the rows ``[k * n, (k + 1) * n)`` of each robot in
+the one-process environment.
 
 Everything is vectorised over rows: a draw of ``m`` numbers for ``R`` rows is a handful of
 numpy operations on ``R x m`` unsigned 64-bit integers (about the cost of
@@ -17,6 +20,8 @@ numpy operations on ``R x m`` unsigned 64-bit integers (about the cost of
 """
 
 from __future__ import annotations
+
+import hashlib
 
 import numpy as np
 
@@ -34,16 +39,22 @@ def _mix(z: np.ndarray) -> np.ndarray:
     return z ^ (z >> _S31)
 
 
+def robot_key(name: str) -> np.uint64:
+    """A robot's stream key: the first 8 bytes of the BLAKE2b hash of its name."""
+    return np.frombuffer(hashlib.blake2b(name.encode(), digest_size=8).digest(), np.uint64)[0]
+
+
 class EnvStreams:
-    """Counter-based streams for environment rows ``(robot_index[i], env_index[i])`` at ``seed``.
+    """Counter-based streams for environment rows ``(robot_key[i], env_index[i])`` at ``seed``.
 
-    ``env_index`` is the environment's index among all of its robot's environments (global, not
-    the position in this batch)."""
+    ``robot_key``: :func:`robot_key` of each row's robot. ``env_index`` is the environment's
+    index among all of its robot's environments (global, not the position in this batch)."""
 
-    def __init__(self, seed: int, robot_index: np.ndarray, env_index: np.ndarray):
+    def __init__(self, seed: int, robot_key: np.ndarray, env_index: np.ndarray):
         base = np.random.SeedSequence(int(seed)).generate_state(2, np.uint64)
-        rid = (np.asarray(robot_index, np.uint64) << np.uint64(32)) | np.asarray(env_index, np.uint64)
+        key, env = np.asarray(robot_key, np.uint64), np.asarray(env_index, np.uint64)
         with np.errstate(over="ignore"):
+            rid = _mix(key ^ _mix(env + _GAMMA))
             self._key_a = _mix(base[0] + _mix(rid + _GAMMA))
             self._key_b = _mix(base[1] ^ _mix(rid * _M1 + _GAMMA))
         self._counter = np.zeros(len(rid), np.uint64)

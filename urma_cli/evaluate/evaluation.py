@@ -28,6 +28,11 @@ Protocol (choices where SPEC is silent):
   with the envs' shared ``set_commands`` and the episode statistics come from the step info.
   With randomisation on, the MJX env draws from its bank of sampled parameter sets (see
   mjx_env), so ``--randomize`` numbers are comparable within one backend only.
+- The policy acts on each robot's rows separately, with the padding stripped to that robot's
+  own joints and feet: exactly the observation (and so the action, to the bit) it gets when the
+  robot is evaluated alone. ``urma eval --robots go2`` gives the go2 row of ``--robots all``
+  (one batched call for all robots rounds differently with the batch's size and padding, and a
+  policy near the edge of a fall then falls in one and not the other).
 - Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
   episode length (steps), fall rate (fraction of episodes that terminated before the cap),
   xy and yaw tracking errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env,
@@ -155,6 +160,25 @@ def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int,
         env.close()
 
 
+def robot_by_robot(policy, env, robots) -> Callable:
+    """``obs -> actions [B, J_max]``: ``policy`` called once per robot on its rows, cut to its
+    own J joints and max(F, 1) feet (the padding of an env of that robot alone)."""
+    parts = [(np.nonzero(np.asarray(env.robot_index) == r_i)[0], len(r.joints), max(len(r.feet), 1))
+             for r_i, r in enumerate(robots)]
+    joint_fields, foot_fields = ("joint_obs", "joint_desc", "joint_mask"), ("foot_obs", "foot_desc", "foot_mask")
+
+    def act(obs) -> np.ndarray:
+        a = np.zeros((env.num_envs, env.J_max), np.float32)
+        for rows, J, F in parts:
+            cut = {name: np.asarray(x)[rows, :J] if name in joint_fields else
+                   np.asarray(x)[rows, :F] if name in foot_fields else np.asarray(x)[rows]
+                   for name, x in obs._asdict().items()}
+            a[rows, :J] = policy(type(obs)(**cut))
+        return a
+
+    return act
+
+
 def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     names = [r.name for r in robots]
     policy.bind(names, env.J_max, env.F_max)
@@ -175,8 +199,9 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     obs = env.reset()
     env.set_commands(sched[:, 0])
     obs = with_command(obs, sched[:, 0])
+    act = robot_by_robot(policy, env, robots)
     for t in range(T):
-        a = policy(transform(obs))
+        a = act(transform(obs))
         res = env.step(a)
         info = res.info
         act_abs += np.where(active, np.abs(a).sum(axis=1) / n_joints, 0.0)

@@ -118,7 +118,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     kw = {k: v for k, v in overrides.items() if v is not None}
     # a trained parent is fine-tuned with randomisation from the first step
     cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, learning_rate=lr),
-                  randomize_after=0, **kw)
+                  randomize_after=0, randomize_ramp=0, **kw)
     validate(cfg)
     record = {
         "parent_run": str(parent.path.resolve()),

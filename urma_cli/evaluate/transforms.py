@@ -14,8 +14,8 @@
   :data:`descriptors.JOINT_COLUMNS` (``gains`` = kp, kd and sigma_a together, as in the paper's
   "PD gains + action scaling factor") plus ``kp``, ``kd``, ``sigma_a`` alone.
 - **Shuffled descriptions** (``--shuffle-descriptions``): the joint description vectors of each
-  robot are permuted across its joints (one fixed random permutation per robot and seed, never
-  the identity), while the joint observations stay in place.
+  robot are permuted across its joints (one fixed random permutation per robot name and seed,
+  never the identity), while the joint observations stay in place.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ import descriptors
 from descriptors import vectors as dv
 
 from ..env import MISSING
+from ..env.streams import robot_key
 from ..errors import UrmaError
 
 # joint_vectors keyword, source column, index inside the column
@@ -221,7 +222,7 @@ class ObservationTransform:
             self.bbox_size[rows] = np.maximum(bmax - bmin, 1e-6)
             if cfg.shuffle_descriptions:
                 J = len(r.joints)
-                rng = np.random.default_rng([cfg.seed, r_i, J])
+                rng = np.random.default_rng([cfg.seed, int(robot_key(r.name)), J])
                 p = np.arange(J)
                 while J > 1 and np.array_equal(p, np.arange(J)):
                     p = rng.permutation(J)

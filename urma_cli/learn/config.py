@@ -111,6 +111,7 @@ class TrainConfig:
     desc_contrast: bool = False  # opt-in URMA variant: contrasted description inputs (networks.NetworkConfig)
     curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
     randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
+    randomize_ramp: int = 0  # then steps per robot over which the ranges widen from 0 to 1 (0 = at once)
     env_threads: int = 0  # 0 = all cores
     ppo: PPOConfig = field(default_factory=PPOConfig)
 
@@ -236,6 +237,8 @@ def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
 def validate(cfg: TrainConfig) -> None:
     if cfg.randomize_after < 0:
         raise UrmaError(f"--randomize-after must be >= 0 (got {cfg.randomize_after})")
+    if cfg.randomize_ramp < 0:
+        raise UrmaError(f"--randomize-ramp must be >= 0 (got {cfg.randomize_ramp})")
     for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
         if getattr(cfg, name) <= 0:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")

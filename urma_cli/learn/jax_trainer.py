@@ -139,7 +139,7 @@ class MjxTrainer(Trainer):
                                     mjx_cfg=mjx_cfg)
 
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step
-        cfg = replace(cfg, randomize_after=0)
+        cfg = replace(cfg, randomize_after=0, randomize_ramp=0)
         super().__init__(cfg, run_dir, resume=resume, env_factory=factory)
         # per-robot advantages; per-device gradients and statistics, averaged over the mesh
         body = ppo.make_update_fn(self.net, self.optimizer, cfg.ppo, len(self.robots), axis_name=distributed.ENV_AXIS)

@@ -190,6 +190,9 @@ class Trainer:
         self.randomized = not (env_factory is None and cfg.randomize_after > 0)
         if meta is not None and not self.randomized:
             self.randomized = int(meta["global_step"]) // len(self.robot_names) >= cfg.randomize_after
+        # ... and, with --randomize-ramp, at strength 0 growing to 1 (the default env factory only)
+        self.ramps = env_factory is None and cfg.randomize_ramp > 0
+        self.strength = self.ramp_strength(int(meta["global_step"]) // len(self.robot_names) if meta else 0)
         self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
         self.local_robot_index = np.asarray(self.env.robot_index)
@@ -257,8 +260,17 @@ class Trainer:
         seed = int(self.np_rng.integers(2**31 - 1))  # the same on every process
         kw = {} if self.shard.count == 1 else {"shard": self.shard}
         if self.randomized:
+            if self.ramps:
+                kw["strength"] = self.strength
             return self._env_factory(self.robots, self.cfg, seed, **kw)
         return self._env_factory(self.robots, self.cfg, seed, randomize=False, **kw)
+
+    def ramp_strength(self, steps_per_robot: int) -> float:
+        """The randomisation strength at ``steps_per_robot`` (``randomize_ramp``: 0 at
+        ``randomize_after``, 1 after ``randomize_ramp`` more steps; 1 without a ramp)."""
+        if not self.ramps:
+            return 1.0
+        return float(np.clip((steps_per_robot - self.cfg.randomize_after) / self.cfg.randomize_ramp, 0.0, 1.0))
 
     def _start_randomization(self) -> None:
         """Rebuild the env with randomisation on (episodes in flight restart)."""
@@ -422,7 +434,11 @@ class Trainer:
         m["lr_scale"] = self.lr_scale
         row = self._row(m, roll, t1 - t0, t2 - t1)
         if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
+            self.strength = self.ramp_strength(self.steps_per_robot)
             self._start_randomization()
+        elif self.randomized and self.ramps and self.ramp_strength(self.steps_per_robot) != self.strength:
+            self.strength = self.ramp_strength(self.steps_per_robot)
+            self.env.set_randomization_strength(self.strength)
         return row
 
     def _keep_update(self, state, m: dict[str, float], batch, t0: float) -> float:
@@ -471,7 +487,7 @@ class Trainer:
             "iteration": self.iteration, "global_step": self.global_step, "steps_per_robot": self.steps_per_robot,
             "wall_time": round(self.wall_time, 2), "steps_per_second": self.cfg.batch_size / max(t_roll + t_upd, 1e-9),
             "rollout_seconds": t_roll, "update_seconds": t_upd, "episodes": roll["episodes"],
-            "randomized": int(self.randomized), **m,
+            "randomized": self.strength if self.randomized else 0.0, **m,
         }
         temps = []
         for enc in ("joint_encoder", "foot_encoder"):
@@ -619,13 +635,15 @@ def _jitted_init(net):
     return jax.jit(net.init)
 
 
-def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None):
+def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None,
+                         strength: float = 1.0):
     """The training env; ``randomize=False`` switches every randomisation group off
-    (``TrainConfig.randomize_after``); ``shard`` (distributed.Shard): this process's share."""
+    (``TrainConfig.randomize_after``), ``strength`` narrows the ranges (``randomize_ramp``);
+    ``shard`` (distributed.Shard): this process's share."""
     make = EnvConfig if randomize else EnvConfig.unrandomized
     n, first = (cfg.envs_per_robot, 0) if shard is None else (shard.local_envs, shard.first_env)
-    return MultiRobotEnv(robots, make(envs_per_robot=n, threads=cfg.env_threads,
-                                      curriculum_scale=cfg.curriculum_scale), seed=seed, first_env=first)
+    return MultiRobotEnv(robots, make(envs_per_robot=n, threads=cfg.env_threads, curriculum_scale=cfg.curriculum_scale,
+                                      randomization_strength=strength), seed=seed, first_env=first)
 
 
 def load_run_config(run_dir: Path) -> TrainConfig:
