@@ -184,6 +184,21 @@ def test_a_robot_scores_the_same_alone_and_beside_others(run_dir, randomize):
     assert mixed[2] == alone[0]
 
 
+def test_randomize_only_switches_on_the_named_groups(run_dir):
+    """--randomize-only GROUPS randomises just those groups (recorded in the JSON): the joints
+    group changes the joint descriptions the policy sees, and so its actions; an unknown group
+    is a one-line error."""
+    base = ["eval", "--from", str(run_dir), "--robots", "unitree_a1", "--json", *QUICK]
+    plain = json.loads(_invoke(*base).stdout)[0]
+    joints = json.loads(_invoke(*base, "--randomize-only", "joints").stdout)[0]
+    assert (plain["randomize"], plain["randomize_groups"]) == (False, [])
+    assert (joints["randomize"], joints["randomize_groups"]) == (True, ["joints"])
+    assert joints["mean_abs_action"] != plain["mean_abs_action"]
+    res = _invoke(*base, "--randomize-only", "joints,gravity_well")
+    assert res.exit_code != 0 and isinstance(res.exception, UrmaError)
+    assert "unknown group 'gravity_well'" in str(res.exception)
+
+
 def test_eval_compare_plot_and_table(run_dir, tmp_path):
     png = tmp_path / "eval.png"
     res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",

@@ -90,6 +90,11 @@ def register(app: typer.Typer) -> None:
         seconds: float = typer.Option(20.0, "--seconds", help="episode length cap in seconds (50 policy steps/s)"),
         seed: int = typer.Option(0, "--seed", help="seed of the command schedule and the env"),
         randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
+        randomize_only: str | None = typer.Option(
+            None, "--randomize-only",
+            help="randomise only these groups (comma-separated: terrain, trunk, feet, joints, control, "
+                 "control_unseen, delay, pushes, initial_state, observation_noise, observation_dropout); "
+                 "one at a time shows which makes a policy fall"),
         compare: Path | None = typer.Option(None, "--compare",
                                             help="a second run (folder, runs/NAME or pretrained[:NAME]) "
                                                  "evaluated the same way, side by side"),
@@ -119,8 +124,10 @@ def register(app: typer.Typer) -> None:
             runs.append(resolve_run(compare))
         tcfg = TransformConfig(drop=parse_drop(drop), perturb=parse_perturb(perturb), shuffle_descriptions=shuffle,
                                seed=seed)
-        cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, transform=tcfg,
-                         threads=threads, backend=backend)
+        groups = tuple(dict.fromkeys(g.strip() for g in (randomize_only or "").split(",") if g.strip()))
+        randomize = randomize or bool(groups)
+        cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, randomize_groups=groups,
+                         transform=tcfg, threads=threads, backend=backend)
         comparison = Comparison.build(runs, cfg, robots, exclude, final_penalties=final_penalties)
         cfg, labels, names = comparison.cfg, list(comparison.labels), [x.name for x in comparison.robots]
         summaries: list[dict] = []
@@ -138,7 +145,8 @@ def register(app: typer.Typer) -> None:
                 summaries += comparison.evaluate(k, progress=lambda i, n, p=progress, t=task: p.update(t, completed=i))
         extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
                  "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
-                 "shuffled descriptions" if shuffle else "", "randomised" if randomize else ""]
+                 "shuffled descriptions" if shuffle else "",
+                 f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))
         else:

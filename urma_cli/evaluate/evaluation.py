@@ -5,7 +5,8 @@ Protocol (choices where SPEC is silent):
 
 - Actions are the policy mean (no sampling); randomisation, observation noise and dropout are
   off (``EnvConfig.evaluation()``), unless ``randomize=True`` (then the robots' randomisation
-  files apply).
+  files apply; with ``randomize_groups`` only those groups, to find which one makes a policy
+  fall).
 - Reward: the penalty curriculum stands where the (first) evaluated run's training left it
   (``curriculum_steps``: its steps per robot, plus the parent's for a fine-tuning run), so the
   return is the one the run was optimising; every compared run is scored with that same
@@ -47,6 +48,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..env import EnvConfig
+from ..env.config import GROUPS
 from ..env.factory import make_env as make_backend_env
 from ..env.factory import resolve_backend
 from ..env.task import OBS_SCALES
@@ -65,6 +67,7 @@ class EvalConfig:
     seconds: float = 20.0
     seed: int = 0
     randomize: bool = False
+    randomize_groups: tuple[str, ...] = ()  # with randomize: only these groups (EnvConfig GROUPS); () = all
     transform: TransformConfig = field(default_factory=TransformConfig)
     threads: int = 0
     command_resample_prob: float = 0.002
@@ -81,6 +84,9 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
+        unknown = [g for g in self.randomize_groups if g not in GROUPS]
+        if unknown:
+            raise UrmaError(f"--randomize-only: unknown group '{unknown[0]}' (groups: {', '.join(GROUPS)})")
 
         resolve_backend(self.backend)  # an unknown name is the user's error
 
@@ -142,7 +148,12 @@ def make_env(robots, cfg: EvalConfig):
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
     ramp = cfg.curriculum_steps is not None
-    env_cfg = EnvConfig(curriculum=ramp, **kw) if cfg.randomize else EnvConfig.evaluation(curriculum=ramp, **kw)
+    if cfg.randomize and cfg.randomize_groups:
+        env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(cfg.randomize_groups, True), **kw)
+    elif cfg.randomize:
+        env_cfg = EnvConfig(curriculum=ramp, **kw)
+    else:
+        env_cfg = EnvConfig.evaluation(curriculum=ramp, **kw)
     env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)
     if ramp:
         env.set_global_step(int(cfg.curriculum_steps))
@@ -226,6 +237,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         length[active] = steps[active]
     steps = np.maximum(steps, 1)
     settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
+                "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
                 **cfg.transform.describe()}
     out = []

@@ -49,6 +49,13 @@ of short Unitree Go2 runs):
   -1 m/s commanded gave -0.74 m/s, yaw +-1 rad/s gave +-0.8-0.9). URMA on Go2 knelt with
   either T and with or without randomisation (all 12 mean actions drifted to about -1.8
   together; docs/results/README.md).
+- ``randomize_ramp`` (``--randomize-ramp``) stays 0 in both presets: randomisation switches on
+  at once. Measured on the four quadrupeds from an unrandomised URMA at 3.73M steps per robot
+  (docs/results/README.md, seventh session): with a 2M-step ramp the training episodes stayed
+  at 800-950 of 1,000 and xy tracking at 0.69-0.80 of its maximum up to strength 0.35 (the
+  switch at 3M: ~410 and 0.30 at once), then fell again to ~410 and 0.34 at strength 1, and
+  the randomised evaluation falls did not drop (62-94 % at the end; 61-95 % for the
+  unrandomised 3.45M checkpoint).
 - Attention temperature at step 0: 0.1 instead of the paper's 1.0 (URMA only). tau is
   learnable, but Adam moves log tau by about lr per gradient step, so on a CPU budget
   (~2,000 gradient steps per million samples) it stays where it starts: measured 0.115 ->
