@@ -145,8 +145,8 @@ def test_randomization_starts_after_randomize_after(tmp_path):
 
 
 def test_randomize_ramp_widens_the_ranges_step_by_step(tmp_path):
-    """With ``randomize_ramp`` the env is rebuilt at ``randomize_after`` with the ranges at
-    strength 0 (their midpoints); the strength then grows linearly to 1 over the ramp's steps,
+    """With ``randomize_ramp`` the env is rebuilt at ``randomize_after`` at strength 0 (the
+    nominal robot); the strength then grows linearly to 1 over the ramp's steps,
     metrics.csv's ``randomized`` column gives each iteration's strength, and a resumed run
     rebuilds its env at the strength of its step count."""
     cfg = with_overrides(preset_config("cpu", ["unitree_go2", "bolt"]), steps=512, envs_per_robot=4,
@@ -160,7 +160,7 @@ def test_randomize_ramp_widens_the_ranges_step_by_step(tmp_path):
     noise = tr.env.slots[0].spec.ranges.observation_noise.joint_velocity
     assert noise == pytest.approx(0.5 * load_robot("unitree_go2").randomization.observation_noise.joint_velocity)
     tr.close()
-    # iteration 1 unrandomised, 2 at strength 0 (midpoints), 3 at 0.5
+    # iteration 1 unrandomised, 2 at strength 0 (nominal), 3 at 0.5, 4 at 1
     tr = Trainer(cfg, tmp_path / "run", resume=True)
     assert tr.steps_per_robot == 256 and tr.env.cfg.randomization_strength == 0.5
     tr.train(max_iterations=2)

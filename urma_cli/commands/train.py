@@ -77,8 +77,9 @@ def register(app: typer.Typer) -> None:
                  "(cpu preset: 3M; paper: 0; the mjx backend always randomises from the start)"),
         randomize_ramp: int | None = typer.Option(
             None, "--randomize-ramp",
-            help="steps per robot over which the randomisation ranges then widen from their midpoints to "
-                 "their full width (noise, dropout and pushes grow with them; default 0: all at once)"),
+            help="steps per robot over which the randomisation then grows from the nominal robot to the "
+                 "full ranges (parameters nominal + s * (draw - nominal), s: 0 -> 1; pushes, noise and "
+                 "dropout grow with s; default 0: all at once)"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",

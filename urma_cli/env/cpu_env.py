@@ -24,9 +24,10 @@ Every random number comes from the stream of the environment row it is for (stre
 counter-based, keyed by the seed, the robot's name and the environment's index among that
 robot's environments), and the physics of a row depends on nothing but that row and is
 independent of thread scheduling. So the same seed and actions give the same observations,
-and an environment behaves the same in any batch and beside any other robots: ``first_env=k * n`` builds
-exactly rows ``[k * n, (k + 1) * n)`` of each robot of the env with ``P * n`` environments per
-robot (process ``k``'s share in a data-parallel run, urma_cli/learn/distributed.py).
+and an environment behaves the same in any batch and beside any other robots:
+``first_env=k * n`` builds exactly rows ``[k * n, (k + 1) * n)`` of each robot of the env with
+``P * n`` environments per robot (process ``k``'s share in a data-parallel run,
+urma_cli/learn/distributed.py).
 """
 
 from __future__ import annotations
@@ -190,9 +191,10 @@ class MultiRobotEnv:
         return StepResult(self._obs, out.reward.astype(np.float32), out.terminated, out.truncated, info)
 
     def set_randomization_strength(self, strength: float) -> None:
-        """Narrow (or widen back) every robot's randomisation ranges to ``strength`` in [0, 1]
-        (randomization.scaled). Pushes, noise and dropout follow at once, the parameters of an
-        environment when it next resamples them (``resample_probability`` per step)."""
+        """Move every robot's randomisation towards its nominal values (``strength`` 0) or out to
+        the file's full ranges (1); randomization.py's module docs. Pushes, initial states, noise
+        and dropout follow at once, the parameters of an environment when it next resamples them
+        (``resample_probability`` per step)."""
         self.cfg = replace(self.cfg, randomization_strength=float(strength))
         check_batch(self.robots, self.cfg, self.first_env)
         for s in self.slots:
