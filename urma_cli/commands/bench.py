@@ -5,6 +5,7 @@ side by side; further benchmarks add commands to ``bench_app`` below."""
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 
 import typer
 from rich.console import Console
@@ -16,6 +17,20 @@ bench_app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
 )
+
+
+def _reporting(json_out: bool, line: str = "{} ...") -> tuple[Console, Callable[[str], None] | None]:
+    """The stderr console and the benchmark's progress printer (``line`` formatted with what is
+    being measured, dimmed); no progress lines with --json, whose stdout is the JSON alone."""
+    err = Console(stderr=True)
+    return err, None if json_out else (lambda what: err.print(f"[dim]{line.format(what)}[/]"))
+
+
+def _print_json(res, json_out: bool) -> bool:
+    """Print ``res.to_dict()`` as one JSON object when --json was given; True if it was."""
+    if json_out:
+        typer.echo(json.dumps(res.to_dict()))
+    return json_out
 
 
 ENV_HELP = (
@@ -48,12 +63,10 @@ def bench_env_cmd(
     if resolve_backend(backend) == "mjx":
         _bench_mjx(robot_list, envs_per_robot, seconds, seed, json_out)
         return
-    err = Console(stderr=True)
-    progress = None if json_out else (lambda what: err.print(f"[dim]measuring {what}, {seconds:g} s each ...[/]"))
+    err, progress = _reporting(json_out, f"measuring {{}}, {seconds:g} s each ...")
     res = bench_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, threads=threads, seed=seed,
                     progress=progress)
-    if json_out:
-        typer.echo(json.dumps(res.to_dict()))
+    if _print_json(res, json_out):
         return
     t = Table(title=f"urma bench env: {len(res.robots)} robot(s) × {res.envs_per_robot} envs, "
                     f"{res.threads} thread(s), {res.substeps} substeps")
@@ -72,11 +85,9 @@ def bench_env_cmd(
 def _bench_mjx(robot_list, envs_per_robot: int, seconds: float, seed: int, json_out: bool) -> None:
     from ..bench.mjx_speed import bench_mjx_env
 
-    err = Console(stderr=True)
-    progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))
+    err, progress = _reporting(json_out)
     res = bench_mjx_env(robot_list, envs_per_robot=envs_per_robot, seconds=seconds, seed=seed, progress=progress)
-    if json_out:
-        typer.echo(json.dumps(res.to_dict()))
+    if _print_json(res, json_out):
         return
     t = Table(title=f"urma bench env --backend mjx: {len(res.robots)} robot(s) × {res.envs_per_robot} envs "
                     f"on {res.device}, {res.substeps} substeps")
@@ -118,13 +129,11 @@ def bench_train_cmd(
     archs = tuple(a.strip() for a in arch.split(",") if a.strip())
     if not archs:
         raise UrmaError("--arch: give at least one architecture")
-    err = Console(stderr=True)
-    progress = None if json_out else (lambda what: err.print(f"[dim]{what} ...[/]"))
+    _, progress = _reporting(json_out)
     res = bench_train(robots, archs, preset=preset, iterations=iterations, skip=skip, rounds=rounds,
                       threads=threads, envs_per_robot=envs_per_robot, rollout_steps=rollout_steps,
                       progress=progress)
-    if json_out:
-        typer.echo(json.dumps(res.to_dict()))
+    if _print_json(res, json_out):
         return
     t = Table(title=f"urma bench train: {', '.join(res.robots)}, preset {res.preset}, batch {res.batch_size}, "
                     f"median of iterations {res.skip + 1}-{res.iterations}, {rounds} round(s)")
