@@ -148,12 +148,8 @@ def make_env(robots, cfg: EvalConfig):
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
     ramp = cfg.curriculum_steps is not None
-    if cfg.randomize and cfg.randomize_groups:
-        env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(cfg.randomize_groups, True), **kw)
-    elif cfg.randomize:
-        env_cfg = EnvConfig(curriculum=ramp, **kw)
-    else:
-        env_cfg = EnvConfig.evaluation(curriculum=ramp, **kw)
+    groups = (cfg.randomize_groups or GROUPS) if cfg.randomize else ()
+    env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(groups, True), **kw)
     env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)
     if ramp:
         env.set_global_step(int(cfg.curriculum_steps))

@@ -187,12 +187,11 @@ class Trainer:
 
         # randomisation starts after cfg.randomize_after steps per robot (only the default env
         # factory can leave it out; custom factories, fine-tuning and MJX randomise throughout)
-        self.randomized = not (env_factory is None and cfg.randomize_after > 0)
-        if meta is not None and not self.randomized:
-            self.randomized = int(meta["global_step"]) // len(self.robot_names) >= cfg.randomize_after
+        start = int(meta["global_step"]) // len(self.robot_names) if meta is not None else 0  # steps per robot
+        self.randomized = not (env_factory is None and cfg.randomize_after > 0) or start >= cfg.randomize_after
         # ... and, with --randomize-ramp, at strength 0 growing to 1 (the default env factory only)
         self.ramps = env_factory is None and cfg.randomize_ramp > 0
-        self.strength = self.ramp_strength(int(meta["global_step"]) // len(self.robot_names) if meta else 0)
+        self.strength = self.ramp_strength(start)
         self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
         self.local_robot_index = np.asarray(self.env.robot_index)
@@ -433,12 +432,13 @@ class Trainer:
         self.lr_scale = adapt_lr_scale(self.lr_scale, m.get("approx_kl", math.nan), self.cfg.ppo.adaptive_kl)
         m["lr_scale"] = self.lr_scale
         row = self._row(m, roll, t1 - t0, t2 - t1)
+        strength = self.ramp_strength(self.steps_per_robot)
         if not self.randomized and self.steps_per_robot >= self.cfg.randomize_after:
-            self.strength = self.ramp_strength(self.steps_per_robot)
+            self.strength = strength
             self._start_randomization()
-        elif self.randomized and self.ramps and self.ramp_strength(self.steps_per_robot) != self.strength:
-            self.strength = self.ramp_strength(self.steps_per_robot)
-            self.env.set_randomization_strength(self.strength)
+        elif self.randomized and strength != self.strength:  # only with a ramp
+            self.strength = strength
+            self.env.set_randomization_strength(strength)
         return row
 
     def _keep_update(self, state, m: dict[str, float], batch, t0: float) -> float:
