@@ -156,7 +156,7 @@ def test_eval_json_schema_zero_shot_and_determinism(run_dir):
     assert [r["robot"] for r in rows] == ["unitree_go1", "unitree_a1"]
     keys = {"robot", "run", "episodes", "mean_return", "std_return", "mean_episode_length", "fall_rate", "xy_error",
             "yaw_error", "mean_abs_action", "seed", "seconds", "randomize", "drop", "perturb",
-            "shuffle_descriptions", "zero_shot", "checkpoint"}
+            "shuffle_descriptions", "zero_shot", "checkpoint", "falls", "fall_rate_ci95", "fall_episodes"}
     for r in rows:
         assert keys <= set(r)
         assert r["episodes"] == 2
@@ -168,6 +168,45 @@ def test_eval_json_schema_zero_shot_and_determinism(run_dir):
     dropped = json.loads(_invoke(*args, "--drop", "feet").stdout)
     assert dropped[0]["drop"] == ["feet"]
     assert [d["mean_abs_action"] for d in dropped] != [r["mean_abs_action"] for r in rows]
+
+
+def test_falls_are_reported_with_their_interval_step_and_command(run_dir):
+    """talos cannot stand (robot.yaml can_stand: false): it falls in under 1 s with an untrained
+    policy (measured: step 33 of 50). Each fall is listed with the step it fell at and the
+    command of the eval's schedule at that step; the fall rate comes with its 95 % Wilson
+    interval."""
+    from urma_cli.evaluate.evaluation import command_schedule
+
+    args = ["--from", str(run_dir), "--robots", "talos", "--episodes", "3", "--seconds", "1", "--threads", "1",
+            "--seed", "4"]
+    res = _invoke("eval", *args, "--json")
+    assert res.exit_code == 0, res.output
+    row, = json.loads(res.stdout)
+    falls = row["fall_episodes"]
+    assert row["falls"] == len(falls) == round(row["fall_rate"] * 3) >= 1
+    lo, hi = row["fall_rate_ci95"]
+    assert 0.0 < lo <= row["fall_rate"] <= hi <= 1.0 and hi - lo > 0.3  # 3 episodes say little
+    sched = command_schedule(4, 3, 50)
+    for f in falls:
+        assert 1 <= f["step"] < 50
+        assert np.allclose(f["command"], sched[f["episode"], f["step"] - 1], atol=1e-3)
+    table = _invoke("eval", *args)
+    assert f"{row['falls']}/3 ({100 * lo:.0f}-{hi:.0%})" in table.stdout
+
+
+def test_the_fall_interval_is_wilsons():
+    from urma_cli.evaluate.evaluation import RobotResult
+
+    def result(falls):
+        n = len(falls)
+        return RobotResult("a1", "run", n, np.zeros(n), np.full(n, 1000.0), np.array(falls, bool), np.zeros(n),
+                           np.zeros(n), np.zeros(n), {})
+
+    lo, hi = result([False] * 16).fall_interval()
+    assert lo == 0.0 and abs(hi - 0.1936) < 1e-3   # 0 of 16 still allows 19 %
+    lo, hi = result([True] + [False] * 63).fall_interval()
+    assert abs(lo - 0.0028) < 1e-3 and abs(hi - 0.0833) < 1e-3
+    assert result([True, False]).summary()["fall_episodes"] == [{"episode": 0, "step": 1000}]
 
 
 @pytest.mark.parametrize("randomize", [False, True])

@@ -19,6 +19,8 @@ HELP = """Evaluate a trained run: per robot mean return, episode length, fall ra
 
 Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. The reward's penalty curriculum stands where the run's training left it (the same for --compare; --final-penalties for the final coefficients). Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
 
+Falls are shown as count/episodes with the fall rate's 95 % Wilson interval: 0 falls in 4 episodes still allows a true rate up to 49 %, in 16 up to 19 %, in 64 up to 6 %; use --episodes 64 or more to compare fall rates. --json adds, for each fall, the episode, the step and the command it was following (falls tend to come at fast commands).
+
 --backend cpu runs MuJoCo's C engine (float64), --backend mjx the MJX env (float32, jitted; compiles once per run evaluated, 30-120 s on a CPU, and draws --randomize parameters from its sampled bank); the default is mjx when JAX sees a GPU. The two agree up to float32 drift (measured on unitree_a1, 2 episodes x 1 s: returns within 2e-5).
 
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
@@ -58,13 +60,21 @@ def results_table(summaries: list[dict], runs: list[str]) -> Table:
             cells = [robot if k == 0 else ""]
             if compare:
                 cells.append(_label(k))
-            cells += [_fmt(None if s is None else s[key], spec) for _, key, spec in COLUMNS]
+            cells += [_cell(s, key, spec) for _, key, spec in COLUMNS]
             t.add_row(*cells)
         if compare and all(s is not None for s in rows[:2]):
             a, b = rows[0], rows[1]
             t.add_row("", "[dim]B-A[/]", *[f"[dim]{(b[key] - a[key]):+.3g}[/]" for _, key, _ in COLUMNS],
                       end_section=g_i < len(groups) - 1)
     return t
+
+
+def _cell(s: dict | None, key: str, spec: str) -> str:
+    """One table cell; a robot's falls as count/episodes with the rate's 95 % Wilson interval."""
+    if s is not None and key == "fall_rate" and "fall_rate_ci95" in s:
+        lo, hi = s["fall_rate_ci95"]
+        return f"{s['falls']}/{s['episodes']} ({100 * lo:.0f}-{hi:.0%})"
+    return _fmt(None if s is None else s[key], spec)
 
 
 def _label(k: int) -> str:
@@ -157,7 +167,8 @@ def register(app: typer.Typer) -> None:
             reward = ("final penalty coefficients" if cfg.curriculum_steps is None
                       else f"penalty curriculum at {cfg.curriculum_steps} steps/robot")
             console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {backend} backend, {reward}"
-                          + "".join(f", {e}" for e in extra if e), highlight=False)
+                          + "".join(f", {e}" for e in extra if e)
+                          + "; falls: count/episodes (95 % interval of the rate)", highlight=False)
         if plot is not None:
             setting = ", ".join(e for e in extra if e)
             title = "urma eval " + " vs ".join(labels) + (f" ({setting})" if setting else "")

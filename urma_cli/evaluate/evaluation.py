@@ -35,9 +35,12 @@ Protocol (choices where SPEC is silent):
   (one batched call for all robots rounds differently with the batch's size and padding, and a
   policy near the edge of a fall then falls in one and not the other).
 - Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
-  episode length (steps), fall rate (fraction of episodes that terminated before the cap),
-  xy and yaw tracking errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env,
-  averaged over the episode's steps), mean absolute action (over real joints and steps).
+  episode length (steps), fall rate (fraction of episodes that terminated before the cap) with
+  its 95 % Wilson interval (``fall_rate_ci95``: 0 falls in 16 episodes still allows a true rate
+  of up to 19 %) and, for each fall, the episode, the step and the command then
+  (``fall_episodes``: falls cluster at fast commands), xy and yaw tracking errors (per-step
+  ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env, averaged over the episode's steps), mean
+  absolute action (over real joints and steps).
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.stats import binomtest
 
 from ..env import EnvConfig
 from ..env.config import GROUPS
@@ -126,6 +130,22 @@ class RobotResult:
     yaw_error: np.ndarray
     abs_action: np.ndarray
     settings: dict
+    end_commands: np.ndarray | None = None  # [episodes, 3] the command at each episode's last step
+
+    def fall_interval(self, confidence: float = 0.95) -> tuple[float, float]:
+        """Wilson score interval of the fall rate (``confidence``, over the episodes run)."""
+        ci = binomtest(int(self.falls.sum()), int(self.episodes)).proportion_ci(confidence, method="wilson")
+        return float(ci.low), float(ci.high)
+
+    def fall_episodes(self) -> list[dict]:
+        """One entry per fall: episode index, the step it fell at, the command it was following."""
+        out = []
+        for e in np.nonzero(self.falls)[0]:
+            entry = {"episode": int(e), "step": int(self.lengths[e])}
+            if self.end_commands is not None:
+                entry["command"] = [round(float(c), 3) for c in self.end_commands[e]]
+            out.append(entry)
+        return out
 
     def summary(self) -> dict:
         return {
@@ -136,6 +156,9 @@ class RobotResult:
             "std_return": float(self.returns.std()),
             "mean_episode_length": float(self.lengths.mean()),
             "fall_rate": float(self.falls.mean()),
+            "falls": int(self.falls.sum()),
+            "fall_rate_ci95": [round(x, 4) for x in self.fall_interval()],
+            "fall_episodes": self.fall_episodes(),
             "xy_error": float(self.xy_error.mean()),
             "yaw_error": float(self.yaw_error.mean()),
             "mean_abs_action": float(self.abs_action.mean()),
@@ -232,6 +255,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         ret[active] = env.episode_return[active]
         length[active] = steps[active]
     steps = np.maximum(steps, 1)
+    last = np.clip(length.astype(int) - 1, 0, T - 1)
+    end_commands = sched[np.arange(B), last]  # [B, 3]
     settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
@@ -242,12 +267,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         out.append(RobotResult(robot=name, run=policy.run.label, episodes=n, returns=ret[rows],
                                lengths=length[rows], falls=fell[rows], xy_error=(xy / steps)[rows],
                                yaw_error=(yaw / steps)[rows], abs_action=(act_abs / steps)[rows],
-                               settings=dict(settings)))
+                               settings=dict(settings), end_commands=end_commands[rows]))
     return out
-
-
-
-
 
 
 __all__ = ["EvalConfig", "RobotResult", "command_schedule", "evaluate", "with_command", "METRICS"]

@@ -4,7 +4,8 @@
 maximum) over steps per robot, read from each run's ``metrics.csv``; each run has one colour,
 its mean over robots is the thick line and each robot a thin line of the same colour (robot
 lines are labelled when there are few). ``plot_eval``: one panel per metric (return, fall rate,
-xy error, mean |action|) with a group of bars per robot and one bar per evaluated run/setting.
+xy error, mean |action|) with a group of bars per robot and one bar per evaluated run/setting;
+returns carry their standard deviation, fall rates their 95 % Wilson interval.
 Files are written to a temporary name and renamed.
 """
 
@@ -24,7 +25,7 @@ CURVE_PANELS = (
     ("episode length (steps)", "mean_episode_length", "episode_length/{}"),
     ("xy tracking (fraction of max)", "xy_tracking_fraction", "xy_tracking_fraction/{}"),
 )
-EVAL_PANELS = (("mean return", "mean_return"), ("fall rate", "fall_rate"), ("xy error (m/s)", "xy_error"),
+EVAL_PANELS = (("mean return", "mean_return"), ("fall rate (95% CI)", "fall_rate"), ("xy error (m/s)", "xy_error"),
                ("mean |action|", "mean_abs_action"))
 
 
@@ -109,10 +110,14 @@ def plot_eval(summaries: Sequence[dict], out: Path, title: str = "") -> Path:
         for k, run in enumerate(series):
             vals = [next((s[key] for s in summaries if s["robot"] == r and s["run"] == run), math.nan)
                     for r in robots]
+            rows = [next((s for s in summaries if s["robot"] == r and s["run"] == run), {}) for r in robots]
             err = None
             if key == "mean_return":
-                err = [next((s.get("std_return", 0.0) for s in summaries if s["robot"] == r and s["run"] == run),
-                            0.0) for r in robots]
+                err = [s.get("std_return", 0.0) for s in rows]
+            elif key == "fall_rate" and all("fall_rate_ci95" in s for s in rows):
+                # asymmetric: from the rate down to the interval's low end and up to its high end
+                err = np.maximum(0.0, np.array([[s[key] - s["fall_rate_ci95"][0], s["fall_rate_ci95"][1] - s[key]]
+                                                for s in rows]).T)  # (the interval is rounded)
             ax.bar(xs + (k - (len(series) - 1) / 2) * width, vals, width, yerr=err, capsize=2, label=run)
         ax.set_xticks(xs, robots, rotation=40, ha="right", fontsize=8)
         ax.set_title(name)
