@@ -6,13 +6,18 @@
 #      1.8M steps each);
 #   2. DAgger distillation of the four teachers into one URMA student (`urma distill`);
 #   3. PPO on the same run folder (`urma train --resume`) until the budget is spent: SIGTERM,
-#      which the trainer answers by finishing its iteration and saving a checkpoint.
+#      which the trainer answers by finishing its iteration and saving a checkpoint. Without
+#      domain randomisation (`urma distill --randomize-after`, default 20M steps per robot, far
+#      past what 2 hours reach): switched on at the cpu preset's 3M, 100 minutes in, it cut the
+#      mean training episode from ~950 to ~410 of 1000 steps for the rest of the budget and
+#      made the unrandomised policy fall more (docs/results, sessions 6 and 7).
 #
 # Every checkpoint PPO writes is copied to OUT/kept/ (the run keeps only its last three), so
 # that any point of the run can be evaluated afterwards. Times go to OUT/times.txt.
 #
 #   usage: scripts/quadrupeds4_pipeline.sh OUT [BUDGET_MINUTES=120]
-#   env:   URMA="python -m urma_cli" to run a checkout without installing it
+#   env:   URMA="python -m urma_cli" to run a checkout without installing it;
+#          RANDOMIZE_AFTER=N to randomise the PPO phase from N steps per robot
 set -euo pipefail
 
 out=${1:?usage: $0 OUT [BUDGET_MINUTES]}
@@ -21,6 +26,7 @@ urma=${URMA:-urma}
 robots=(unitree_a1 unitree_go1 unitree_go2 anymal_c)
 teacher_iterations=${TEACHER_ITERATIONS:-440}
 distill_steps=${DISTILL_STEPS:-400000}
+randomize_after=${RANDOMIZE_AFTER:-20000000}
 
 mkdir -p "$out/runs" "$out/kept"
 start=$(date +%s)
@@ -41,7 +47,7 @@ for r in "${robots[@]}"; do
 done
 
 run_logged "$out/distill.log" $urma distill "${teachers[@]}" --steps "$distill_steps" \
-    --run-dir "$out/runs/quads4" -q
+    --randomize-after "$randomize_after" --run-dir "$out/runs/quads4" -q
 stamp "distillation done"
 
 left=$((deadline - $(date +%s) - 90))   # 90 s for the last iteration and its checkpoint

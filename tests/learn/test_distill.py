@@ -66,8 +66,13 @@ def test_distilled_student_imitates_its_teacher_and_ppo_continues(teacher, tmp_p
     js.write_text(json.dumps(dict(json.loads(js.read_text()), sha256=hashlib.sha256(blob).hexdigest())))
 
     code, o, e = run_cli(["distill", "--teacher", str(loud), "--steps", "320", "--run-dir", str(tmp_path / "s2"),
-                          *SMALL], monkeypatch, capsys)
+                          "--randomize-after", "123456", *SMALL], monkeypatch, capsys)
     assert code == 0, o + e
+    # the PPO that continues the run randomises when the distill command said (the recipe of
+    # scripts/quadrupeds4_pipeline.sh, whose PPO is never randomised)
+    from urma_cli.learn.trainer import load_run_config
+
+    assert load_run_config(tmp_path / "s2").randomize_after == 123456
     # a fresh student's means are ~0 (the mean head starts at gain 0.01): its gap is the teacher's
     # action energy; after 10 iterations the student explains more than half of it
     gap, energy = _imitation_error(tmp_path / "s2", loud)

@@ -34,6 +34,11 @@ def register(app: typer.Typer) -> None:
         ppo_steps: int = typer.Option(20_000_000, "--ppo-steps",
                                       help="the step budget config.yaml records for the PPO continuation "
                                            "(its lr anneals over it; `train --resume --steps` changes it)"),
+        randomize_after: int | None = typer.Option(
+            None, "--randomize-after",
+            help="steps per robot (distillation and the PPO that continues the run) before domain "
+                 "randomisation, observation noise and dropout start; recorded in config.yaml "
+                 "(default: the preset's, cpu 3M)"),
         epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
         minibatches: int = typer.Option(4, "--minibatches", help="regression minibatches per epoch"),
         envs_per_robot: int | None = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
@@ -66,7 +71,7 @@ def register(app: typer.Typer) -> None:
         plan = run.new_distill_run(names, steps, ppo_steps, preset, run_dir, envs_per_robot=envs_per_robot,
                                    rollout_steps=rollout_steps, seed=seed, env_threads=threads,
                                    checkpoint_every=checkpoint_every, decoder_readout=readout or None,
-                                   desc_contrast=desc_contrast or None)
+                                   desc_contrast=desc_contrast or None, randomize_after=randomize_after)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():
             trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches)
