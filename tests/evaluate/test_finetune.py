@@ -103,3 +103,31 @@ def test_finetune_errors(tiny_run, parent, tmp_path, monkeypatch):
     assert isinstance(res.exception, UrmaError) and "no run" in str(res.exception)
     res = _invoke("finetune", "--from", str(parent.path), *SMALL)
     assert isinstance(res.exception, UrmaError) and "--target" in str(res.exception)
+
+
+def test_finetuning_continues_the_parents_randomisation_schedule(parent, tmp_path):
+    """The tiny parent ran 2 iterations of the cpu preset (randomize_after 3M): it was never
+    randomised, so its fine-tune is not either, for what is left of the 3M; an explicit
+    randomize_after=0 randomises from the first step, as does a randomised parent."""
+    from dataclasses import replace
+
+    from urma_cli.evaluate.finetune import plan_finetune, start_finetune
+    from urma_cli.learn.config import TrainConfig
+
+    src = TrainConfig.from_dict(parent.train)
+    small = dict(steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    cfg, rec = plan_finetune(parent, ["unitree_a1"], **small)
+    assert 0 < cfg.randomize_after == rec["randomize_after"] <= src.randomize_after
+    cfg0, _ = plan_finetune(parent, ["unitree_a1"], randomize_after=0, **small)
+    assert cfg0.randomize_after == 0
+    randomised = replace(parent, config=dict(parent.config, train=dict(parent.train, randomize_after=0)))
+    assert plan_finetune(randomised, ["unitree_a1"], **small)[0].randomize_after == 0
+    for c, want in ((cfg, False), (cfg0, True)):
+        trainer = start_finetune(parent, c, rec, tmp_path / f"ft{int(want)}")
+        try:
+            assert trainer.randomized is want
+            # the env really is (un)randomised: per-environment models with sampled physics, or one shared model
+            phys = trainer.env.inner.slots[0].phys
+            assert any(m is not phys.model for m in phys.models) is want
+        finally:
+            trainer.close()

@@ -44,8 +44,9 @@ def results_table(summaries: list[dict], runs: list[str]) -> Table:
     t.add_column("robot", no_wrap=True)
     if compare:
         t.add_column("run", no_wrap=True)
-    for title, _, _ in COLUMNS:
-        t.add_column(title, justify="right", no_wrap=True)
+    for title, key, _ in COLUMNS:
+        # the falls cell "k/n (lo-hi%)" may wrap at its space in a narrow terminal
+        t.add_column(title, justify="right", no_wrap=key != "fall_rate", min_width=9 if key == "fall_rate" else None)
     robots = list(dict.fromkeys(s["robot"] for s in summaries))
     groups = [(robot, [next((s for s in summaries if s["robot"] == robot and s["run"] == run), None)
                        for run in runs]) for robot in robots]
@@ -64,9 +65,14 @@ def results_table(summaries: list[dict], runs: list[str]) -> Table:
             t.add_row(*cells)
         if compare and all(s is not None for s in rows[:2]):
             a, b = rows[0], rows[1]
-            t.add_row("", "[dim]B-A[/]", *[f"[dim]{(b[key] - a[key]):+.3g}[/]" for _, key, _ in COLUMNS],
+            t.add_row("", "[dim]B-A[/]", *[f"[dim]{_delta(b[key] - a[key], key)}[/]" for _, key, _ in COLUMNS],
                       end_section=g_i < len(groups) - 1)
     return t
+
+
+def _delta(d: float, key: str) -> str:
+    """B - A of one metric; the fall rate's in percentage points."""
+    return f"{100 * d:+.0f} pp" if key == "fall_rate" else f"{d:+.3g}"
 
 
 def _cell(s: dict | None, key: str, spec: str) -> str:

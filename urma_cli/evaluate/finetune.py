@@ -10,6 +10,12 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
 - The reward curriculum continues where the parent stopped: the env is told
   ``parent steps per robot + fine-tuning steps``, so a converged policy keeps its final penalty
   coefficients instead of restarting the penalty ramp at zero.
+- So does the randomisation schedule: a parent trained with randomisation is fine-tuned with
+  it from the first step; a parent that was not yet randomised (its ``randomize_after`` not
+  reached, e.g. the shipped quadruped policy) is fine-tuned without it for what is left of its
+  ``randomize_after`` (``urma finetune --randomize-after N`` says otherwise). Comparing a
+  randomised fine-tune with an unrandomised run from scratch (the cpu preset's first 3M steps)
+  is unfair to the fine-tune: session 8 measured it (docs/results).
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
   for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
   cores), so a CPU fine-tune finishes in a sitting.
@@ -44,7 +50,7 @@ from ..learn import distributed, ppo
 from ..learn.checkpoint import load_checkpoint, read_meta
 from ..learn.config import TrainConfig, validate
 from ..learn.jax_trainer import MjxTrainer
-from ..learn.trainer import Trainer, _default_env_factory, load_run_config
+from ..learn.trainer import SCHEDULES_RANDOMIZATION, Trainer, _default_env_factory, load_run_config
 from ..yamlio import load_yaml, write_yaml
 from .policy import pad_observation
 from .runs import RunInfo, refuse_pretrained_output
@@ -116,9 +122,12 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     if steps is None:
         steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
     kw = {k: v for k, v in overrides.items() if v is not None}
-    # a trained parent is fine-tuned with randomisation from the first step
+    parent_steps = int(meta.get("steps_per_robot", 0))
+    # randomisation continues the parent's schedule: from the first step for a parent that was
+    # randomised, after what is left of its randomize_after otherwise (overrides may say)
+    kw.setdefault("randomize_after", max(0, pcfg.randomize_after - parent_steps))
     cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, learning_rate=lr),
-                  randomize_after=0, randomize_ramp=0, **kw)
+                  randomize_ramp=0, **kw)
     validate(cfg)
     record = {
         "parent_run": str(parent.path.resolve()),
@@ -134,7 +143,8 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "f_max": int(meta.get("f_max", 1)),
         "arch": arch,
         "optimizer": "fresh Adam moments; lr annealed linearly from lr_parent/3 to 0 over the budget",
-        "curriculum_offset": int(meta.get("steps_per_robot", 0)),
+        "curriculum_offset": parent_steps,
+        "randomize_after": int(cfg.randomize_after),
     }
     if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
         record["parent_pretrained"] = parent.pretrained
@@ -144,8 +154,8 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
 def _env_factory(record: dict[str, Any]):
     pad = record["arch"] != "urma"
 
-    def factory(robots, cfg, seed):
-        env = _default_env_factory(robots, cfg, seed)
+    def factory(robots, cfg, seed, randomize: bool = True, strength: float = 1.0):
+        env = _default_env_factory(robots, cfg, seed, randomize=randomize, strength=strength)
         j, f = (record["j_max"], record["f_max"]) if pad else (0, 0)
         if pad and (env.J_max > j or env.F_max > f):
             env.close()
@@ -153,6 +163,7 @@ def _env_factory(record: dict[str, Any]):
                             f"the targets need {env.J_max} and {env.F_max} (only URMA handles any robot)")
         return FinetuneEnv(env, j, f, record["curriculum_offset"])
 
+    setattr(factory, SCHEDULES_RANDOMIZATION, True)  # the trainer runs cfg.randomize_after with it
     return factory
 
 

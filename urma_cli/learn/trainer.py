@@ -186,11 +186,13 @@ class Trainer:
                                        jax.process_index() if sharded else 0, procs if sharded else 1)
 
         # randomisation starts after cfg.randomize_after steps per robot (only the default env
-        # factory can leave it out; custom factories, fine-tuning and MJX randomise throughout)
+        # factory, or one that takes its randomize/strength arguments (SCHEDULES_RANDOMIZATION,
+        # as fine-tuning's), can leave it out; other custom factories and MJX randomise throughout)
         start = int(meta["global_step"]) // len(self.robot_names) if meta is not None else 0  # steps per robot
-        self.randomized = not (env_factory is None and cfg.randomize_after > 0) or start >= cfg.randomize_after
-        # ... and, with --randomize-ramp, at strength 0 growing to 1 (the default env factory only)
-        self.ramps = env_factory is None and cfg.randomize_ramp > 0
+        schedules = env_factory is None or bool(getattr(env_factory, SCHEDULES_RANDOMIZATION, False))
+        self.randomized = not (schedules and cfg.randomize_after > 0) or start >= cfg.randomize_after
+        # ... and, with --randomize-ramp, at strength 0 growing to 1
+        self.ramps = schedules and cfg.randomize_ramp > 0
         self.strength = self.ramp_strength(start)
         self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
@@ -633,6 +635,11 @@ def _jitted_all_finite():
 @functools.lru_cache(maxsize=8)
 def _jitted_init(net):
     return jax.jit(net.init)
+
+
+# an env factory with this attribute set takes _default_env_factory's randomize/strength
+# arguments, so the trainer runs randomize_after / randomize_ramp with it
+SCHEDULES_RANDOMIZATION = "schedules_randomization"
 
 
 def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None,
