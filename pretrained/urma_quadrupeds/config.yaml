@@ -14,7 +14,7 @@ train:
   std_head: paper
   desc_contrast: false
   curriculum_scale: 0.2
-  randomize_after: 3000000
+  randomize_after: 100000000
   env_threads: 0
   ppo: {gamma: 0.99, gae_lambda: 0.9, clip: 0.1, value_coef: 1.0, entropy_coef: 0.0, max_grad_norm: 5.0,
     learning_rate: 0.0004, anneal_lr: true, epochs: 2, minibatches: 4, adam_eps: 1.0e-05, warmup_updates: 80,
