@@ -50,7 +50,7 @@ from ..learn import distributed, ppo
 from ..learn.checkpoint import load_checkpoint, read_meta
 from ..learn.config import TrainConfig, validate
 from ..learn.jax_trainer import MjxTrainer
-from ..learn.trainer import SCHEDULES_RANDOMIZATION, Trainer, _default_env_factory, load_run_config
+from ..learn.trainer import Trainer, load_run_config
 from ..yamlio import load_yaml, write_yaml
 from .policy import pad_observation
 from .runs import RunInfo, refuse_pretrained_output
@@ -151,11 +151,11 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     return cfg, record
 
 
-def _env_factory(record: dict[str, Any]):
+def _env_wrapper(record: dict[str, Any]):
+    """env -> FinetuneEnv: the trainer's env seen through the parent's layout (and curriculum)."""
     pad = record["arch"] != "urma"
 
-    def factory(robots, cfg, seed, randomize: bool = True, strength: float = 1.0):
-        env = _default_env_factory(robots, cfg, seed, randomize=randomize, strength=strength)
+    def wrap(env):
         j, f = (record["j_max"], record["f_max"]) if pad else (0, 0)
         if pad and (env.J_max > j or env.F_max > f):
             env.close()
@@ -163,8 +163,7 @@ def _env_factory(record: dict[str, Any]):
                             f"the targets need {env.J_max} and {env.F_max} (only URMA handles any robot)")
         return FinetuneEnv(env, j, f, record["curriculum_offset"])
 
-    setattr(factory, SCHEDULES_RANDOMIZATION, True)  # the trainer runs cfg.randomize_after with it
-    return factory
+    return wrap
 
 
 def run_backend(config: dict[str, Any] | None) -> str:
@@ -176,7 +175,7 @@ def run_backend(config: dict[str, Any] | None) -> str:
 def _make_trainer(cfg, run_dir: Path, record: dict[str, Any], resume: bool, backend: str):
     """The trainer of ``backend`` whose env continues the parent's curriculum (and pads, on cpu)."""
     if resolve_backend(backend) == "cpu":
-        return Trainer(cfg, run_dir, resume=resume, env_factory=_env_factory(record))
+        return Trainer(cfg, run_dir, resume=resume, env_wrapper=_env_wrapper(record))
 
     trainer = MjxTrainer(cfg, run_dir, resume=resume)
     env = trainer.env

@@ -108,9 +108,8 @@ def plot_eval(summaries: Sequence[dict], out: Path, title: str = "") -> Path:
     xs = np.arange(len(robots))
     for ax, (name, key) in zip(axes, EVAL_PANELS):
         for k, run in enumerate(series):
-            vals = [next((s[key] for s in summaries if s["robot"] == r and s["run"] == run), math.nan)
-                    for r in robots]
             rows = [next((s for s in summaries if s["robot"] == r and s["run"] == run), {}) for r in robots]
+            vals = [s.get(key, math.nan) for s in rows]
             err = None
             if key == "mean_return":
                 err = [s.get("std_return", 0.0) for s in rows]

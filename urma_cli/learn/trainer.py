@@ -96,7 +96,7 @@ def _mean(xs) -> float:
 class Trainer:
     """Owns the env, the network, the PPO state and the run folder."""
 
-    def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, env_factory=None):
+    def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, env_factory=None, env_wrapper=None):
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.ckpt_dir = self.run_dir / "checkpoints"
@@ -104,17 +104,21 @@ class Trainer:
         # one writer per run folder (runlock.py); only process 0 writes in a multi-process run
         self.lock = RunLock(self.run_dir) if jax.process_index() == 0 else None
         try:
-            self._setup(cfg, resume, env_factory)
+            self._setup(cfg, resume, env_factory, env_wrapper)
         except BaseException:
             self.close()
             raise
 
-    def _setup(self, cfg: TrainConfig, resume: bool, env_factory) -> None:
-        """Everything ``__init__`` builds, in order (the order fixes the RNG draws and process agreement)."""
+    def _setup(self, cfg: TrainConfig, resume: bool, env_factory, env_wrapper) -> None:
+        """Everything ``__init__`` builds, in order (the order fixes the RNG draws and process agreement).
+        ``env_factory`` replaces the default env (it then randomises throughout); ``env_wrapper``
+        (env -> env, e.g. fine-tuning's FinetuneEnv) wraps every env the default factory builds,
+        which keeps the randomize_after / randomize_ramp schedule."""
         self._check_options(cfg, resume)
         self.robot_names = list(cfg.robots)
         self.robots = [load_robot(n) for n in self.robot_names]
         self._env_factory = env_factory or _default_env_factory
+        self._env_wrapper = env_wrapper
         self._reset_counters(cfg)
         latest, meta = self._find_resume_checkpoint(cfg) if resume else (None, None)
         # this process's share of every robot's environments (all of them in a one-process run;
@@ -186,13 +190,11 @@ class Trainer:
                                        jax.process_index() if sharded else 0, procs if sharded else 1)
 
         # randomisation starts after cfg.randomize_after steps per robot (only the default env
-        # factory, or one that takes its randomize/strength arguments (SCHEDULES_RANDOMIZATION,
-        # as fine-tuning's), can leave it out; other custom factories and MJX randomise throughout)
+        # factory, wrapped or not, can leave it out; custom factories and MJX randomise throughout)
         start = int(meta["global_step"]) // len(self.robot_names) if meta is not None else 0  # steps per robot
-        schedules = env_factory is None or bool(getattr(env_factory, SCHEDULES_RANDOMIZATION, False))
-        self.randomized = not (schedules and cfg.randomize_after > 0) or start >= cfg.randomize_after
-        # ... and, with --randomize-ramp, at strength 0 growing to 1
-        self.ramps = schedules and cfg.randomize_ramp > 0
+        self.randomized = not (env_factory is None and cfg.randomize_after > 0) or start >= cfg.randomize_after
+        # ... and, with --randomize-ramp, at strength 0 growing to 1 (the default env factory only)
+        self.ramps = env_factory is None and cfg.randomize_ramp > 0
         self.strength = self.ramp_strength(start)
         self.env = self._make_env()
         self.j_max, self.f_max = int(self.env.J_max), int(self.env.F_max)
@@ -263,8 +265,10 @@ class Trainer:
         if self.randomized:
             if self.ramps:
                 kw["strength"] = self.strength
-            return self._env_factory(self.robots, self.cfg, seed, **kw)
-        return self._env_factory(self.robots, self.cfg, seed, randomize=False, **kw)
+        else:
+            kw["randomize"] = False
+        env = self._env_factory(self.robots, self.cfg, seed, **kw)
+        return env if self._env_wrapper is None else self._env_wrapper(env)
 
     def ramp_strength(self, steps_per_robot: int) -> float:
         """The randomisation strength at ``steps_per_robot`` (``randomize_ramp``: 0 at
@@ -635,11 +639,6 @@ def _jitted_all_finite():
 @functools.lru_cache(maxsize=8)
 def _jitted_init(net):
     return jax.jit(net.init)
-
-
-# an env factory with this attribute set takes _default_env_factory's randomize/strength
-# arguments, so the trainer runs randomize_after / randomize_ramp with it
-SCHEDULES_RANDOMIZATION = "schedules_randomization"
 
 
 def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None,
