@@ -70,6 +70,7 @@ def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatc
     res = _invoke("finetune", "--target", "unitree_a1", "--run-dir", str(out), *SMALL)
     assert res.exit_code == 0, res.output
     assert "using the newest run" in res.stdout and "/ 3 =" in res.stdout
+    assert "penalty curriculum: continues at the parent's" in res.stdout
     conf = load_yaml(out / "config.yaml")
     ft, train = conf["finetune"], conf["train"]
     assert ft["parent_run"] == str(parent.path.resolve()) and ft["parent_checkpoint"] == parent.checkpoint.name
@@ -129,5 +130,30 @@ def test_finetuning_continues_the_parents_randomisation_schedule(parent, tmp_pat
             # the env really is (un)randomised: per-environment models with sampled physics, or one shared model
             phys = trainer.env.inner.slots[0].phys
             assert any(m is not phys.model for m in phys.models) is want
+        finally:
+            trainer.close()
+
+
+def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_path):
+    """By default the fine-tune's penalties start where the parent's stopped (the env is told
+    the parent's steps per robot); --curriculum restart starts them at zero, as from scratch."""
+    from urma_cli.evaluate.finetune import plan_finetune, start_finetune
+    from urma_cli.evaluate.runs import resolve_run
+
+    parent = resolve_run(tiny_run(("unitree_go1",)))  # trained: 2 iterations, 128 steps per robot
+    small = dict(steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    parent_steps = plan_finetune(parent, ["unitree_a1"], **small)[1]["parent_steps_per_robot"]
+    assert parent_steps > 0
+    with pytest.raises(UrmaError, match="--curriculum"):
+        plan_finetune(parent, ["unitree_a1"], curriculum="again", **small)
+    for mode, offset in (("continue", parent_steps), ("restart", 0)):
+        cfg, rec = plan_finetune(parent, ["unitree_a1"], curriculum=mode, **small)
+        assert rec["curriculum"] == mode and rec["curriculum_offset"] == offset
+        trainer = start_finetune(parent, cfg, rec, tmp_path / mode)
+        try:
+            inner = trainer.env.inner
+            np.testing.assert_allclose(inner.global_step, offset)
+            np.testing.assert_allclose(trainer.env.curriculum(), np.minimum(offset / inner.curriculum_steps, 1.0))
+            assert load_yaml(tmp_path / mode / "config.yaml")["finetune"]["curriculum"] == mode
         finally:
             trainer.close()

@@ -17,7 +17,7 @@ console = Console()
 
 HELP = """Fine-tune a run on target robots with the learning rate divided by 3 (paper §4.3).
 
-A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count, and so does the randomisation schedule: a parent trained with domain randomisation is fine-tuned with it from the first step; a parent not yet randomised (the shipped `pretrained` never was) is fine-tuned without it for what is left of its randomize_after; --randomize-after N says otherwise (0: randomised from the start).
+A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count (--curriculum restart ramps the penalties in again from zero, as a run from scratch does: for a target the parent falls on, the tracking reward is then not buried under full penalties), and so does the randomisation schedule: a parent trained with domain randomisation is fine-tuned with it from the first step; a parent not yet randomised (the shipped `pretrained` never was) is fine-tuned without it for what is left of its randomize_after; --randomize-after N says otherwise (0: randomised from the start).
 
 Default budget: 20M steps per robot for the paper preset (as in the paper), 1M steps per robot for the cpu preset (about 500 iterations of 32 envs x 64 steps; tens of minutes for one robot on two cores). The new config.yaml records the parent (run, checkpoint, robots, steps) and both learning rates; `urma train --resume` is not the way to continue it, `urma finetune --resume --run-dir DIR` is.
 
@@ -53,6 +53,9 @@ def register(app: typer.Typer) -> None:
             None, "--randomize-after",
             help="fine-tuning steps per robot before domain randomisation, noise and dropout start (default: "
                  "what is left of the parent's; 0 for a randomised parent; the mjx backend always randomises)"),
+        curriculum: str = typer.Option("continue", "--curriculum",
+                                       help="penalty curriculum: continue (at the parent's steps) | restart (ramp "
+                                            "in again from zero)"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -83,7 +86,7 @@ def register(app: typer.Typer) -> None:
                 parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
                                                                            highlight=False))
                 targets = [r.name for r in resolve_robot_set(target)]
-                cfg, record = plan_finetune(parent, targets, steps, envs_per_robot=envs_per_robot,
+                cfg, record = plan_finetune(parent, targets, steps, curriculum, envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
@@ -96,6 +99,9 @@ def register(app: typer.Typer) -> None:
                 console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
                               f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
                 trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
+                console.print("penalty curriculum: " + (
+                    f"continues at the parent's {record['curriculum_offset']} steps/robot" if curriculum == "continue"
+                    else "restarts at zero (the targets' own ramp)"), highlight=False)
                 console.print("domain randomisation: " + (  # (the MJX trainer randomises throughout)
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),

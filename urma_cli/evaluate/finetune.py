@@ -7,9 +7,13 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   fresh (they were estimated on the parent's batch of robots) and the step counter of the new
   run starts at 0, so its learning rate anneals linearly from ``lr_parent / 3`` to 0 over the
   fine-tuning budget (the paper's "learning rate divided by 3").
-- The reward curriculum continues where the parent stopped: the env is told
-  ``parent steps per robot + fine-tuning steps``, so a converged policy keeps its final penalty
-  coefficients instead of restarting the penalty ramp at zero.
+- The reward curriculum continues where the parent stopped (``curriculum="continue"``, the
+  default): the env is told ``parent steps per robot + fine-tuning steps``, so a converged
+  policy keeps its final penalty coefficients instead of restarting the penalty ramp at zero.
+  ``curriculum="restart"`` (``urma finetune --curriculum restart``) ramps the penalties in
+  again from zero over the targets' own ramp, as a run from scratch does: for a target the
+  parent never saw, on which the parent falls at once, the tracking reward then is not buried
+  under full penalties while the policy adapts (docs/results, session 9, measures both).
 - So does the randomisation schedule: a parent trained with randomisation is fine-tuned with
   it from the first step; a parent that was not yet randomised (its ``randomize_after`` not
   reached, e.g. the shipped quadruped policy) is fine-tuned without it for what is left of its
@@ -56,6 +60,7 @@ from .policy import pad_observation
 from .runs import RunInfo, refuse_pretrained_output
 
 LR_DIVISOR = 3.0
+CURRICULA = ("continue", "restart")
 DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
 
 
@@ -101,14 +106,18 @@ class FinetuneEnv:
         self.inner.close()
 
 
-def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, **overrides):
-    """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml)."""
+def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = "continue",
+                  **overrides):
+    """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
+    ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
     parent_robots = list(meta.get("robots", pcfg.robots))
     if not targets:
         raise UrmaError("--target names no robot")
+    if curriculum not in CURRICULA:
+        raise UrmaError(f"unknown --curriculum {curriculum!r} (choose {' or '.join(CURRICULA)})")
     if arch == "padding":
         if sorted(targets) != sorted(parent_robots):
             raise UrmaError(f"the padding baseline's one-hot robot id covers its {len(parent_robots)} training robots "
@@ -143,7 +152,8 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "f_max": int(meta.get("f_max", 1)),
         "arch": arch,
         "optimizer": "fresh Adam moments; lr annealed linearly from lr_parent/3 to 0 over the budget",
-        "curriculum_offset": parent_steps,
+        "curriculum": curriculum,
+        "curriculum_offset": parent_steps if curriculum == "continue" else 0,
         "randomize_after": int(cfg.randomize_after),
     }
     if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
