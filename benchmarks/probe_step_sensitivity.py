@@ -15,6 +15,11 @@ sign(g)``, to one parameter group of the actor at a time (and to the whole actor
 - ``rms dmean``: the root-mean-square change of the mean action (action units);
 - ``KL random``: the same for a step of the same size in random signs.
 
+Groups: URMA's ``joint_encoder`` / ``foot_encoder`` (description and observation encoders),
+``core`` (the shared MLP), ``dec_desc`` (the decoder's description branch g_omega), ``mean``
+(the per-joint mean head), ``log_std``; ``other`` is every actor parameter outside them (a
+baseline's MLP layers); ``actor`` is all of them at once. The critic is never moved.
+
 Why it exists: the cpu preset's KL-adaptive learning rate settles at 0.04-0.06x for the URMA
 quadruped policy against 0.3-0.44x for the single MLP (issue 10); the probe shows where that
 comes from in a minute instead of an hour of PPO. The ratios are to the last run of ``--runs``,
