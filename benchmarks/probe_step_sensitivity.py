@@ -109,8 +109,7 @@ def probe(source: str, lr: float, rollouts: int, envs_per_robot: int, seed: int)
             select = (lambda x: x is not None) if g == "actor" else (lambda x, g=g: x == g)
             kl, rms = moved(select, False)
             kl_random, _ = moved(select, True)
-            count = sum(int(np.prod(x.shape)) for p, x in flat if (group_of(p) is not None if g == "actor"
-                                                                   else group_of(p) == g))
+            count = sum(int(np.prod(x.shape)) for p, x in flat if select(group_of(p)))
             rows[g] = {"params": count, "kl_grad": kl, "rms_dmean": rms, "kl_random": kl_random}
         std = float(jnp.sum(jnp.where(mask, jnp.exp(s0), 0.0)) / jnp.maximum(mask.sum(), 1))
         return {"run": run.label, "arch": cfg.arch, "robots": list(cfg.robots), "samples": int(actions.shape[0]),
