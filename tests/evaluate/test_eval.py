@@ -156,7 +156,8 @@ def test_eval_json_schema_zero_shot_and_determinism(run_dir):
     assert [r["robot"] for r in rows] == ["unitree_go1", "unitree_a1"]
     keys = {"robot", "run", "episodes", "mean_return", "std_return", "mean_episode_length", "fall_rate", "xy_error",
             "yaw_error", "mean_abs_action", "seed", "seconds", "randomize", "drop", "perturb",
-            "shuffle_descriptions", "zero_shot", "checkpoint", "falls", "fall_rate_ci95", "fall_episodes"}
+            "shuffle_descriptions", "zero_shot", "checkpoint", "falls", "fall_rate_ci95", "fall_episodes",
+            "falls_after_command_change"}
     for r in rows:
         assert keys <= set(r)
         assert r["episodes"] == 2
@@ -192,6 +193,34 @@ def test_falls_are_reported_with_their_interval_step_and_command(run_dir):
         assert np.allclose(f["command"], sched[f["episode"], f["step"] - 1], atol=1e-3)
     table = _invoke("eval", *args)
     assert f"{row['falls']}/3 ({100 * lo:.0f}-{hi:.0%})" in table.stdout
+    after = sum(f["steps_since_command_change"] is not None and f["steps_since_command_change"] < 200 for f in falls)
+    assert row["falls_after_command_change"] == after
+    assert f"after a mid-episode command change: talos {after} of {row['falls']}" in table.stdout
+
+
+def test_falls_are_timed_from_the_last_command_change():
+    """Each fall records the steps since the last mid-episode command change and its size
+    (none while the episode still follows its first command); the summary counts the falls
+    within 4 s (200 steps) of a change."""
+    from urma_cli.evaluate.evaluation import RobotResult, command_changes
+
+    sched = np.zeros((3, 400, 3))
+    sched[0, 3:] = [1.0, 0.0, 0.5]       # a change of 1 m/s at step 3 ...
+    sched[0, 7:] = [1.0, -1.0, 0.5]      # ... and of 1 m/s at step 7 (the yaw part does not count)
+    sched[1, 150:, 2] = 1.0              # a yaw-only change: size 0 m/s in xy
+    sched[2, 100:] = [0.6, 0.8, 0.0]     # 1 m/s at step 100
+    since, size = command_changes(sched, np.array([8, 5, 399]))
+    assert since.tolist() == [1, -1, 299] and np.allclose(size, [1.0, 0.0, 1.0])
+    since, size = command_changes(sched, np.array([5, 160, 99]))
+    assert since.tolist() == [2, 10, -1] and np.allclose(size, [1.0, 0.0, 0.0])
+    n = 3
+    r = RobotResult("a1", "run", n, np.zeros(n), np.array([6.0, 161.0, 100.0]), np.array([True, True, True]),
+                    np.zeros(n), np.zeros(n), np.zeros(n), {}, since_change=since, change_xy=size)
+    assert r.falls_after_command_change() == 2 and r.falls_after_command_change(window=5) == 1
+    first, second, third = r.summary()["fall_episodes"]
+    assert first["steps_since_command_change"] == 2 and first["command_change_xy"] == 1.0
+    assert third["steps_since_command_change"] is None and third["command_change_xy"] is None
+    assert r.summary()["falls_after_command_change"] == 2
 
 
 def test_the_fall_interval_is_wilsons():

@@ -19,7 +19,7 @@ HELP = """Evaluate a trained run: per robot mean return, episode length, fall ra
 
 Actions are deterministic (the policy mean); randomisation, noise and dropout are off unless --randomize. The reward's penalty curriculum stands where the run's training left it (the same for --compare; --final-penalties for the final coefficients). Each robot runs --episodes episodes of at most --seconds (default 4 episodes of the full 20 s = 1000 policy steps, a few seconds per robot on 2 CPU cores). Commands follow a schedule fixed by --seed (uniform in [-1, 1], resampled with probability 0.002 per step), identical for every robot and for --compare, so runs are compared on the same commands.
 
-Falls are shown as count/episodes with the fall rate's 95 % Wilson interval: 0 falls in 4 episodes still allows a true rate up to 49 %, in 16 up to 19 %, in 64 up to 6 %; use --episodes 64 or more to compare fall rates. --json adds, for each fall, the episode, the step and the command it was following (falls tend to come at fast commands).
+Falls are shown as count/episodes with the fall rate's 95 % Wilson interval: 0 falls in 4 episodes still allows a true rate up to 49 %, in 16 up to 19 %, in 64 up to 6 %; use --episodes 64 or more to compare fall rates. --json adds, for each fall, the episode, the step, the command it was following, and the steps since the last mid-episode command change with that change's size (falls tend to come 1-3 s after a large change); the console says how many falls came within 4 s of a change.
 
 --backend cpu runs MuJoCo's C engine (float64), --backend mjx the MJX env (float32, jitted; compiles once per run evaluated, 30-120 s on a CPU, and draws --randomize parameters from its sampled bank); the default is mjx when JAX sees a GPU. The two agree up to float32 drift (measured on unitree_a1, 2 episodes x 1 s: returns within 2e-5).
 
@@ -68,6 +68,17 @@ def results_table(summaries: list[dict], runs: list[str]) -> Table:
             t.add_row("", "[dim]B-A[/]", *[f"[dim]{_delta(b[key] - a[key], key)}[/]" for _, key, _ in COLUMNS],
                       end_section=g_i < len(groups) - 1)
     return t
+
+
+def falls_after_change_line(summaries: list[dict], runs: list[str]) -> str:
+    """"falls within 4 s after a command change: ROBOT k of n, ..." over the rows that fell
+    ("" when none did); with --compare each robot is tagged with its run's letter."""
+    parts = []
+    for s in summaries:
+        if s.get("falls") and s.get("falls_after_command_change") is not None:
+            tag = f" ({_label(runs.index(s['run']))})" if len(runs) > 1 and s["run"] in runs else ""
+            parts.append(f"{s['robot']}{tag} {s['falls_after_command_change']} of {s['falls']}")
+    return ("falls within 4 s after a mid-episode command change: " + ", ".join(parts)) if parts else ""
 
 
 def _delta(d: float, key: str) -> str:
@@ -175,6 +186,9 @@ def register(app: typer.Typer) -> None:
             console.print(f"{episodes} episode(s) x {seconds:g} s per robot, seed {seed}, {backend} backend, {reward}"
                           + "".join(f", {e}" for e in extra if e)
                           + "; falls: count/episodes (95 % interval of the rate)", highlight=False)
+            after = falls_after_change_line(summaries, labels)
+            if after:
+                console.print(after, highlight=False)
         if plot is not None:
             setting = ", ".join(e for e in extra if e)
             title = "urma eval " + " vs ".join(labels) + (f" ({setting})" if setting else "")

@@ -38,7 +38,10 @@ Protocol (choices where SPEC is silent):
   episode length (steps), fall rate (fraction of episodes that terminated before the cap) with
   its 95 % Wilson interval (``fall_rate_ci95``: 0 falls in 16 episodes still allows a true rate
   of up to 19 %) and, for each fall, the episode, the step and the command then
-  (``fall_episodes``: falls cluster at fast commands), xy and yaw tracking errors (per-step
+  (``fall_episodes``: falls cluster at fast commands), with the steps since the last
+  mid-episode command change and its size (``falls_after_command_change``: those within 4 s
+  of one; the shipped policy's falls come 1-3 s after a change, more often the larger it is),
+  xy and yaw tracking errors (per-step
   ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env, averaged over the episode's steps), mean
   absolute action (over real joints and steps).
 """
@@ -118,6 +121,9 @@ def with_command(obs, command: np.ndarray):
     return obs._replace(general=general, critic_general=critic)
 
 
+CHANGE_WINDOW = 200  # steps (4 s): "after a command change" in RobotResult.falls_after_command_change
+
+
 @dataclass
 class RobotResult:
     robot: str
@@ -131,6 +137,10 @@ class RobotResult:
     abs_action: np.ndarray
     settings: dict
     end_commands: np.ndarray | None = None  # [episodes, 3] the command at each episode's last step
+    # [episodes] steps from the last mid-episode command change to the episode's last step (-1:
+    # the episode still followed its first command), and that change's size |delta c_xy| in m/s
+    since_change: np.ndarray | None = None
+    change_xy: np.ndarray | None = None
 
     def fall_interval(self, confidence: float = 0.95) -> tuple[float, float]:
         """Wilson score interval of the fall rate (``confidence``, over the episodes run)."""
@@ -144,8 +154,18 @@ class RobotResult:
             entry = {"episode": int(e), "step": int(self.lengths[e])}
             if self.end_commands is not None:
                 entry["command"] = [round(float(c), 3) for c in self.end_commands[e]]
+            if self.since_change is not None:
+                changed = self.since_change[e] >= 0
+                entry["steps_since_command_change"] = int(self.since_change[e]) if changed else None
+                entry["command_change_xy"] = round(float(self.change_xy[e]), 3) if changed else None
             out.append(entry)
         return out
+
+    def falls_after_command_change(self, window: int = CHANGE_WINDOW) -> int | None:
+        """Falls within ``window`` steps after a mid-episode command change (None: not recorded)."""
+        if self.since_change is None:
+            return None
+        return int(np.sum(self.falls & (self.since_change >= 0) & (self.since_change < window)))
 
     def summary(self) -> dict:
         return {
@@ -159,11 +179,26 @@ class RobotResult:
             "falls": int(self.falls.sum()),
             "fall_rate_ci95": [round(x, 4) for x in self.fall_interval()],
             "fall_episodes": self.fall_episodes(),
+            "falls_after_command_change": self.falls_after_command_change(),
             "xy_error": float(self.xy_error.mean()),
             "yaw_error": float(self.yaw_error.mean()),
             "mean_abs_action": float(self.abs_action.mean()),
             **self.settings,
         }
+
+
+def command_changes(sched: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For command schedules ``sched`` [B, T, 3] and a step ``last`` [B] of each: the steps since
+    the last change at or before it (-1 where the command is still the first one) and the size
+    of that change, |delta c_xy| (0 where there was none)."""
+    B, T = sched.shape[:2]
+    changed = np.zeros((B, T), bool)
+    changed[:, 1:] = np.any(sched[:, 1:] != sched[:, :-1], axis=-1)
+    at = np.maximum.accumulate(np.where(changed, np.arange(T), -1), axis=1)[np.arange(B), last]  # [B]
+    since = np.where(at >= 0, last - at, -1)
+    i = np.maximum(at, 1)
+    size = np.linalg.norm(sched[np.arange(B), i, :2] - sched[np.arange(B), i - 1, :2], axis=-1)
+    return since, np.where(at >= 0, size, 0.0)
 
 
 def make_env(robots, cfg: EvalConfig):
@@ -257,6 +292,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     steps = np.maximum(steps, 1)
     last = np.clip(length.astype(int) - 1, 0, T - 1)
     end_commands = sched[np.arange(B), last]  # [B, 3]
+    since_change, change_xy = command_changes(sched, last)
     settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
@@ -267,7 +303,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
         out.append(RobotResult(robot=name, run=policy.run.label, episodes=n, returns=ret[rows],
                                lengths=length[rows], falls=fell[rows], xy_error=(xy / steps)[rows],
                                yaw_error=(yaw / steps)[rows], abs_action=(act_abs / steps)[rows],
-                               settings=dict(settings), end_commands=end_commands[rows]))
+                               settings=dict(settings), end_commands=end_commands[rows],
+                               since_change=since_change[rows], change_xy=change_xy[rows]))
     return out
 
 
