@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 from urma_cli.errors import UrmaError
 from urma_cli.learn.checkpoint import list_checkpoints, save_checkpoint
 from urma_cli.learn.config import preset_config, with_overrides
-from urma_cli.learn.trainer import Trainer
+from urma_cli.learn.trainer import Trainer, load_run_config
 from urma_cli.main import app
 from urma_cli.registry import load_robot, robot_names
 
@@ -191,3 +191,37 @@ def test_incomplete_checkpoints_are_ignored(tmp_path):
     (tmp_path / "ckpt_00000002.msgpack").write_bytes(b"partial")
     (tmp_path / ".ckpt_00000002.json.tmp").write_text("{")
     assert [p.name for p in list_checkpoints(tmp_path)] == ["ckpt_00000001.json"]
+
+
+def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_path):
+    """``urma train --command-resample-prob P`` is recorded in config.yaml (train and env), the
+    training env draws a new command with that chance per env and step (1: every step, 0:
+    never between resets), a resumed run keeps it unless ``--resume`` gives a new one, and a
+    value outside [0, 1] is refused."""
+    run = tmp_path / "run"
+    res = _invoke("--robots", "unitree_go2", "--run-dir", str(run), "--command-resample-prob", "1",
+                  "--max-iterations", "1", *SMALL)
+    assert res.exit_code == 0, res.output
+    text = (run / "config.yaml").read_text()
+    assert "command_resample_prob: 1.0" in text and text.count("command_resample_prob: 1.0") == 2
+    tr = Trainer(load_run_config(run), run, resume=True)
+    assert tr.env.cfg.command_resample_prob == 1.0
+    before = tr.env.command.copy()
+    tr.train(max_iterations=1)
+    assert np.all(tr.env.command != before)  # redrawn every step: no env keeps its command
+    tr.close()
+    res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--max-iterations", "1", "-q")
+    assert res.exit_code == 0, res.output  # a resume may change it: config.yaml records the new value
+    assert load_run_config(run).command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (
+        run / "config.yaml").read_text()
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=1,
+                         minibatches=1, command_resample_prob=0.0)
+    tr = Trainer(cfg, tmp_path / "never")
+    before = tr.env.command.copy()
+    tr.train(max_iterations=1)
+    kept = tr.env.episode_step >= 32  # not reset during the iteration
+    assert kept.any() and np.array_equal(tr.env.command[kept], before[kept])
+    tr.close()
+    res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad"), "--command-resample-prob", "1.5",
+                  *SMALL)
+    assert isinstance(res.exception, UrmaError) and "--command-resample-prob must be in [0, 1]" in str(res.exception)

@@ -39,6 +39,10 @@ def register(app: typer.Typer) -> None:
             help="steps per robot (distillation and the PPO that continues the run) before domain "
                  "randomisation, observation noise and dropout start; recorded in config.yaml "
                  "(default: the preset's, cpu 3M)"),
+        command_resample_prob: float | None = typer.Option(
+            None, "--command-resample-prob",
+            help="per env and step, the chance of a new velocity command, in distillation and the PPO that "
+                 "continues the run (default 0.002, the paper's; see `urma train --help`)"),
         epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
         minibatches: int = typer.Option(4, "--minibatches", help="regression minibatches per epoch"),
         envs_per_robot: int | None = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
@@ -71,7 +75,8 @@ def register(app: typer.Typer) -> None:
         plan = run.new_distill_run(names, steps, ppo_steps, preset, run_dir, envs_per_robot=envs_per_robot,
                                    rollout_steps=rollout_steps, seed=seed, env_threads=threads,
                                    checkpoint_every=checkpoint_every, decoder_readout=readout or None,
-                                   desc_contrast=desc_contrast or None, randomize_after=randomize_after)
+                                   desc_contrast=desc_contrast or None, randomize_after=randomize_after,
+                                   command_resample_prob=command_resample_prob)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():
             trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches)

@@ -80,6 +80,12 @@ def register(app: typer.Typer) -> None:
             help="steps per robot over which the randomisation then grows from the nominal robot to the "
                  "full ranges (parameters nominal + s * (draw - nominal), s: 0 -> 1; pushes, noise and "
                  "dropout grow with s; default 0: all at once)"),
+        command_resample_prob: float | None = typer.Option(
+            None, "--command-resample-prob",
+            help="per env and step, the chance that the velocity command is drawn anew (paper and default: "
+                 "0.002, twice per episode; `urma eval` always uses 0.002; with --resume: replaces the run's). Higher "
+                 "values train on more command changes, the moments when URMA policies fall (docs/results, "
+                 "session 10)"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -104,7 +110,8 @@ def register(app: typer.Typer) -> None:
         writer = dist.is_writer()  # process 0 (the only one in a one-process run)
         refuse_pretrained_output(run_dir, "run (fine-tune a shipped run with `urma finetune --from pretrained`)")
         if resume:
-            plan = run.resume_run(run_dir, arch, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads)
+            plan = run.resume_run(run_dir, arch, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
+                                  command_resample_prob=command_resample_prob)
         else:
             plan = run.new_run(robots, exclude, arch, preset, run_dir, layer_norm=False if no_layer_norm else None,
                                decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
@@ -112,7 +119,7 @@ def register(app: typer.Typer) -> None:
                                rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
                                epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
                                env_threads=threads, randomize_after=randomize_after, randomize_ramp=randomize_ramp,
-                               entropy_coef=entropy_coef)
+                               entropy_coef=entropy_coef, command_resample_prob=command_resample_prob)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             trainer = run.make_trainer(cfg, run_dir, resume=plan.resume, backend=backend)

@@ -119,6 +119,9 @@ class TrainConfig:
     curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
     randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
     randomize_ramp: int = 0  # then steps per robot over which the ranges widen from 0 to 1 (0 = at once)
+    # per env and step, the chance that the command is drawn anew (SPEC §2: twice per 1,000-step
+    # episode on average); `urma eval` keeps the paper's 0.002 whatever a run trained with
+    command_resample_prob: float = 0.002
     env_threads: int = 0  # 0 = all cores
     ppo: PPOConfig = field(default_factory=PPOConfig)
 
@@ -259,6 +262,8 @@ def validate(cfg: TrainConfig) -> None:
         raise UrmaError("--desc-contrast is an option of the urma architecture")
     if cfg.decoder_readout and cfg.arch != "urma":
         raise UrmaError("--readout is an option of the urma architecture")
+    if not 0.0 <= cfg.command_resample_prob <= 1.0:
+        raise UrmaError(f"--command-resample-prob must be in [0, 1] (got {cfg.command_resample_prob})")
     if not cfg.curriculum_scale > 0:
         raise UrmaError(f"curriculum_scale must be positive (got {cfg.curriculum_scale})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:

@@ -78,11 +78,12 @@ def new_run(robots: str, exclude: str | None = None, arch: str | None = None, pr
 
 
 def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: int | None = None,
-               checkpoint_every: int | None = None, env_threads: int | None = None) -> RunPlan:
+               checkpoint_every: int | None = None, env_threads: int | None = None,
+               command_resample_prob: float | None = None) -> RunPlan:
     """Continue the run in ``run_dir`` (default: the newest under runs/ with a checkpoint) with
     its config.yaml; ``steps`` extends or shortens the budget (the lr anneals over it),
-    ``checkpoint_every`` and ``env_threads`` replace the run's (None keeps them). ``arch``, when
-    given, must be the run's."""
+    ``checkpoint_every``, ``env_threads`` and ``command_resample_prob`` replace the run's (None
+    keeps them; config.yaml then records the new value). ``arch``, when given, must be the run's."""
 
     def find_run() -> dict:  # process 0 reads the run folder; a distributed run's others get its answer
         found = Path(run_dir) if run_dir is not None else newest_run_dir()
@@ -97,7 +98,8 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
     cfg = TrainConfig.from_dict(found["train"], path=folder / "config.yaml")
     if arch is not None and arch != cfg.arch:
         raise UrmaError(f"--arch {arch} does not match the run's architecture '{cfg.arch}'", path=folder)
-    cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=env_threads)
+    cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=env_threads,
+                         command_resample_prob=command_resample_prob)
     return RunPlan(cfg, folder, resume=True)
 
 
