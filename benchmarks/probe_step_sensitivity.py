@@ -98,8 +98,7 @@ def probe(source: str, lr: float, rollouts: int, envs_per_robot: int, seed: int)
                 d = jnp.sign(jax.random.normal(jax.random.fold_in(key, i), x.shape)) if random_signs else jnp.sign(g)
                 leaves.append(x - lr * d)
             m1, s1 = dist(jax.tree_util.tree_unflatten(tree, leaves))
-            kl = (s1 - s0) + (jnp.exp(2 * s0) + (m0 - m1) ** 2) / (2 * jnp.exp(2 * s1)) - 0.5
-            kl = jnp.mean(jnp.sum(jnp.where(mask, kl, 0.0), axis=-1))
+            kl = jnp.mean(ppo.gaussian_kl(m0, s0, m1, s1, mask))
             rms = jnp.sqrt(jnp.sum(jnp.where(mask, (m1 - m0) ** 2, 0.0)) / jnp.maximum(mask.sum(), 1))
             return float(kl), float(rms)
 

@@ -44,6 +44,19 @@ def test_masked_logp_and_entropy():
     assert abs(float(ppo.gaussian_entropy(log_std, mask)[0]) - ent) < 1e-5
 
 
+def test_gaussian_kl_is_the_expected_log_ratio():
+    """The closed form equals E_p[log p - log q] (Monte Carlo, 400k draws), is 0 for equal
+    distributions, and ignores masked joints (whose values here are far apart)."""
+    mean_p, log_std_p = jnp.array([[0.0, 1.0, 5.0]]), jnp.array([[0.0, math.log(0.5), 3.0]])
+    mean_q, log_std_q = jnp.array([[0.3, 0.0, -5.0]]), jnp.array([[math.log(2.0), math.log(0.4), -3.0]])
+    mask = jnp.array([[True, True, False]])
+    kl = float(ppo.gaussian_kl(mean_p, log_std_p, mean_q, log_std_q, mask)[0])
+    draws = mean_p + jnp.exp(log_std_p) * jax.random.normal(jax.random.PRNGKey(0), (400_000, 3))
+    mc = ppo.gaussian_logp(mean_p, log_std_p, draws, mask) - ppo.gaussian_logp(mean_q, log_std_q, draws, mask)
+    assert kl > 0.5 and abs(float(jnp.mean(mc)) - kl) < 0.01
+    assert float(ppo.gaussian_kl(mean_p, log_std_p, mean_p, log_std_p, mask)[0]) == 0.0
+
+
 def test_learning_rate_anneals_linearly_to_zero():
     cfg = ppo.PPOConfig()
     assert ppo.learning_rate_at(cfg, 0, 100) == 4e-4

@@ -232,10 +232,10 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
                                                       command_resample_prob=0.0), seed=seed)
     scene = None
     try:
-        phys = env.slots[0].phys
         scene = RenderScene(robot, width, height, backend=backend)
-        if phys.nq != scene.model.nq:
-            raise UrmaError(f"visual model has {scene.model.nq} qpos values, the simulation {phys.nq}",
+        nq = len(env.physics_state(0)[0])
+        if nq != scene.model.nq:
+            raise UrmaError(f"visual model has {scene.model.nq} qpos values, the simulation {nq}",
                             path=robot.model_path)
         policy.bind([robot.name], env.J_max, env.F_max)
         frames = []
@@ -244,8 +244,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
         step = 0
 
         def snap():
-            st = phys.state[0]
-            frames.append(scene.frame(st[phys.qpos_i:phys.qpos_i + phys.nq]))
+            frames.append(scene.frame(env.physics_state(0)[0]))
             if progress is not None:
                 progress(len(frames), len(steps_at))
 

@@ -173,6 +173,13 @@ def gaussian_entropy(log_std, mask):
     return jnp.sum(jnp.where(mask, log_std + 0.5 * (1.0 + LOG_2PI), 0.0), axis=-1)
 
 
+def gaussian_kl(mean_p, log_std_p, mean_q, log_std_q, mask):
+    """KL(p || q) of two diagonal Gaussians, closed form, summed over the real joints. [..., J] -> [...]."""
+    per_joint = (log_std_q - log_std_p
+                 + (jnp.exp(2 * log_std_p) + (mean_p - mean_q) ** 2) / (2 * jnp.exp(2 * log_std_q)) - 0.5)
+    return jnp.sum(jnp.where(mask, per_joint, 0.0), axis=-1)
+
+
 def compute_gae(rewards, values, dones, last_value, gamma: float, lam: float):
     """Generalised advantage estimation over ``[T, B]`` arrays.
 
