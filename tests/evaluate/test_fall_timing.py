@@ -1,0 +1,53 @@
+"""scripts/fall_timing.py and urma_cli/evaluate/fall_timing.py: an evaluation's falls placed
+against the command changes of its seeded schedule."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from urma_cli.evaluate.fall_timing import episodes_of, hazard_by_time_since_change, risk_per_change
+
+ROOT = Path(__file__).resolve().parents[2]
+# seed 1, 3 episodes of 1,000 steps: episode 0's command changes at step 245 (|dvy| 1.01),
+# episode 1's first change is at 242, episode 2's at 378 (|dvy| 0.41), 452 (0.72), 996 (0.98)
+ROW = {"robot": "unitree_a1", "seed": 1, "episodes": 3, "seconds": 20.0,
+       "fall_episodes": [{"episode": 0, "step": 300}, {"episode": 1, "step": 100}]}
+
+
+def test_falls_are_placed_against_the_seeded_command_changes():
+    episodes = episodes_of([ROW])
+    assert [e.fell for e in episodes] == [True, True, False] and [e.length for e in episodes] == [300, 100, 1000]
+    h = hazard_by_time_since_change(episodes)
+    # episode 0 fell 54 steps after its change; episode 1 on its first command
+    assert h["first_falls"] == 1 and h["falls"] == [0, 0, 1, 0, 0, 0, 0]
+    assert h["first_steps"] == 245 + 100 + 378 and sum(h["steps"]) == (300 - 245) + (1000 - 378)
+    vy = risk_per_change(episodes, "vy")
+    assert vy["changes"] == [1, 2, 1, 0] and vy["falls"] == [0, 0, 1, 0]
+    # the fall came 55 steps after the change: outside a 50-step window
+    assert risk_per_change(episodes, "vy", window=50)["falls"] == [0, 0, 0, 0]
+    with pytest.raises(ValueError, match="component"):
+        risk_per_change(episodes, "roll")
+
+
+def test_the_script_prints_the_tables_and_draws_them(tmp_path):
+    ev = tmp_path / "ev.json"
+    ev.write_text(json.dumps([ROW]))
+    png = tmp_path / "timing.png"
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "fall_timing.py"), str(ev), "--out", str(png)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert "3 episodes, 2 falls (unitree_a1)" in res.stdout
+    assert "on the first command:  1.383" in res.stdout  # 1 fall in 723 steps
+    assert "|dvy|: 0-0.5  0.0% (0/1), 0.5-1  0.0% (0/2), 1-1.5 100.0% (1/1)" in res.stdout
+    assert png.stat().st_size > 10_000
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"robot": 1}')
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "fall_timing.py"), str(bad)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 1 and "bad.json: not an `urma eval --json` file" in res.stderr
+    assert "Traceback" not in res.stderr

@@ -1,0 +1,119 @@
+"""When policies fall: fall hazard by time since the last command change, and fall risk per
+command change by its size, from ``urma eval --json`` output.
+
+An evaluation's commands come from a schedule fixed by its seed (:func:`.evaluation.command_schedule`),
+so the saved JSON (seed, episodes, seconds, and each fall's episode and step) is enough to
+rebuild, for every policy step an episode lived, how long ago its command last changed. From
+that:
+
+- ``hazard_by_time_since_change``: falls per 1,000 policy steps in bins of steps since the last
+  mid-episode command change (steps still on the episode's first command in their own row);
+- ``risk_per_change``: for every mid-episode change the robot lived through, whether it fell
+  within ``window`` steps (before the next change), in bins of the change's size in one
+  command component.
+
+Measured on the shipped ``pretrained`` policy (docs/results, session 10): the hazard 50-100
+steps after a change is 20-30x that of steps 200 or more after one, and it grows with the
+lateral part of the change.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .evaluation import CHANGE_WINDOW, CONTROL_HZ, command_schedule
+
+TIME_BINS = (0, 25, 50, 75, 100, 150, 200)  # steps since the last change; the last bin is open
+SIZE_BINS = (0.0, 0.5, 1.0, 1.5)       # |delta| of one command component (m/s or rad/s)
+COMPONENTS = {"vx": 0, "vy": 1, "yaw": 2, "xy": None}
+
+
+@dataclass
+class Episode:
+    commands: np.ndarray  # [T, 3] the schedule
+    length: int           # steps lived (the fall step, or T)
+    fell: bool
+
+
+def episodes_of(rows: Iterable[dict]) -> list[Episode]:
+    """Every episode of ``urma eval --json`` rows (one row per robot and run), rebuilt from the
+    row's seed, episode count and length, and its ``fall_episodes``."""
+    out = []
+    for r in rows:
+        for key in ("seed", "episodes", "seconds", "fall_episodes"):
+            if key not in r:
+                raise ValueError(f"not an `urma eval --json` row (no '{key}')")
+        T = max(1, int(round(float(r["seconds"]) * CONTROL_HZ)))
+        sched = command_schedule(int(r["seed"]), int(r["episodes"]), T)
+        ends = {int(f["episode"]): int(f["step"]) for f in r["fall_episodes"]}
+        out += [Episode(sched[e], ends.get(e, T), e in ends) for e in range(int(r["episodes"]))]
+    return out
+
+
+def _changes(c: np.ndarray) -> np.ndarray:
+    """Steps t > 0 at which the command differs from step t - 1."""
+    return np.nonzero(np.any(c[1:] != c[:-1], axis=1))[0] + 1
+
+
+def hazard_by_time_since_change(episodes: Sequence[Episode], bins: Sequence[int] = TIME_BINS) -> dict:
+    """Falls and exposure (policy steps) per bin of steps since the last mid-episode change,
+    and for steps still on the first command: ``{"bins", "falls", "steps", "first_falls",
+    "first_steps"}``. A fall at step L counts in the bin of step L - 1 (its last step)."""
+    edges = np.r_[np.asarray(bins, float), np.inf]
+    falls, steps = np.zeros(len(bins), int), np.zeros(len(bins), int)
+    first_falls = first_steps = 0
+    for ep in episodes:
+        T = len(ep.commands)
+        last = np.full(T, -1)
+        ch = _changes(ep.commands)
+        last[ch] = ch
+        last = np.maximum.accumulate(last)
+        since = np.arange(T) - last
+        lived = slice(0, min(ep.length, T))
+        on_first = last[lived] < 0
+        first_steps += int(on_first.sum())
+        steps += np.histogram(since[lived][~on_first], edges)[0]
+        if ep.fell:
+            s = min(ep.length, T) - 1
+            if last[s] < 0:
+                first_falls += 1
+            else:
+                falls[np.searchsorted(edges, since[s], side="right") - 1] += 1
+    return {"bins": list(bins), "falls": falls.tolist(), "steps": steps.tolist(),
+            "first_falls": first_falls, "first_steps": first_steps}
+
+
+def risk_per_change(episodes: Sequence[Episode], component: str = "xy", window: int = CHANGE_WINDOW,
+                    bins: Sequence[float] = SIZE_BINS) -> dict:
+    """Mid-episode changes lived through and those followed by a fall within ``window`` steps
+    (and before the next change), per bin of the change's size in ``component`` (vx, vy, yaw,
+    or xy: the norm of the velocity part): ``{"bins", "changes", "falls"}``."""
+    if component not in COMPONENTS:
+        raise ValueError(f"unknown component '{component}' (choose from {', '.join(COMPONENTS)})")
+    k = COMPONENTS[component]
+    edges = np.r_[np.asarray(bins, float), np.inf]
+    changes, falls = np.zeros(len(bins), int), np.zeros(len(bins), int)
+    for ep in episodes:
+        c = ep.commands
+        ch = _changes(c)
+        for i, t in enumerate(ch):
+            if t >= ep.length:
+                break
+            d = c[t] - c[t - 1]
+            size = float(np.linalg.norm(d[:2])) if k is None else abs(float(d[k]))
+            b = np.searchsorted(edges, size, side="right") - 1
+            changes[b] += 1
+            nxt = ch[i + 1] if i + 1 < len(ch) else len(c)
+            if ep.fell and t < ep.length <= min(t + window, nxt):
+                falls[b] += 1
+    return {"bins": list(bins), "changes": changes.tolist(), "falls": falls.tolist()}
+
+
+def per_thousand(falls, steps) -> list[float]:
+    return [1000.0 * f / s if s else float("nan") for f, s in zip(falls, steps)]
+
+
+__all__ = ["Episode", "episodes_of", "hazard_by_time_since_change", "risk_per_change", "per_thousand"]
