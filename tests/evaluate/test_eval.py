@@ -223,6 +223,32 @@ def test_falls_are_timed_from_the_last_command_change():
     assert r.summary()["falls_after_command_change"] == 2
 
 
+def test_command_slew_limits_the_command_the_policy_sees(run_dir):
+    """``slew_limited`` moves each component at most rate * dt per step toward the schedule;
+    ``urma eval --command-slew`` feeds that to the policy and records it, while returns and
+    errors stay measured against the schedule's command: a limit that never binds gives the
+    default's numbers exactly, and a binding one changes them. A negative rate is refused."""
+    from urma_cli.evaluate.evaluation import slew_limited
+
+    sched = np.zeros((1, 14, 3))
+    sched[0, 2:, 0] = 1.0
+    sched[0, 2:, 2] = -0.05
+    out = slew_limited(sched, 5.0)  # 0.1 per 20 ms step
+    assert np.allclose(out[0, :, 0], [0, 0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1, 1, 1])
+    assert np.allclose(out[0, 2:, 2], -0.05) and slew_limited(sched, 0.0) is sched
+    base = ["--from", str(run_dir), "--robots", "unitree_go1", "--json", "--episodes", "2", "--seconds", "0.4",
+            "--threads", "1", "--seed", "26"]  # seed 26: episode 0's command changes at step 1 (by 1.3 m/s)
+    plain = json.loads(_invoke("eval", *base).stdout)[0]
+    loose = json.loads(_invoke("eval", *base, "--command-slew", "1000").stdout)[0]
+    tight = json.loads(_invoke("eval", *base, "--command-slew", "0.5").stdout)[0]
+    assert plain["command_slew"] == 0.0 and loose["command_slew"] == 1000.0
+    assert {k: v for k, v in loose.items() if k != "command_slew"} == {k: v for k, v in plain.items()
+                                                                       if k != "command_slew"}
+    assert tight["mean_abs_action"] != plain["mean_abs_action"]
+    res = _invoke("eval", *base, "--command-slew", "-1")
+    assert isinstance(res.exception, UrmaError) and "--command-slew must be >= 0" in str(res.exception)
+
+
 def test_the_fall_interval_is_wilsons():
     from urma_cli.evaluate.evaluation import RobotResult
 

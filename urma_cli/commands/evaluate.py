@@ -116,6 +116,11 @@ def register(app: typer.Typer) -> None:
         episodes: int = typer.Option(4, "--episodes", "-n", help="episodes per robot"),
         seconds: float = typer.Option(20.0, "--seconds", help="episode length cap in seconds (50 policy steps/s)"),
         seed: int = typer.Option(0, "--seed", help="seed of the command schedule and the env"),
+        command_slew: float = typer.Option(
+            0.0, "--command-slew",
+            help="limit how fast the command the policy sees follows the schedule's, per component, in m/s "
+                 "per s (rad/s per s for yaw), as a joystick filter on a robot does; returns and tracking errors "
+                 "are still measured against the schedule's command (default 0: the paper's step changes)"),
         randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
         randomize_only: str | None = typer.Option(
             None, "--randomize-only",
@@ -154,7 +159,7 @@ def register(app: typer.Typer) -> None:
         groups = tuple(dict.fromkeys(g.strip() for g in (randomize_only or "").split(",") if g.strip()))
         randomize = randomize or bool(groups)
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, randomize_groups=groups,
-                         transform=tcfg, threads=threads, backend=backend)
+                         transform=tcfg, threads=threads, backend=backend, command_slew=command_slew)
         comparison = Comparison.build(runs, cfg, robots, exclude, final_penalties=final_penalties)
         cfg, labels, names = comparison.cfg, list(comparison.labels), [x.name for x in comparison.robots]
         summaries: list[dict] = []
@@ -173,7 +178,8 @@ def register(app: typer.Typer) -> None:
         extra = [f"drop {','.join(tcfg.drop)}" if tcfg.drop else "",
                  "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
                  "shuffled descriptions" if shuffle else "",
-                 f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else ""]
+                 f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else "",
+                 f"commands slewed at {command_slew:g}/s" if command_slew > 0 else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))
         else:

@@ -81,6 +81,10 @@ class EvalConfig:
     curriculum_steps: int | None = None   # None: final penalty coefficients
     curriculum_scale: float = 1.0         # the run's TrainConfig.curriculum_scale
     backend: str = "cpu"                  # cpu | mjx | auto (mjx when JAX sees a GPU)
+    # > 0: the command the policy sees moves toward the schedule's at most this fast per
+    # component (m/s^2, rad/s^2), as a joystick filter on a robot would; errors and returns are
+    # still measured against the schedule's command (slew_limited). 0: the paper's step changes
+    command_slew: float = 0.0
 
     @property
     def max_steps(self) -> int:
@@ -91,6 +95,8 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
+        if not (np.isfinite(self.command_slew) and self.command_slew >= 0):
+            raise UrmaError(f"--command-slew must be >= 0 (got {self.command_slew})")
         unknown = [g for g in self.randomize_groups if g not in GROUPS]
         if unknown:
             raise UrmaError(f"--randomize-only: unknown group '{unknown[0]}' (groups: {', '.join(GROUPS)})")
@@ -108,6 +114,20 @@ def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float 
         resample[0] = True
         idx = np.maximum.accumulate(np.where(resample, np.arange(steps), 0))
         out[e] = new[idx]
+    return out
+
+
+def slew_limited(sched: np.ndarray, rate: float, dt: float = 1.0 / CONTROL_HZ) -> np.ndarray:
+    """Schedules ``sched`` [B, T, 3] followed at most ``rate`` per second per component: each
+    step moves at most ``rate * dt`` toward the schedule's value (the first step is the
+    schedule's). ``rate`` 0 returns ``sched`` itself (step changes)."""
+    if rate <= 0:
+        return sched
+    out = np.empty_like(sched)
+    out[:, 0] = sched[:, 0]
+    step = rate * dt
+    for t in range(1, sched.shape[1]):
+        out[:, t] = out[:, t - 1] + np.clip(sched[:, t] - out[:, t - 1], -step, step)
     return out
 
 
@@ -251,6 +271,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     B, T, n = env.num_envs, cfg.max_steps, cfg.episodes
     episode_of_row = np.tile(np.arange(n), len(robots))
     sched = command_schedule(cfg.seed, n, T, cfg.command_resample_prob)[episode_of_row]  # [B, T, 3]
+    # what the policy sees; the env (reward, tracking errors) keeps the schedule's command
+    seen = slew_limited(sched, cfg.command_slew)
     mask = np.asarray(env.joint_mask)
     n_joints = np.maximum(mask.sum(axis=1), 1)
     active = np.ones(B, bool)
@@ -263,7 +285,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     steps = np.zeros(B)
     obs = env.reset()
     env.set_commands(sched[:, 0])
-    obs = with_command(obs, sched[:, 0])
+    obs = with_command(obs, seen[:, 0])
     act = robot_by_robot(policy, env, robots)
     for t in range(T):
         a = act(transform(obs))
@@ -283,9 +305,9 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
             progress(t + 1, T)
         if not active.any():
             break
-        nxt = sched[:, min(t + 1, T - 1)]
-        env.set_commands(nxt)
-        obs = with_command(res.obs, nxt)
+        nxt = min(t + 1, T - 1)
+        env.set_commands(sched[:, nxt])
+        obs = with_command(res.obs, seen[:, nxt])
     if active.any():  # cannot happen with truncation at T; kept for safety
         ret[active] = env.episode_return[active]
         length[active] = steps[active]
@@ -293,7 +315,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     last = np.clip(length.astype(int) - 1, 0, T - 1)
     end_commands = sched[np.arange(B), last]  # [B, 3]
     since_change, change_xy = command_changes(sched, last)
-    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "randomize": cfg.randomize,
+    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "command_slew": cfg.command_slew, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
                 **cfg.transform.describe()}
