@@ -37,13 +37,14 @@ Protocol (choices where SPEC is silent):
 - Metrics per robot, means over its episodes: return (sum of the env's clipped reward),
   episode length (steps), fall rate (fraction of episodes that terminated before the cap) with
   its 95 % Wilson interval (``fall_rate_ci95``: 0 falls in 16 episodes still allows a true rate
-  of up to 19 %) and, for each fall, the episode, the step and the command then
-  (``fall_episodes``: falls cluster at fast commands), with the steps since the last
-  mid-episode command change and its size (``falls_after_command_change``: those within 4 s
-  of one; the shipped policy's falls come 1-3 s after a change, more often the larger it is),
-  xy and yaw tracking errors (per-step
-  ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env, averaged over the episode's steps), mean
-  absolute action (over real joints and steps).
+  of up to 19 %) and, for each fall (``fall_episodes``), the episode, the step, the command then,
+  and the steps since the last mid-episode command change with that change's size
+  (``falls_after_command_change`` counts the falls within 4 s of one: the shipped policy's
+  come 1-1.5 s after a change, more often the larger its lateral part), xy and yaw tracking
+  errors (per-step ``|v_xy - c_xy|`` and ``|w_z - c_z|`` from the env, averaged over the
+  episode's steps), mean absolute action (over real joints and steps).
+- ``command_slew`` (``urma eval --command-slew``): the policy sees the schedule's command
+  rate-limited per component; the env, and so the return and the errors, keep the schedule's.
 """
 
 from __future__ import annotations

@@ -12,9 +12,9 @@ that:
   within ``window`` steps (before the next change), in bins of the change's size in one
   command component.
 
-Measured on the shipped ``pretrained`` policy (docs/results, session 10): the hazard 50-100
-steps after a change is 20-30x that of steps 200 or more after one, and it grows with the
-lateral part of the change.
+Measured on the shipped ``pretrained`` policy (docs/results, session 10; 1,024 episodes): the
+hazard 50-75 steps (1-1.5 s) after a change is 29x that of steps 200 or more after one, and
+the risk per change grows with its lateral part (1.7 % below 0.5 m/s, 10.4 % from 1.5 m/s).
 """
 
 from __future__ import annotations
