@@ -28,7 +28,7 @@ def test_falls_are_placed_against_the_seeded_command_changes():
     assert h["first_steps"] == 245 + 100 + 378 and sum(h["steps"]) == (300 - 245) + (1000 - 378)
     vy = risk_per_change(episodes, "vy")
     assert vy["changes"] == [1, 2, 1, 0] and vy["falls"] == [0, 0, 1, 0]
-    # the fall came 55 steps after the change: outside a 50-step window
+    # its last step was 54 steps after the change: outside a 50-step window
     assert risk_per_change(episodes, "vy", window=50)["falls"] == [0, 0, 0, 0]
     with pytest.raises(ValueError, match="component"):
         risk_per_change(episodes, "roll")
