@@ -17,17 +17,23 @@ from pathlib import Path
 from urma_cli.evaluate.fall_timing import episodes_of, hazard_by_time_since_change, per_thousand, risk_per_change
 
 
-def _load(paths: list[Path]) -> list[dict]:
-    rows = []
+def _load(paths: list[Path]) -> tuple[list[dict], list]:
+    """The rows of every file and their episodes; a file that is not `urma eval --json` output
+    ends the script with one line naming it."""
+    rows, episodes = [], []
     for p in paths:
         try:
             data = json.loads(Path(p).read_text())
         except (OSError, json.JSONDecodeError) as exc:
             sys.exit(f"{p}: cannot read an `urma eval --json` file ({exc})")
-        if not isinstance(data, list):
+        if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
             sys.exit(f"{p}: not an `urma eval --json` file (expected a list of rows)")
+        try:
+            episodes += episodes_of(data)
+        except (ValueError, TypeError, KeyError) as exc:
+            sys.exit(f"{p}: not an `urma eval --json` file ({exc})")
         rows += data
-    return rows
+    return rows, episodes
 
 
 def _bin_labels(bins, unit: str = "") -> list[str]:
@@ -39,13 +45,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("evals", nargs="+", type=Path, help="`urma eval --json` output files")
     ap.add_argument("--out", type=Path, help="PNG to draw the two tables into")
     args = ap.parse_args(argv)
-    rows = _load(args.evals)
-    try:
-        episodes = episodes_of(rows)
-    except ValueError as exc:
-        sys.exit(f"{args.evals[0]}: {exc}")
+    rows, episodes = _load(args.evals)
     falls = sum(e.fell for e in episodes)
-    print(f"{len(episodes)} episodes, {falls} falls ({', '.join(sorted({r['robot'] for r in rows}))})")
+    print(f"{len(episodes)} episodes, {falls} falls ({', '.join(sorted({str(r.get('robot', '?')) for r in rows}))})")
 
     h = hazard_by_time_since_change(episodes)
     rate = per_thousand(h["falls"], h["steps"])

@@ -51,3 +51,9 @@ def test_the_script_prints_the_tables_and_draws_them(tmp_path):
                          capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 1 and "bad.json: not an `urma eval --json` file" in res.stderr
     assert "Traceback" not in res.stderr
+    rowless = tmp_path / "rowless.json"  # a list, but its row has no seed: named, not the first file
+    rowless.write_text('[{"robot": "a1", "episodes": 2}]')
+    res = subprocess.run([sys.executable, str(ROOT / "scripts" / "fall_timing.py"), str(ev), str(rowless)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 1 and "rowless.json: not an `urma eval --json` file" in res.stderr
+    assert "'seed'" in res.stderr and "Traceback" not in res.stderr
