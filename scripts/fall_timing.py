@@ -51,9 +51,9 @@ def main(argv: list[str] | None = None) -> int:
 
     h = hazard_by_time_since_change(episodes)
     rate = per_thousand(h["falls"], h["steps"])
+    first_rate = 1000 * h["first_falls"] / max(h["first_steps"], 1)
     print("\nfalls per 1,000 policy steps, by steps since the last mid-episode command change")
-    print(f"  {'on the first command':>22}: {1000 * h['first_falls'] / max(h['first_steps'], 1):6.3f}"
-          f"  ({h['first_falls']} in {h['first_steps']} steps)")
+    print(f"  {'on the first command':>22}: {first_rate:6.3f}  ({h['first_falls']} in {h['first_steps']} steps)")
     for lab, r, f, s in zip(_bin_labels(h["bins"]), rate, h["falls"], h["steps"]):
         print(f"  {lab:>22}: {r:6.3f}  ({f} in {s} steps)")
 
@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
 
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
         labels = ["first\ncommand"] + [s.replace("-", "-\n") for s in _bin_labels(h["bins"])]
-        a.bar(range(len(labels)), [1000 * h["first_falls"] / max(h["first_steps"], 1)] + rate,
+        a.bar(range(len(labels)), [first_rate] + rate,
               color=["0.6"] + ["tab:red"] * len(rate))
         a.set_xticks(range(len(labels)), labels, fontsize=8)
         a.set_xlabel("policy steps since the last command change (50 per s)")

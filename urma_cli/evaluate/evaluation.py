@@ -208,14 +208,27 @@ class RobotResult:
         }
 
 
+def changed_at(sched: np.ndarray) -> np.ndarray:
+    """Schedules ``sched`` [..., T, 3] -> [..., T] bool: the command differs from the step before
+    (a mid-episode change; never at step 0)."""
+    changed = np.zeros(sched.shape[:-1], bool)
+    changed[..., 1:] = np.any(sched[..., 1:, :] != sched[..., :-1, :], axis=-1)
+    return changed
+
+
+def last_change(sched: np.ndarray) -> np.ndarray:
+    """Schedules ``sched`` [..., T, 3] -> [..., T]: the step of the last mid-episode change at or
+    before each step (-1 while the command is still the first one)."""
+    T = sched.shape[-2]
+    return np.maximum.accumulate(np.where(changed_at(sched), np.arange(T), -1), axis=-1)
+
+
 def command_changes(sched: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For command schedules ``sched`` [B, T, 3] and a step ``last`` [B] of each: the steps since
     the last change at or before it (-1 where the command is still the first one) and the size
     of that change, |delta c_xy| (0 where there was none)."""
-    B, T = sched.shape[:2]
-    changed = np.zeros((B, T), bool)
-    changed[:, 1:] = np.any(sched[:, 1:] != sched[:, :-1], axis=-1)
-    at = np.maximum.accumulate(np.where(changed, np.arange(T), -1), axis=1)[np.arange(B), last]  # [B]
+    B = sched.shape[0]
+    at = last_change(sched)[np.arange(B), last]  # [B]
     since = np.where(at >= 0, last - at, -1)
     i = np.maximum(at, 1)
     size = np.linalg.norm(sched[np.arange(B), i, :2] - sched[np.arange(B), i - 1, :2], axis=-1)

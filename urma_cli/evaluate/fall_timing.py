@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .evaluation import CHANGE_WINDOW, CONTROL_HZ, command_schedule
+from .evaluation import CHANGE_WINDOW, CONTROL_HZ, changed_at, command_schedule, last_change
 
 TIME_BINS = (0, 25, 50, 75, 100, 150, 200)  # steps since the last change; the last bin is open
 SIZE_BINS = (0.0, 0.5, 1.0, 1.5)       # |delta| of one command component (m/s or rad/s)
@@ -53,11 +53,6 @@ def episodes_of(rows: Iterable[dict]) -> list[Episode]:
     return out
 
 
-def _changes(c: np.ndarray) -> np.ndarray:
-    """Steps t > 0 at which the command differs from step t - 1."""
-    return np.nonzero(np.any(c[1:] != c[:-1], axis=1))[0] + 1
-
-
 def hazard_by_time_since_change(episodes: Sequence[Episode], bins: Sequence[int] = TIME_BINS) -> dict:
     """Falls and exposure (policy steps) per bin of steps since the last mid-episode change,
     and for steps still on the first command: ``{"bins", "falls", "steps", "first_falls",
@@ -67,10 +62,7 @@ def hazard_by_time_since_change(episodes: Sequence[Episode], bins: Sequence[int]
     first_falls = first_steps = 0
     for ep in episodes:
         T = len(ep.commands)
-        last = np.full(T, -1)
-        ch = _changes(ep.commands)
-        last[ch] = ch
-        last = np.maximum.accumulate(last)
+        last = last_change(ep.commands)
         since = np.arange(T) - last
         lived = slice(0, min(ep.length, T))
         on_first = last[lived] < 0
@@ -98,7 +90,7 @@ def risk_per_change(episodes: Sequence[Episode], component: str = "xy", window: 
     changes, falls = np.zeros(len(bins), int), np.zeros(len(bins), int)
     for ep in episodes:
         c = ep.commands
-        ch = _changes(c)
+        ch = np.nonzero(changed_at(c))[0]
         for i, t in enumerate(ch):
             if t >= ep.length:
                 break
