@@ -17,7 +17,9 @@
 #
 #   usage: scripts/quadrupeds4_pipeline.sh OUT [BUDGET_MINUTES=120]
 #   env:   URMA="python -m urma_cli" to run a checkout without installing it;
-#          RANDOMIZE_AFTER=N to randomise the PPO phase from N steps per robot
+#          RANDOMIZE_AFTER=N to randomise the PPO phase from N steps per robot;
+#          ACTOR_LIN_VEL=1 to give the teachers' and the student's actors the trunk's linear
+#          velocity (`urma train --actor-lin-vel`)
 set -euo pipefail
 
 out=${1:?usage: $0 OUT [BUDGET_MINUTES]}
@@ -27,6 +29,8 @@ robots=(unitree_a1 unitree_go1 unitree_go2 anymal_c)
 teacher_iterations=${TEACHER_ITERATIONS:-440}
 distill_steps=${DISTILL_STEPS:-400000}
 randomize_after=${RANDOMIZE_AFTER:-20000000}
+obs_flags=()
+if [[ "${ACTOR_LIN_VEL:-0}" == 1 ]]; then obs_flags=(--actor-lin-vel); fi
 
 mkdir -p "$out/runs" "$out/kept"
 start=$(date +%s)
@@ -41,13 +45,13 @@ stamp "start, budget ${budget_min} min"
 teachers=()
 for r in "${robots[@]}"; do
     run_logged "$out/teacher_$r.log" $urma train --robots "$r" --arch single --preset cpu \
-        --max-iterations "$teacher_iterations" --run-dir "$out/runs/teacher_$r" -q
+        --max-iterations "$teacher_iterations" --run-dir "$out/runs/teacher_$r" "${obs_flags[@]}" -q
     teachers+=(--teacher "$out/runs/teacher_$r")
     stamp "teacher $r done"
 done
 
 run_logged "$out/distill.log" $urma distill "${teachers[@]}" --steps "$distill_steps" \
-    --randomize-after "$randomize_after" --run-dir "$out/runs/quads4" -q
+    --randomize-after "$randomize_after" --run-dir "$out/runs/quads4" "${obs_flags[@]}" -q
 stamp "distillation done"
 
 left=$((deadline - $(date +%s) - 90))   # 90 s for the last iteration and its checkpoint

@@ -22,10 +22,11 @@ TINY_ROLLOUT_STEPS = 16
 
 
 def make_tiny_run(root: Path, robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", iterations: int = 2,
-                  train: bool = True, readout: bool = False, contrast: bool = False) -> Path:
+                  train: bool = True, readout: bool = False, contrast: bool = False, lin_vel: bool = False) -> Path:
     """A run folder ``<root>/runs/<...>`` with a checkpoint: ``iterations`` PPO iterations of 4
     envs per robot x 16 steps (``train=False``: the initial parameters, saved without training;
-    ``readout``, ``contrast``: URMA's ``--readout`` and ``--desc-contrast`` variants)."""
+    ``readout``, ``contrast``: URMA's ``--readout`` and ``--desc-contrast`` variants; ``lin_vel``:
+    ``--actor-lin-vel``)."""
     # the trainer loads JAX (about 2.5 s): only test sessions that make a run pay it
     from urma_cli.learn.config import preset_config, with_overrides
     from urma_cli.learn.trainer import Trainer
@@ -34,7 +35,8 @@ def make_tiny_run(root: Path, robots: tuple[str, ...] = ("unitree_go1",), arch: 
     cfg = preset_config("cpu", list(robots), arch)
     cfg = with_overrides(cfg, steps=envs * rollout * iterations, envs_per_robot=envs, rollout_steps=rollout,
                          epochs=1, minibatches=2, env_threads=1, checkpoint_every=10**9,
-                         decoder_readout=readout or None, desc_contrast=contrast or None)
+                         decoder_readout=readout or None, desc_contrast=contrast or None,
+                         actor_lin_vel=lin_vel or None)
     run_dir = root / "runs" / f"20000101-000000-{arch}"
     trainer = Trainer(cfg, run_dir)
     try:
@@ -50,16 +52,16 @@ def make_tiny_run(root: Path, robots: tuple[str, ...] = ("unitree_go1",), arch: 
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory) -> Callable[..., Path]:
     """``tiny_run(robots=("unitree_go1",), arch="urma", iterations=2, train=True, readout=False,
-    contrast=False)``: the run folder of :func:`make_tiny_run` for these arguments, made once per
+    contrast=False, lin_vel=False)``: the run folder of :func:`make_tiny_run` for these arguments, made once per
     session (tests that change a run copy it first)."""
     cache: dict[tuple, Path] = {}
 
     def get(robots: tuple[str, ...] = ("unitree_go1",), arch: str = "urma", iterations: int = 2,
-            train: bool = True, readout: bool = False, contrast: bool = False) -> Path:
-        key = (tuple(robots), arch, iterations, train, readout, contrast)
+            train: bool = True, readout: bool = False, contrast: bool = False, lin_vel: bool = False) -> Path:
+        key = (tuple(robots), arch, iterations, train, readout, contrast, lin_vel)
         if key not in cache:
             root = tmp_path_factory.mktemp(f"{len(cache):02d}-{arch}-{'-'.join(robots)}")
-            cache[key] = make_tiny_run(root, tuple(robots), arch, iterations, train, readout, contrast)
+            cache[key] = make_tiny_run(root, tuple(robots), arch, iterations, train, readout, contrast, lin_vel)
         return cache[key]
 
     return get

@@ -28,7 +28,7 @@ def policy(tiny_run):
 def _check_equivalence(policy, robot, path):
     from urma_cli.evaluate.onnx_export import sample_inputs
 
-    obs, feed = sample_inputs(robot, steps=25, seed=7)
+    obs, feed = sample_inputs(robot, steps=25, seed=7, lin_vel=policy.net.cfg.actor_lin_vel)
     policy.bind([robot.name], obs.joint_obs.shape[1], obs.foot_obs.shape[1])
     ref = policy(obs)[:, :len(robot.joints)]
     sess = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
@@ -82,19 +82,27 @@ def test_export_robot_without_foot_observations(policy, tmp_path):
 
 
 @pytest.mark.slow
-def test_export_readout_and_contrast_variants_match_jax(tiny_run, tmp_path):
-    """URMA's --readout (per-joint readout of the core latent) and --desc-contrast (contrasted
-    description inputs) variants export exactly too."""
+def test_export_readout_contrast_and_lin_vel_variants_match_jax(tiny_run, tmp_path):
+    """URMA's --readout (per-joint readout of the core latent), --desc-contrast (contrasted
+    description inputs) and --actor-lin-vel (an extra lin_vel input) variants export exactly too."""
     from urma_cli.evaluate.onnx_export import export_policy
     from urma_cli.evaluate.policy import Policy
     from urma_cli.evaluate.runs import resolve_run
 
-    pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True, contrast=True)))
+    pol = Policy(resolve_run(tiny_run(("unitree_go1",), iterations=1, readout=True, contrast=True, lin_vel=True)))
     assert "readout" in pol.actor_params
     assert pol.actor_params["joint_encoder"]["desc_in"]["kernel"].shape[0] == 2 * 23  # contrasted input
+    assert pol.net.cfg.actor_lin_vel
     robot = load_robot("unitree_go1")
     rep = export_policy(pol, robot, tmp_path / "ro.onnx")
-    _check_equivalence(pol, robot, rep["onnx"])
+    feed = _check_equivalence(pol, robot, rep["onnx"])
+    assert feed["lin_vel"].shape == (feed["general"].shape[0], 3) and np.abs(feed["lin_vel"]).max() > 0
+    man = load_yaml(rep["manifest"])
+    assert [i["name"] for i in man["policy"]["inputs"]][-1] == "lin_vel"
+    # the graph really reads it: another velocity, another action
+    sess = ort.InferenceSession(str(rep["onnx"]), providers=["CPUExecutionProvider"])
+    moved = sess.run(["action"], {**feed, "lin_vel": feed["lin_vel"] + 1.0})[0]
+    assert np.abs(moved - sess.run(["action"], feed)[0]).max() > 1e-6
 
 
 def test_export_refuses_baselines_and_bad_names(tiny_run, tmp_path):

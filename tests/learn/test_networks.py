@@ -230,3 +230,32 @@ def test_baselines_sized_to_urma_budget_for_any_robot_set(arch):
         net = ActorCritic(cfg, j_max=j_max, num_robots=n)
         count = policy_param_count(jax.eval_shape(net.init, jax.random.key(0), obs))
         assert abs(count - URMA_POLICY_PARAMS) <= 10_000, (j_max, count)
+
+
+@pytest.mark.parametrize("arch", ["urma", "single", "padding"])
+def test_actor_lin_vel_reads_the_trunk_velocity_only_when_asked(arch):
+    """``--actor-lin-vel``: the actor reads the critic's lin_vel columns (and no other critic-only
+    value); without it, the paper's actor does not see the velocity at all."""
+    from urma_cli.env.types import critic_columns
+
+    obs = synthetic_observation(3, 12, 4, seed=4)
+    cg = np.asarray(obs.critic_general).copy()
+    faster = cg.copy()
+    faster[:, critic_columns("lin_vel")] += 0.7
+    higher = cg.copy()
+    higher[:, critic_columns("height")] += 0.3
+    for lin_vel in (False, True):
+        net = ActorCritic(NetworkConfig(arch=arch, actor_lin_vel=lin_vel), j_max=12, num_robots=1)
+        params = _init(net, obs)
+        mean = np.asarray(net.apply(params, obs, method="policy")[0])
+        moved = np.asarray(net.apply(params, obs._replace(critic_general=faster), method="policy")[0])
+        raised = np.asarray(net.apply(params, obs._replace(critic_general=higher), method="policy")[0])
+        np.testing.assert_array_equal(raised, mean)
+        if lin_vel:
+            assert np.abs(moved - mean).max() > 1e-6
+        else:
+            np.testing.assert_array_equal(moved, mean)
+    # three more inputs to the actor's first Dense, nothing else
+    off = ActorCritic(NetworkConfig(arch=arch), j_max=12, num_robots=1)
+    first = {"urma": off.cfg.core[0], "single": off.cfg.single_core[0], "padding": off.cfg.padding_core[0]}[arch]
+    assert policy_param_count(_init(net, obs)) - policy_param_count(_init(off, obs)) == 3 * first

@@ -193,6 +193,30 @@ def test_incomplete_checkpoints_are_ignored(tmp_path):
     assert [p.name for p in list_checkpoints(tmp_path)] == ["ckpt_00000001.json"]
 
 
+def test_actor_lin_vel_is_recorded_resumed_and_read_by_the_policy(tmp_path):
+    """``urma train --actor-lin-vel``: config.yaml records it (train and network), a resumed run
+    keeps it, and the run's policy acts on the trunk velocity of real observations."""
+    from urma_cli.env.types import critic_columns
+    from urma_cli.evaluate.policy import Policy
+    from urma_cli.evaluate.runs import resolve_run
+
+    run = tmp_path / "run"
+    res = _invoke("--robots", "unitree_go2", "--arch", "single", "--run-dir", str(run), "--actor-lin-vel",
+                  "--max-iterations", "1", *SMALL)
+    assert res.exit_code == 0, res.output
+    assert (run / "config.yaml").read_text().count("actor_lin_vel: true") == 2
+    tr = Trainer(load_run_config(run), run, resume=True)
+    assert tr.net_cfg.actor_lin_vel and tr.cfg.actor_lin_vel
+    obs = tr.env.reset()
+    tr.close()
+    pol = Policy(resolve_run(run))
+    assert pol.net.cfg.actor_lin_vel
+    pol.bind(["unitree_go2"], obs.joint_obs.shape[1], obs.foot_obs.shape[1])
+    cg = np.asarray(obs.critic_general).copy()
+    cg[:, critic_columns("lin_vel")] += 0.5
+    assert np.abs(pol(obs._replace(critic_general=cg)) - pol(obs)).max() > 1e-6
+
+
 def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_path):
     """``urma train --command-resample-prob P`` is recorded in config.yaml (train and env), the
     training env draws a new command with that chance per env and step (1: every step, 0:

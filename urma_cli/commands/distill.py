@@ -50,6 +50,9 @@ def register(app: typer.Typer) -> None:
         readout: bool = typer.Option(False, "--readout", help="the student uses URMA's --readout variant"),
         desc_contrast: bool = typer.Option(False, "--desc-contrast",
                                            help="the student uses URMA's --desc-contrast variant"),
+        actor_lin_vel: bool = typer.Option(False, "--actor-lin-vel",
+                                           help="the student's actor also sees the trunk's linear velocity "
+                                                "(`urma train --help`); the teachers need not"),
         preset: str | None = typer.Option(None, "--preset", help="paper | cpu (default: by jax backend)"),
         run_dir: Path | None = typer.Option(None, "--run-dir",
                                             help="run folder (default: runs/<YYYYmmdd-HHMMSS>-urma-distill)"),
@@ -75,7 +78,8 @@ def register(app: typer.Typer) -> None:
         plan = run.new_distill_run(names, steps, ppo_steps, preset, run_dir, envs_per_robot=envs_per_robot,
                                    rollout_steps=rollout_steps, seed=seed, env_threads=threads,
                                    checkpoint_every=checkpoint_every, decoder_readout=readout or None,
-                                   desc_contrast=desc_contrast or None, randomize_after=randomize_after,
+                                   desc_contrast=desc_contrast or None, actor_lin_vel=actor_lin_vel or None,
+                                   randomize_after=randomize_after,
                                    command_resample_prob=command_resample_prob)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():

@@ -67,6 +67,10 @@ def register(app: typer.Typer) -> None:
             None, "--desc-contrast/--no-desc-contrast",
             help="URMA variant (not the paper's): the description encoders also see each joint's (foot's) "
                  "description relative to the robot's others, so mirrored legs are told apart"),
+        actor_lin_vel: bool | None = typer.Option(
+            None, "--actor-lin-vel/--no-actor-lin-vel",
+            help="the actor also sees the trunk's linear velocity (trunk frame, m/s; as legged_gym's actors; "
+                 "the paper's actor does not, its critic does); any arch; on a robot it is a state estimate"),
         init_temperature: float | None = typer.Option(
             None, "--init-temperature", help="URMA attention temperature at step 0 (learnable; paper 1.0; "
                                              "default: the preset's)"),
@@ -115,6 +119,7 @@ def register(app: typer.Typer) -> None:
         else:
             plan = run.new_run(robots, exclude, arch, preset, run_dir, layer_norm=False if no_layer_norm else None,
                                decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
+                               actor_lin_vel=actor_lin_vel,
                                init_temperature=init_temperature, steps=steps, envs_per_robot=envs_per_robot,
                                rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
                                epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,

@@ -16,6 +16,8 @@ Inputs (float32, ``batch`` is dynamic, J/F the robot's joints/feet in ``manifest
 ``foot_desc [batch, F, 10]``  normalised foot descriptions (values in the manifest)
 ``general [batch, 16]``       angular velocity * 0.25 (trunk frame), command (vx, vy, yaw rate),
                               gravity in the trunk frame, the robot's general vector (7)
+``lin_vel [batch, 3]``        only for runs trained with ``--actor-lin-vel``: the trunk's linear
+                              velocity in the trunk frame (m/s), a state estimate on a robot
 
 The foot inputs are absent for robots without foot observations (e.g. silver_badger): their
 foot latent is zero, as in training (all-false foot mask).
@@ -39,7 +41,15 @@ import descriptors
 
 from ..env import MISSING, EnvConfig, MultiRobotEnv
 from ..env.task import AIR_TIME_OBS_CLIP, OBS_SCALES
-from ..env.types import FOOT_DESC_DIM, FOOT_OBS_DIM, GENERAL_DIM, JOINT_DESC_DIM, JOINT_OBS_DIM, general_columns
+from ..env.types import (
+    FOOT_DESC_DIM,
+    FOOT_OBS_DIM,
+    GENERAL_DIM,
+    JOINT_DESC_DIM,
+    JOINT_OBS_DIM,
+    critic_columns,
+    general_columns,
+)
 from ..errors import UrmaError
 from ..yamlio import write_yaml
 
@@ -129,8 +139,9 @@ def _encoder(g: _Graph, p: dict, obs: str, desc: str, latent: int, emb_dim: int,
 
 def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: np.ndarray, sigma_a: float,
                      layer_norm: bool = True, latent_j: int = 64, latent_f: int = 32, emb_dim: int = 4,
-                     doc: str = ""):
-    """ONNX ModelProto of the URMA actor (SPEC §4) for one robot with J joints and F feet."""
+                     doc: str = "", lin_vel: bool = False):
+    """ONNX ModelProto of the URMA actor (SPEC §4) for one robot with J joints and F feet;
+    ``lin_vel``: the actor of an ``--actor-lin-vel`` run (an extra ``lin_vel`` input)."""
     import onnx
     from onnx import TensorProto, helper
 
@@ -147,7 +158,9 @@ def build_urma_graph(actor: dict, J: int, F: int, feet_observed: bool, nominal: 
         zf = g.op("MatMul", ["general", g.const(np.zeros((GENERAL_DIM, latent_f * emb_dim), np.float32), "zero_feet")],
                   "foot_z")
     inputs.append(helper.make_tensor_value_info("general", TensorProto.FLOAT, ["batch", GENERAL_DIM]))
-    x = g.op("Concat", ["general", zj, zf], "core_in", axis=1)
+    if lin_vel:  # networks.actor_general: [general, trunk linear velocity]
+        inputs.append(helper.make_tensor_value_info("lin_vel", TensorProto.FLOAT, ["batch", 3]))
+    x = g.op("Concat", ["general"] + (["lin_vel"] if lin_vel else []) + [zj, zf], "core_in", axis=1)
     x = g.dense(x, p["core_0"], "core_0")
     if layer_norm:
         x = g.layer_norm(x, p["core_ln"], "core_ln")
@@ -208,7 +221,7 @@ def robot_descriptions(robot) -> dict[str, np.ndarray]:
         env.close()
 
 
-def sample_inputs(robot, steps: int = 30, seed: int = 0) -> tuple[Any, dict[str, np.ndarray]]:
+def sample_inputs(robot, steps: int = 30, seed: int = 0, lin_vel: bool = False) -> tuple[Any, dict[str, np.ndarray]]:
     """A batch of real observations of ``robot`` (random actions from a randomised env), as an
     ``Observation`` and as the ONNX input dictionary."""
     env = MultiRobotEnv([robot], EnvConfig(envs_per_robot=4, threads=1), seed=seed)
@@ -219,13 +232,16 @@ def sample_inputs(robot, steps: int = 30, seed: int = 0) -> tuple[Any, dict[str,
             obs = env.step(rng.normal(0, 0.5, (env.num_envs, env.J_max)).astype(np.float32)).obs
     finally:
         env.close()
-    return obs, onnx_inputs(obs, len(robot.joints), len(robot.feet), bool(np.asarray(obs.foot_mask)[:, :].any()))
+    return obs, onnx_inputs(obs, len(robot.joints), len(robot.feet), bool(np.asarray(obs.foot_mask)[:, :].any()),
+                            lin_vel)
 
 
-def onnx_inputs(obs, J: int, F: int, feet_observed: bool) -> dict[str, np.ndarray]:
+def onnx_inputs(obs, J: int, F: int, feet_observed: bool, lin_vel: bool = False) -> dict[str, np.ndarray]:
     feed = {"joint_obs": np.asarray(obs.joint_obs[:, :J], np.float32),
             "joint_desc": np.asarray(obs.joint_desc[:, :J], np.float32),
             "general": np.asarray(obs.general, np.float32)}
+    if lin_vel:
+        feed["lin_vel"] = np.asarray(obs.critic_general[:, critic_columns("lin_vel")], np.float32)
     if feet_observed and F > 0:
         feed["foot_obs"] = np.asarray(obs.foot_obs[:, :F], np.float32)
         feed["foot_desc"] = np.asarray(obs.foot_desc[:, :F], np.float32)
@@ -249,6 +265,9 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
                    {"name": "foot_desc", "shape": ["batch", F, FOOT_DESC_DIM],
                     "content": "descriptions.foot_desc (constant)"}]
     inputs.append({"name": "general", "shape": ["batch", GENERAL_DIM], "content": "observation.general.layout"})
+    if policy.net.cfg.actor_lin_vel:
+        inputs.append({"name": "lin_vel", "shape": ["batch", 3],
+                       "content": "trunk linear velocity (vx, vy, vz) in the trunk frame, m/s (a state estimate)"})
     return {
         "robot": robot.name,
         "display_name": robot.display_name,
@@ -312,7 +331,8 @@ def export_policy(policy, robot, out: Path, verify: bool = True) -> dict[str, An
     ln = bool(policy.cfg.layer_norm)
     doc = f"URMA actor of {policy.run.path} ({policy.run.checkpoint.name}) for {robot.name}; see the manifest YAML."
     model = build_urma_graph(policy.actor_params, J, F, desc["feet_observed"], robot.nominal_qpos,
-                             float(robot.control.sigma_a), layer_norm=ln, doc=doc)
+                             float(robot.control.sigma_a), layer_norm=ln, doc=doc,
+                             lin_vel=policy.net.cfg.actor_lin_vel)
     out.parent.mkdir(parents=True, exist_ok=True)
     onnx.save(model, str(out))
     verification = None
@@ -330,7 +350,7 @@ def verify_export(policy, robot, onnx_path: Path) -> dict[str, Any]:
         import onnxruntime as ort
     except ImportError:
         return {"checked": False, "reason": "onnxruntime is not installed (pip install 'urma[export]')"}
-    obs, feed = sample_inputs(robot)
+    obs, feed = sample_inputs(robot, lin_vel=policy.net.cfg.actor_lin_vel)
     policy.bind([robot.name], obs.joint_obs.shape[1], obs.foot_obs.shape[1])
     ref = policy(obs)[:, :len(robot.joints)]
     sess = ort.InferenceSession(str(onnx_path), providers=["CPUExecutionProvider"])

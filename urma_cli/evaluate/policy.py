@@ -117,6 +117,7 @@ class Policy:
         widths["decoder_readout"] = bool(net_rec.get("decoder_readout", self.cfg.decoder_readout))
         widths["std_head"] = str(net_rec.get("std_head", self.cfg.std_head))
         widths["desc_contrast"] = bool(net_rec.get("desc_contrast", self.cfg.desc_contrast))
+        widths["actor_lin_vel"] = bool(net_rec.get("actor_lin_vel", self.cfg.actor_lin_vel))
         self.net = networks.ActorCritic(networks.NetworkConfig(arch=self.arch, layer_norm=layer_norm, **widths),
                                         j_max=self.j_max, num_robots=len(self.train_robots))
         self.params = load_params(run.checkpoint, meta)

@@ -116,6 +116,7 @@ class TrainConfig:
     decoder_readout: bool = False  # opt-in URMA variant: per-joint readout of the core latent (networks.py)
     std_head: str = "paper"  # URMA's log-std head: "paper" or the opt-in "scaled" (networks.NetworkConfig)
     desc_contrast: bool = False  # opt-in URMA variant: contrasted description inputs (networks.NetworkConfig)
+    actor_lin_vel: bool = False  # opt-in, any arch: the actor also sees the trunk velocity (networks.actor_general)
     curriculum_scale: float = 1.0  # multiplies each robot's penalty-ramp length T (rewards.yaml)
     randomize_after: int = 0  # steps per robot without domain randomisation, noise and dropout first
     randomize_ramp: int = 0  # then steps per robot over which the ranges widen from 0 to 1 (0 = at once)

@@ -55,6 +55,8 @@ import flax.linen as nn
 import jax
 import jax.numpy as jnp
 
+from ..env.types import critic_columns
+
 ARCHS = ("urma", "multi_head", "padding", "single")
 STD_HEADS = ("paper", "scaled")
 
@@ -90,6 +92,9 @@ class NetworkConfig:
     # [d_j, (d_j - mean_R d) / (std_R d + 0.1)], the robot's joints' (feet's) mean and spread per
     # value (see contrast_descriptions)
     desc_contrast: bool = False
+    # opt-in, every arch (``urma train --actor-lin-vel``): the actor also reads the trunk's linear
+    # velocity in its own frame, the critic's ``lin_vel`` block (see actor_general)
+    actor_lin_vel: bool = False
     # baselines
     head_width: int = 256  # multi-head: per-group encoder width
     head_decoder: int = 104  # multi-head: per-group decoder width
@@ -116,12 +121,27 @@ def _norm(x, on: bool, name: str | None = None):
     return nn.LayerNorm(epsilon=1e-6, name=name)(x) if on else x
 
 
-def flat_obs(obs, critic: bool = False) -> jnp.ndarray:
-    """Zero-padded flat observation of the baselines: joints, feet, general (critic: 20)."""
+def actor_general(obs, lin_vel: bool = False) -> jnp.ndarray:
+    """The actor's general input: ``obs.general`` [B, 16], with ``lin_vel`` followed by the trunk's
+    linear velocity in the trunk frame [B, 3] (m/s, the critic's ``lin_vel`` columns).
+
+    Why an option: the paper's actor does not see it (the critic does), and the shipped
+    quadruped policy falls mostly 1-1.5 s after the command reverses sideways (docs/results,
+    session 10), when it cannot tell how fast its trunk is still sliding. legged_gym's actors
+    read it; on a robot it is a state estimate. It carries no observation noise and is never
+    dropped (the critic's copy has neither)."""
+    if not lin_vel:
+        return obs.general
+    return jnp.concatenate([obs.general, obs.critic_general[:, critic_columns("lin_vel")]], axis=-1)
+
+
+def flat_obs(obs, critic: bool = False, lin_vel: bool = False) -> jnp.ndarray:
+    """Zero-padded flat observation of the baselines: joints, feet, general (critic: 20; an actor
+    with ``lin_vel``: 19, see :func:`actor_general`)."""
     B = obs.joint_obs.shape[0]
     jo = jnp.where(obs.joint_mask[..., None], obs.joint_obs, 0.0).reshape(B, -1)
     fo = jnp.where(obs.foot_mask[..., None], obs.foot_obs, 0.0).reshape(B, -1)
-    g = obs.critic_general if critic else obs.general
+    g = obs.critic_general if critic else actor_general(obs, lin_vel)
     return jnp.concatenate([jo, fo, g], axis=-1)
 
 
@@ -215,7 +235,7 @@ class URMAActor(nn.Module):
     def __call__(self, obs, desc_index=None):
         c = self.cfg
         (zj, emb_j, tau_j), (zf, _, tau_f) = _encoders(c, obs, desc_index)
-        x = jnp.concatenate([obs.general, zj, zf], axis=-1)
+        x = jnp.concatenate([actor_general(obs, c.actor_lin_vel), zj, zf], axis=-1)
         for i, w in enumerate(c.core):
             x = _dense(w, f"core_{i}")(x)
             if i == 0:
@@ -287,7 +307,7 @@ class MultiHeadNet(nn.Module):
     @nn.compact
     def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
-        x = flat_obs(obs, self.critic)
+        x = flat_obs(obs, self.critic, c.actor_lin_vel)
         out_dim = 1 if self.critic else self.j_max
         out_init = VALUE_OUT_INIT if self.critic else MEAN_OUT_INIT
         group = jnp.clip(obs.morph_group, 0, NUM_MORPH_GROUPS - 1)
@@ -319,7 +339,7 @@ class PaddingNet(nn.Module):
     def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
         onehot = jax.nn.one_hot(obs.robot_id, self.num_robots)
-        x = jnp.concatenate([flat_obs(obs, self.critic), onehot], axis=-1)
+        x = jnp.concatenate([flat_obs(obs, self.critic, c.actor_lin_vel), onehot], axis=-1)
         return _mlp_policy_or_value(self, x, c.padding_core, c.layer_norm, self.j_max, self.critic)
 
 
@@ -333,8 +353,8 @@ class SingleNet(nn.Module):
     @nn.compact
     def __call__(self, obs, desc_index=None):  # no description input: desc_index is unused
         c = self.cfg
-        return _mlp_policy_or_value(self, flat_obs(obs, self.critic), c.single_core, c.layer_norm, self.j_max,
-                                    self.critic)
+        x = flat_obs(obs, self.critic, c.actor_lin_vel)
+        return _mlp_policy_or_value(self, x, c.single_core, c.layer_norm, self.j_max, self.critic)
 
 
 class ActorCritic(nn.Module):

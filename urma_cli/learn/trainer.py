@@ -215,7 +215,8 @@ class Trainer:
                                                                      init_temperature=cfg.init_temperature,
                                                                      decoder_readout=cfg.decoder_readout,
                                                                      std_head=cfg.std_head,
-                                                                     desc_contrast=cfg.desc_contrast),
+                                                                     desc_contrast=cfg.desc_contrast,
+                                                                     actor_lin_vel=cfg.actor_lin_vel),
                                               sample, self.j_max, len(self.robots))
         self.net = networks.ActorCritic(self.net_cfg, j_max=self.j_max, num_robots=len(self.robots))
         init_key, self.key = jax.random.split(self.key)
@@ -311,7 +312,8 @@ class Trainer:
                         "num_robots": len(self.robots), "policy_params": self.policy_params,
                         "head_width": self.net_cfg.head_width, "padding_core": list(self.net_cfg.padding_core),
                         "layer_norm": self.net_cfg.layer_norm, "decoder_readout": self.net_cfg.decoder_readout,
-                        "std_head": self.net_cfg.std_head, "desc_contrast": self.net_cfg.desc_contrast},
+                        "std_head": self.net_cfg.std_head, "desc_contrast": self.net_cfg.desc_contrast,
+                        "actor_lin_vel": self.net_cfg.actor_lin_vel},
         }
 
     def save(self) -> Path | None:
