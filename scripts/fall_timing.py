@@ -14,6 +14,7 @@ import json
 import sys
 from pathlib import Path
 
+from urma_cli.evaluate.evaluation import CHANGE_WINDOW_S
 from urma_cli.evaluate.fall_timing import episodes_of, hazard_by_time_since_change, per_thousand, risk_per_change
 
 
@@ -58,7 +59,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  {lab:>22}: {r:6.3f}  ({f} in {s} steps)")
 
     risks = {c: risk_per_change(episodes, c) for c in ("vx", "vy", "yaw")}
-    print("\nfalls within 4 s of a mid-episode change (before the next), by the change's size per component")
+    print(f"\nfalls within {CHANGE_WINDOW_S:g} s of a mid-episode change (before the next), by the change's size "
+          "per component")
     for c, r in risks.items():
         cells = [f"{lab} {100 * f / n:4.1f}% ({f}/{n})" if n else f"{lab} -" for lab, f, n in
                  zip(_bin_labels(r["bins"]), r["falls"], r["changes"])]
@@ -83,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
             b.bar([x + (i - 1) * width for x in range(len(pct))], pct, width, label=f"|d{c}|")
         b.set_xticks(range(len(r["bins"])), _bin_labels(r["bins"]))
         b.set_xlabel("size of the change in one component (m/s, rad/s)")
-        b.set_ylabel("% of changes followed by a fall within 4 s")
+        b.set_ylabel(f"% of changes followed by a fall within {CHANGE_WINDOW_S:g} s")
         b.set_title("risk per command change")
         b.legend()
         fig.suptitle(f"{len(episodes)} episodes, {falls} falls: " + ", ".join(str(p.name) for p in args.evals)[:90],

@@ -72,13 +72,17 @@ def results_table(summaries: list[dict], runs: list[str]) -> Table:
 
 def falls_after_change_line(summaries: list[dict], runs: list[str]) -> str:
     """"falls within 4 s after a command change: ROBOT k of n, ..." over the rows that fell
-    ("" when none did); with --compare each robot is tagged with its run's letter."""
+    ("" when none did); with --compare each robot is tagged with its run's letter. The window is
+    evaluation.CHANGE_WINDOW (steps), printed in seconds."""
+    from ..evaluate.evaluation import CHANGE_WINDOW_S  # loads the env: only once an evaluation ran
+
     parts = []
     for s in summaries:
         if s.get("falls") and s.get("falls_after_command_change") is not None:
             tag = f" ({_label(runs.index(s['run']))})" if len(runs) > 1 and s["run"] in runs else ""
             parts.append(f"{s['robot']}{tag} {s['falls_after_command_change']} of {s['falls']}")
-    return ("falls within 4 s after a mid-episode command change: " + ", ".join(parts)) if parts else ""
+    return (f"falls within {CHANGE_WINDOW_S:g} s after a mid-episode command change: " + ", ".join(parts)
+            if parts else "")
 
 
 def _delta(d: float, key: str) -> str:

@@ -100,8 +100,9 @@ def register(app: typer.Typer) -> None:
                               f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
                 trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
                 console.print("penalty curriculum: " + (
-                    f"continues at the parent's {record['curriculum_offset']} steps/robot" if curriculum == "continue"
-                    else "restarts at zero (the targets' own ramp)"), highlight=False)
+                    f"continues at the parent's {record['curriculum_offset']} steps/robot"
+                    if record["curriculum"] == "continue" else "restarts at zero (the targets' own ramp)"),
+                    highlight=False)
                 console.print("domain randomisation: " + (  # (the MJX trainer randomises throughout)
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),

@@ -143,6 +143,7 @@ def with_command(obs, command: np.ndarray):
 
 
 CHANGE_WINDOW = 200  # steps (4 s): "after a command change" in RobotResult.falls_after_command_change
+CHANGE_WINDOW_S = CHANGE_WINDOW / CONTROL_HZ  # the same window in seconds, as the reports print it
 
 
 @dataclass
