@@ -241,7 +241,7 @@ def test_command_slew_limits_the_command_the_policy_sees(run_dir):
     plain = json.loads(_invoke("eval", *base).stdout)[0]
     loose = json.loads(_invoke("eval", *base, "--command-slew", "1000").stdout)[0]
     tight = json.loads(_invoke("eval", *base, "--command-slew", "0.5").stdout)[0]
-    assert plain["command_slew"] == 0.0 and loose["command_slew"] == 1000.0
+    assert plain["command_slew"] == 0.0 and loose["command_slew"] == 1000.0 and plain["command_resample_prob"] == 0.002
     assert {k: v for k, v in loose.items() if k != "command_slew"} == {k: v for k, v in plain.items()
                                                                        if k != "command_slew"}
     assert tight["mean_abs_action"] != plain["mean_abs_action"]

@@ -34,6 +34,17 @@ def test_falls_are_placed_against_the_seeded_command_changes():
         risk_per_change(episodes, "roll")
 
 
+def test_the_schedule_follows_the_rows_resampling_chance():
+    """A row that records ``command_resample_prob`` (urma eval --json does) is rebuilt with it;
+    an older row without it with eval's 0.002."""
+    assert [len(e.commands) for e in episodes_of([ROW])] == [1000] * 3
+    never = episodes_of([{**ROW, "command_resample_prob": 0.0}])
+    assert all((e.commands == e.commands[0]).all() for e in never)  # one command per episode
+    explicit = episodes_of([{**ROW, "command_resample_prob": 0.002}])
+    assert all((a.commands == b.commands).all() for a, b in zip(explicit, episodes_of([ROW])))
+    assert hazard_by_time_since_change(never)["first_falls"] == 2
+
+
 def test_the_script_prints_the_tables_and_draws_them(tmp_path):
     ev = tmp_path / "ev.json"
     ev.write_text(json.dumps([ROW]))

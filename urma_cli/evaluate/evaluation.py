@@ -330,7 +330,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     last = np.clip(length.astype(int) - 1, 0, T - 1)
     end_commands = sched[np.arange(B), last]  # [B, 3]
     since_change, change_xy = command_changes(sched, last)
-    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "command_slew": cfg.command_slew, "randomize": cfg.randomize,
+    settings = {"seed": cfg.seed, "seconds": cfg.seconds, "command_resample_prob": cfg.command_resample_prob,
+                "command_slew": cfg.command_slew, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
                 **cfg.transform.describe()}

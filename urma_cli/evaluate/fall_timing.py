@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .evaluation import CHANGE_WINDOW, CONTROL_HZ, changed_at, command_schedule, last_change
+from .evaluation import CHANGE_WINDOW, CONTROL_HZ, EvalConfig, changed_at, command_schedule, last_change
 
 TIME_BINS = (0, 25, 50, 75, 100, 150, 200)  # steps since the last change; the last bin is open
 SIZE_BINS = (0.0, 0.5, 1.0, 1.5)       # |delta| of one command component (m/s or rad/s)
@@ -40,14 +40,16 @@ class Episode:
 
 def episodes_of(rows: Iterable[dict]) -> list[Episode]:
     """Every episode of ``urma eval --json`` rows (one row per robot and run), rebuilt from the
-    row's seed, episode count and length, and its ``fall_episodes``."""
+    row's seed, episode count, length and command resampling chance (rows written before it was
+    recorded used EvalConfig's 0.002), and its ``fall_episodes``."""
     out = []
     for r in rows:
         for key in ("seed", "episodes", "seconds", "fall_episodes"):
             if key not in r:
                 raise ValueError(f"not an `urma eval --json` row (no '{key}')")
         T = max(1, int(round(float(r["seconds"]) * CONTROL_HZ)))
-        sched = command_schedule(int(r["seed"]), int(r["episodes"]), T)
+        sched = command_schedule(int(r["seed"]), int(r["episodes"]), T,
+                                 float(r.get("command_resample_prob", EvalConfig.command_resample_prob)))
         ends = {int(f["episode"]): int(f["step"]) for f in r["fall_episodes"]}
         out += [Episode(sched[e], ends.get(e, T), e in ends) for e in range(int(r["episodes"]))]
     return out
