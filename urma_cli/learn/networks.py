@@ -127,9 +127,10 @@ def actor_general(obs, lin_vel: bool = False) -> jnp.ndarray:
 
     Why an option: the paper's actor does not see it (the critic does), and the shipped
     quadruped policy falls mostly 1-1.5 s after the command reverses sideways (docs/results,
-    session 10), when it cannot tell how fast its trunk is still sliding. legged_gym's actors
-    read it; on a robot it is a state estimate. It carries no observation noise and is never
-    dropped (the critic's copy has neither)."""
+    session 10), when it cannot tell how fast its trunk is still sliding; the pipeline rerun with
+    it fell as often (session 11). legged_gym's actors read it; on a robot it is a state
+    estimate. It carries no observation noise and is never dropped (the critic's copy has
+    neither)."""
     if not lin_vel:
         return obs.general
     return jnp.concatenate([obs.general, obs.critic_general[:, critic_columns("lin_vel")]], axis=-1)
