@@ -157,3 +157,37 @@ def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_p
             assert load_yaml(tmp_path / mode / "config.yaml")["finetune"]["curriculum"] == mode
         finally:
             trainer.close()
+
+
+@pytest.mark.parametrize("arch", ["urma", "single"])
+def test_init_std_resets_the_exploration_noise_and_keeps_the_mean(tiny_run, arch, tmp_path):
+    """--init-std: every joint of the target starts at that action std, the parent's mean action
+    is unchanged, the record says so; the parent's own std is kept without it."""
+    from urma_cli.evaluate.finetune import plan_finetune, start_finetune
+    from urma_cli.evaluate.policy import load_params
+    from urma_cli.evaluate.runs import resolve_run
+
+    src = resolve_run(tiny_run(("unitree_go1",), arch, train=False))
+    small = dict(steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    target = ["unitree_go1"] if arch == "single" else ["unitree_a1"]
+    runs = {}
+    for std in (None, 0.6):
+        cfg, rec = plan_finetune(src, target, init_std=std, **small)
+        trainer = start_finetune(src, cfg, rec, tmp_path / f"ft_{arch}_{std}")
+        try:
+            obs = trainer.obs
+            mean, log_std, _, _ = trainer.net.apply(trainer.state.params, obs)
+            pmean, plog_std, _, _ = trainer.net.apply(load_params(src.checkpoint), obs)
+            runs[std] = (np.asarray(mean), np.asarray(log_std), np.asarray(pmean), np.asarray(plog_std),
+                         np.asarray(obs.joint_mask, bool))
+            assert load_yaml(tmp_path / f"ft_{arch}_{std}" / "config.yaml")["finetune"]["init_std"] == std
+        finally:
+            trainer.close()
+    mean, log_std, pmean, plog_std, mask = runs[0.6]
+    np.testing.assert_allclose(mean, pmean, atol=1e-6)
+    np.testing.assert_allclose(np.exp(log_std[mask]), 0.6, rtol=1e-5)
+    assert not np.allclose(np.exp(plog_std[mask]), 0.6, rtol=1e-2)  # the parent's std was another
+    mean, log_std, pmean, plog_std, mask = runs[None]
+    np.testing.assert_allclose(log_std, plog_std, atol=1e-6)
+    with pytest.raises(UrmaError, match="--init-std"):
+        plan_finetune(src, target, init_std=5.0, **small)

@@ -174,3 +174,39 @@ def test_no_command_writes_into_a_shipped_run(pretrained_env, args, monkeypatch,
 def test_help_of_from_mentions_pretrained(command):
     res = _invoke(command, "--help")
     assert res.exit_code == 0 and "pretrained:NAME" in res.output
+
+
+def _checkout_shipped() -> list[str]:
+    from urma_cli.paths import _data_dir
+
+    root = _data_dir("pretrained")
+    return sorted(p.name for p in root.iterdir() if (p / "pretrained.yaml").is_file()) if root.is_dir() else []
+
+
+@pytest.mark.parametrize("name", _checkout_shipped())
+def test_every_shipped_run_loads_and_acts_on_its_robots(name, monkeypatch):
+    """The runs in the package's pretrained/ folder (not a temporary one): the checkpoint verifies
+    and fits its network, pretrained.yaml agrees with it, and the deterministic action on a reset
+    observation of each of its robots is finite and not all zero."""
+    import numpy as np
+
+    from urma_cli.env import EnvConfig, MultiRobotEnv
+    from urma_cli.evaluate.policy import Policy
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.registry import resolve_robot_set
+
+    monkeypatch.delenv("URMA_PRETRAINED_DIR", raising=False)
+    run = resolve_run(Path(f"pretrained:{name}"))
+    policy = Policy(run)
+    card = load_yaml(run.path / "pretrained.yaml")
+    assert card["name"] == name and card["checkpoint"] == run.checkpoint.name
+    assert list(card["robots"]) == policy.train_robots and card["steps_per_robot"] == policy.steps_per_robot
+    robots = resolve_robot_set(",".join(policy.train_robots))
+    env = MultiRobotEnv(robots, EnvConfig.evaluation(envs_per_robot=1, threads=1))
+    try:
+        obs = env.reset()
+        policy.bind(policy.train_robots, env.J_max, env.F_max)
+        action = policy(obs)
+    finally:
+        env.close()
+    assert np.isfinite(action).all() and (np.abs(action).sum(axis=1) > 0).all()

@@ -19,6 +19,8 @@ HELP = """Fine-tune a run on target robots with the learning rate divided by 3 (
 
 A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count (--curriculum restart ramps the penalties in again from zero, as a run from scratch does: for a target the parent falls on, the tracking reward is then not buried under full penalties), and so does the randomisation schedule: a parent trained with domain randomisation is fine-tuned with it from the first step; a parent not yet randomised (the shipped `pretrained` never was) is fine-tuned without it for what is left of its randomize_after; --randomize-after N says otherwise (0: randomised from the start).
 
+The action std starts at the parent's (small for a converged parent, which also keeps the KL-adaptive learning rate small); --init-std S resets it to S on every joint, the mean kept. For a target the parent falls on, --curriculum restart --init-std 1 is the measured recipe (docs/results, session 12: on silver_badger it walks within 1M steps where the parent's std falls).
+
 Default budget: 20M steps per robot for the paper preset (as in the paper), 1M steps per robot for the cpu preset (about 500 iterations of 32 envs x 64 steps; tens of minutes for one robot on two cores). The new config.yaml records the parent (run, checkpoint, robots, steps) and both learning rates; `urma train --resume` is not the way to continue it, `urma finetune --resume --run-dir DIR` is.
 
 Targets outside the training set: URMA just works (zero-shot start). multi_head and single runs are fine-tuned with observations padded to the parent's joint/foot counts; the padding baseline is refused unless the targets are exactly its training robots (its one-hot robot id has no entry for a new robot).
@@ -56,6 +58,11 @@ def register(app: typer.Typer) -> None:
         curriculum: str = typer.Option("continue", "--curriculum",
                                        help="penalty curriculum: continue (at the parent's steps) | restart (ramp "
                                             "in again from zero)"),
+        init_std: float | None = typer.Option(
+            None, "--init-std",
+            help="start every joint's action std at this value (action units; a run from scratch starts at 1), "
+                 "the parent's mean kept: more exploration and, under the KL-adaptive learning rate, larger steps "
+                 "(default: the parent's std)"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -86,7 +93,8 @@ def register(app: typer.Typer) -> None:
                 parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
                                                                            highlight=False))
                 targets = [r.name for r in resolve_robot_set(target)]
-                cfg, record = plan_finetune(parent, targets, steps, curriculum, envs_per_robot=envs_per_robot,
+                cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=init_std,
+                                            envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
@@ -103,6 +111,8 @@ def register(app: typer.Typer) -> None:
                     f"continues at the parent's {record['curriculum_offset']} steps/robot"
                     if record["curriculum"] == "continue" else "restarts at zero (the targets' own ramp)"),
                     highlight=False)
+                if record["init_std"] is not None:
+                    console.print(f"action std: reset to {record['init_std']:g} on every joint", highlight=False)
                 console.print("domain randomisation: " + (  # (the MJX trainer randomises throughout)
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),

@@ -20,6 +20,13 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   ``randomize_after`` (``urma finetune --randomize-after N`` says otherwise). Comparing a
   randomised fine-tune with an unrandomised run from scratch (the cpu preset's first 3M steps)
   is unfair to the fine-tune: session 8 measured it (docs/results).
+- The action std is the parent's (a converged parent's is small: 0.22 for the shipped
+  quadruped policy) unless ``init_std`` (``urma finetune --init-std S``) resets every joint's
+  std to ``S`` with the mean untouched. With the KL-adaptive learning rate of the cpu preset a
+  small std also means small steps (the KL of a mean change grows as 1/std^2); on silver_badger,
+  where the shipped policy falls at once, ``--init-std 1 --curriculum restart`` walked within
+  the 1M-step budget where the parent's std did not (docs/results, session 12). Off by default:
+  the paper's fine-tuning changes only the learning rate.
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
   for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
   cores), so a CPU fine-tune finishes in a sitting.
@@ -50,7 +57,7 @@ import numpy as np
 
 from ..env.factory import resolve_backend
 from ..errors import UrmaError
-from ..learn import distributed, ppo
+from ..learn import distributed, networks, ppo
 from ..learn.checkpoint import load_checkpoint, read_meta
 from ..learn.config import TrainConfig, validate
 from ..learn.jax_trainer import MjxTrainer
@@ -62,6 +69,7 @@ from .runs import RunInfo, refuse_pretrained_output
 LR_DIVISOR = 3.0
 CURRICULA = ("continue", "restart")
 DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
+INIT_STD_RANGE = (0.01, 2.0)  # networks.LOG_STD_MAX is log 2
 
 
 def default_finetune_dir(arch: str, root: Path | str = "runs") -> Path:
@@ -107,9 +115,10 @@ class FinetuneEnv:
 
 
 def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = "continue",
-                  **overrides):
+                  init_std: float | None = None, **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
-    ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero."""
+    ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero;
+    ``init_std``: the action std every joint starts with (None: the parent's)."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
@@ -118,6 +127,9 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         raise UrmaError("--target names no robot")
     if curriculum not in CURRICULA:
         raise UrmaError(f"unknown --curriculum {curriculum!r} (choose {' or '.join(CURRICULA)})")
+    if init_std is not None and not (INIT_STD_RANGE[0] <= init_std <= INIT_STD_RANGE[1]):
+        raise UrmaError(f"--init-std {init_std:g} is outside [{INIT_STD_RANGE[0]:g}, {INIT_STD_RANGE[1]:g}] "
+                        "(the action std in action units; a run from scratch starts at 1)")
     if arch == "padding":
         if sorted(targets) != sorted(parent_robots):
             raise UrmaError(f"the padding baseline's one-hot robot id covers its {len(parent_robots)} training robots "
@@ -155,6 +167,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "curriculum": curriculum,
         "curriculum_offset": parent_steps if curriculum == "continue" else 0,
         "randomize_after": int(cfg.randomize_after),
+        "init_std": None if init_std is None else float(init_std),
     }
     if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
         record["parent_pretrained"] = parent.pretrained
@@ -212,7 +225,10 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
     trainer = _make_trainer(cfg, run_dir, record, False, backend or run_backend(parent.config))
     try:
         state, _ = load_checkpoint(parent.checkpoint, trainer.state)
-        trainer.state = ppo.TrainState(state.params, trainer.optimizer.init(state.params))
+        params = state.params
+        if record.get("init_std") is not None:  # exploration reset: the mean stays the parent's
+            params = networks.reset_action_std(params, record["init_std"])
+        trainer.state = ppo.TrainState(params, trainer.optimizer.init(params))
         if getattr(trainer, "mesh", None) is not None:  # MjxTrainer: parameters replicated over its devices
 
             trainer.state = distributed.put_replicated(trainer.state, trainer.mesh)

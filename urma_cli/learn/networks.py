@@ -47,6 +47,7 @@ tests/learn/test_networks.py):
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -442,3 +443,22 @@ def count_params(tree) -> int:
 def policy_param_count(params) -> int:
     """Parameters of the actor only (the paper's "policy network parameters")."""
     return count_params(params["params"]["actor"])
+
+
+def reset_action_std(params, std: float):
+    """``params`` with the actor's exploration noise set to ``std`` on every joint, the mean
+    untouched (``urma finetune --init-std``). URMA's log-std head (a Dense on g_omega(d_j)) gets
+    a zero kernel and the bias log(std); the baselines' free log-std vectors are filled with
+    log(std). Returns a new tree; ``params`` is not changed."""
+    if not (std > 0 and LOG_STD_MIN < math.log(std) <= LOG_STD_MAX):
+        raise ValueError(f"std {std} outside ({math.exp(LOG_STD_MIN):.0e}, {math.exp(LOG_STD_MAX):g}]")
+    actor = dict(params["params"]["actor"])
+    value = jnp.float32(math.log(std))
+    if isinstance(actor.get("log_std"), dict):  # URMA: Dense(1) on the description latent
+        head = actor["log_std"]
+        actor["log_std"] = {"kernel": jnp.zeros_like(head["kernel"]), "bias": jnp.full_like(head["bias"], value)}
+    elif "log_std" in actor:
+        actor["log_std"] = jnp.full_like(actor["log_std"], value)
+    else:
+        raise ValueError("the actor has no log-std parameters")
+    return {**params, "params": {**params["params"], "actor": actor}}
