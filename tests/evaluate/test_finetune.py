@@ -159,35 +159,39 @@ def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_p
             trainer.close()
 
 
-@pytest.mark.parametrize("arch", ["urma", "single"])
-def test_init_std_resets_the_exploration_noise_and_keeps_the_mean(tiny_run, arch, tmp_path):
+
+def test_init_std_resets_the_exploration_noise_and_keeps_the_mean(parent, tmp_path):
     """--init-std: every joint of the target starts at that action std, the parent's mean action
-    is unchanged, the record says so; the parent's own std is kept without it."""
+    is unchanged and the record says so (without it the parameters are the parent's: above)."""
     from urma_cli.evaluate.finetune import plan_finetune, start_finetune
     from urma_cli.evaluate.policy import load_params
-    from urma_cli.evaluate.runs import resolve_run
 
-    src = resolve_run(tiny_run(("unitree_go1",), arch, train=False))
     small = dict(steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
-    target = ["unitree_go1"] if arch == "single" else ["unitree_a1"]
-    runs = {}
-    for std in (None, 0.6):
-        cfg, rec = plan_finetune(src, target, init_std=std, **small)
-        trainer = start_finetune(src, cfg, rec, tmp_path / f"ft_{arch}_{std}")
-        try:
-            obs = trainer.obs
-            mean, log_std, _, _ = trainer.net.apply(trainer.state.params, obs)
-            pmean, plog_std, _, _ = trainer.net.apply(load_params(src.checkpoint), obs)
-            runs[std] = (np.asarray(mean), np.asarray(log_std), np.asarray(pmean), np.asarray(plog_std),
-                         np.asarray(obs.joint_mask, bool))
-            assert load_yaml(tmp_path / f"ft_{arch}_{std}" / "config.yaml")["finetune"]["init_std"] == std
-        finally:
-            trainer.close()
-    mean, log_std, pmean, plog_std, mask = runs[0.6]
-    np.testing.assert_allclose(mean, pmean, atol=1e-6)
-    np.testing.assert_allclose(np.exp(log_std[mask]), 0.6, rtol=1e-5)
-    assert not np.allclose(np.exp(plog_std[mask]), 0.6, rtol=1e-2)  # the parent's std was another
-    mean, log_std, pmean, plog_std, mask = runs[None]
-    np.testing.assert_allclose(log_std, plog_std, atol=1e-6)
+    cfg, rec = plan_finetune(parent, ["unitree_a1"], init_std=0.6, **small)
+    trainer = start_finetune(parent, cfg, rec, tmp_path / "ft")
+    try:
+        obs, mask = trainer.obs, np.asarray(trainer.obs.joint_mask, bool)
+        mean, log_std, _, _ = trainer.net.apply(trainer.state.params, obs)
+        pmean, plog_std, _, _ = trainer.net.apply(load_params(parent.checkpoint), obs)
+    finally:
+        trainer.close()
+    np.testing.assert_allclose(np.asarray(mean), np.asarray(pmean), atol=1e-6)
+    np.testing.assert_allclose(np.exp(np.asarray(log_std)[mask]), 0.6, rtol=1e-5)
+    assert not np.allclose(np.exp(np.asarray(plog_std)[mask]), 0.6, rtol=1e-2)  # the parent's std was another
+    assert load_yaml(tmp_path / "ft" / "config.yaml")["finetune"]["init_std"] == 0.6
     with pytest.raises(UrmaError, match="--init-std"):
-        plan_finetune(src, target, init_std=5.0, **small)
+        plan_finetune(parent, ["unitree_a1"], init_std=5.0, **small)
+
+
+def test_init_std_fills_the_baselines_log_std_vector(tiny_run):
+    from urma_cli.evaluate.policy import Policy, zero_observation
+    from urma_cli.evaluate.runs import resolve_run
+    from urma_cli.learn.networks import reset_action_std
+
+    # (the single-robot run of tests/learn/test_distill.py: made once per session)
+    policy = Policy(resolve_run(tiny_run(("unitree_a1",), "single", iterations=2)))
+    obs = zero_observation(2, policy.j_max, policy.f_max)
+    mean, _, _, _ = policy.net.apply(policy.params, obs)
+    new_mean, log_std, _, _ = policy.net.apply(reset_action_std(policy.params, 0.3), obs)
+    np.testing.assert_allclose(np.asarray(new_mean), np.asarray(mean))
+    np.testing.assert_allclose(np.exp(np.asarray(log_std)), 0.3, rtol=1e-5)

@@ -48,7 +48,7 @@ tests/learn/test_networks.py):
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -454,7 +454,7 @@ def reset_action_std(params, std: float):
         raise ValueError(f"std {std} outside ({math.exp(LOG_STD_MIN):.0e}, {math.exp(LOG_STD_MAX):g}]")
     actor = dict(params["params"]["actor"])
     value = jnp.float32(math.log(std))
-    if isinstance(actor.get("log_std"), dict):  # URMA: Dense(1) on the description latent
+    if isinstance(actor.get("log_std"), Mapping):  # URMA: Dense(1) on the description latent
         head = actor["log_std"]
         actor["log_std"] = {"kernel": jnp.zeros_like(head["kernel"]), "bias": jnp.full_like(head["bias"], value)}
     elif "log_std" in actor:
