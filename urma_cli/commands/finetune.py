@@ -113,6 +113,10 @@ def register(app: typer.Typer) -> None:
                     highlight=False)
                 if record["init_std"] is not None:
                     console.print(f"action std: reset to {record['init_std']:g} on every joint", highlight=False)
+                elif unseen:
+                    console.print("[dim]hint: if the source run falls on these robots, --curriculum restart "
+                                  "--init-std 1 is the recipe measured to walk (docs/results, session 12)[/]",
+                                  highlight=False)
                 console.print("domain randomisation: " + (  # (the MJX trainer randomises throughout)
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),
