@@ -159,7 +159,6 @@ def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_p
             trainer.close()
 
 
-
 def test_init_std_resets_the_exploration_noise_and_keeps_the_mean(parent, tmp_path):
     """--init-std: every joint of the target starts at that action std, the parent's mean action
     is unchanged and the record says so (without it the parameters are the parent's: above)."""
