@@ -1,6 +1,7 @@
 """`urma finetune` on real registry robots: lr exactly a third of the source run's, the new run
-folder records its parent and starts from its parameters, the newest run is the default, and
-the padding baseline is refused on robots outside its one-hot."""
+folder records its parent and starts from its parameters, the newest run is the default, a
+target new to the parent gets the restarted curriculum and action std 1 unless told otherwise,
+and the padding baseline is refused on robots outside its one-hot."""
 
 from __future__ import annotations
 
@@ -44,13 +45,30 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert cfg.robots == ("unitree_a1",) and cfg.steps == DEFAULT_STEPS["cpu"]
     assert rec["unseen_targets"] == ["unitree_a1"] and rec["parent_robots"] == ["unitree_go1"]
     assert rec["parent_learning_rate"] == src.ppo.learning_rate
+    # a target new to the source run gets the measured recipe by default ...
+    assert (rec["curriculum"], rec["curriculum_offset"], rec["init_std"]) == ("restart", 0, 1.0)
+    assert rec["auto"] == ["curriculum", "init_std"]
+    # ... one it trained on the paper's fine-tuning; both choices can be given explicitly
+    _, own = plan_finetune(parent, ["unitree_go1"])
+    assert (own["curriculum"], own["init_std"], own["unseen_targets"]) == ("continue", None, [])
+    assert own["curriculum_offset"] == own["parent_steps_per_robot"]
+    _, mine = plan_finetune(parent, ["unitree_a1"], curriculum="continue", init_std=None)
+    assert (mine["curriculum"], mine["init_std"], mine["auto"]) == ("continue", None, [])
+    with pytest.raises(UrmaError, match="--init-std 'wide'"):
+        plan_finetune(parent, ["unitree_a1"], init_std="wide")
+    from urma_cli.commands.finetune import parse_init_std
+
+    assert [parse_init_std(t) for t in ("auto", "Parent", "0.5")] == ["auto", None, 0.5]
+    with pytest.raises(UrmaError, match="--init-std 'one'"):
+        parse_init_std("one")
 
 
 def test_finetune_starts_from_the_parent_parameters(parent, tmp_path):
     from urma_cli.evaluate.finetune import plan_finetune, start_finetune
     from urma_cli.evaluate.policy import load_params
 
-    cfg, rec = plan_finetune(parent, ["unitree_a1"], steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    cfg, rec = plan_finetune(parent, ["unitree_a1"], steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1,
+                             init_std=None)  # (the parent's std: every parameter the parent's)
     trainer = start_finetune(parent, cfg, rec, tmp_path / "ft")
     try:
         want = load_params(parent.checkpoint)
@@ -70,9 +88,13 @@ def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatc
     res = _invoke("finetune", "--target", "unitree_a1", "--run-dir", str(out), *SMALL)
     assert res.exit_code == 0, res.output
     assert "using the newest run" in res.stdout and "/ 3 =" in res.stdout
-    assert "penalty curriculum: continues at the parent's" in res.stdout
+    auto = "(auto: a target is new to the source run)"  # unitree_a1: the parent trained on unitree_go1
+    text = " ".join(res.stdout.split())  # (rich wraps long lines at the runner's 80 columns)
+    assert f"penalty curriculum: restarts at zero (the targets' own ramp) {auto}" in text
+    assert f"action std: reset to 1 on every joint {auto}" in text
     conf = load_yaml(out / "config.yaml")
     ft, train = conf["finetune"], conf["train"]
+    assert (ft["curriculum"], ft["init_std"], ft["auto"]) == ("restart", 1.0, ["curriculum", "init_std"])
     assert ft["parent_run"] == str(parent.path.resolve()) and ft["parent_checkpoint"] == parent.checkpoint.name
     assert train["robots"] == ["unitree_a1"] and train["steps"] == 64
     assert train["ppo"]["learning_rate"] == pytest.approx(ft["parent_learning_rate"] / 3, rel=1e-5)
@@ -135,8 +157,8 @@ def test_finetuning_continues_the_parents_randomisation_schedule(parent, tmp_pat
 
 
 def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_path):
-    """By default the fine-tune's penalties start where the parent's stopped (the env is told
-    the parent's steps per robot); --curriculum restart starts them at zero, as from scratch."""
+    """--curriculum continue: the fine-tune's penalties start where the parent's stopped (the
+    env is told the parent's steps per robot); restart starts them at zero, as from scratch."""
     from urma_cli.evaluate.finetune import plan_finetune, start_finetune
     from urma_cli.evaluate.runs import resolve_run
 

@@ -17,9 +17,9 @@ console = Console()
 
 HELP = """Fine-tune a run on target robots with the learning rate divided by 3 (paper §4.3).
 
-A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The reward curriculum continues at the parent's step count (--curriculum restart ramps the penalties in again from zero, as a run from scratch does: for a target the parent falls on, the tracking reward is then not buried under full penalties), and so does the randomisation schedule: a parent trained with domain randomisation is fine-tuned with it from the first step; a parent not yet randomised (the shipped `pretrained` never was) is fine-tuned without it for what is left of its randomize_after; --randomize-after N says otherwise (0: randomised from the start).
+A new run folder starts from the run's newest checkpoint and trains only on the targets with the source run's learning rate divided by 3 (annealed linearly to 0 over the fine-tuning budget; Adam moments fresh). The randomisation schedule continues: a parent trained with domain randomisation is fine-tuned with it from the first step; a parent not yet randomised (the shipped `pretrained` never was) is fine-tuned without it for what is left of its randomize_after; --randomize-after N says otherwise (0: randomised from the start).
 
-The action std starts at the parent's (small for a converged parent, which also keeps the KL-adaptive learning rate small); --init-std S resets it to S on every joint, the mean kept. For a target the parent falls on, --curriculum restart --init-std 1 is the measured recipe (docs/results, session 12: on silver_badger it walks within 1M steps where the parent's std falls).
+Targets the source run trained on (the paper's fine-tuning): the reward curriculum continues at the parent's step count and the action std starts at the parent's. A target new to the source run (the parent usually falls on it): --curriculum restart ramps the penalties in again from zero, as a run from scratch does, and --init-std 1 resets every joint's action std to 1 with the parent's mean kept (a converged parent's std is small, and under the KL-adaptive learning rate so are its steps). That recipe walked on both held-out quadrupeds within 1M steps, 0 falls in 16 episodes, where the parent's std fell and training from scratch with the same budget stood still (docs/results, sessions 12-13). Both options default to auto, which picks by this rule; give them to choose yourself (--init-std parent keeps the parent's std).
 
 Default budget: 20M steps per robot for the paper preset (as in the paper), 1M steps per robot for the cpu preset (about 500 iterations of 32 envs x 64 steps; tens of minutes for one robot on two cores). The new config.yaml records the parent (run, checkpoint, robots, steps) and both learning rates; `urma train --resume` is not the way to continue it, `urma finetune --resume --run-dir DIR` is.
 
@@ -28,6 +28,17 @@ Targets outside the training set: URMA just works (zero-shot start). multi_head 
 --backend cpu trains with the MuJoCo C engine, --backend mjx with the fully jitted MJX trainer (as `urma train --backend`); the default is the source run's backend (the fine-tuning run's own with --resume). On mjx a multi_head/single parent needs targets with exactly its joint and foot counts (observations cannot be padded inside the jitted step).
 
 Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the fine-tuning run is written under runs/)."""
+
+
+def parse_init_std(text: str) -> float | str | None:
+    """``--init-std``: a number, ``parent`` (None: the parent's std) or ``auto``."""
+    word = text.strip().lower()
+    if word in ("auto", "parent"):
+        return None if word == "parent" else "auto"
+    try:
+        return float(word)
+    except ValueError:
+        raise UrmaError(f"--init-std {text!r}: give a number (an action std, e.g. 1), parent or auto") from None
 
 
 def register(app: typer.Typer) -> None:
@@ -55,14 +66,15 @@ def register(app: typer.Typer) -> None:
             None, "--randomize-after",
             help="fine-tuning steps per robot before domain randomisation, noise and dropout start (default: "
                  "what is left of the parent's; 0 for a randomised parent; the mjx backend always randomises)"),
-        curriculum: str = typer.Option("continue", "--curriculum",
+        curriculum: str = typer.Option("auto", "--curriculum",
                                        help="penalty curriculum: continue (at the parent's steps) | restart (ramp "
-                                            "in again from zero)"),
-        init_std: float | None = typer.Option(
-            None, "--init-std",
-            help="start every joint's action std at this value (action units; a run from scratch starts at 1), "
-                 "the parent's mean kept: more exploration and, under the KL-adaptive learning rate, larger steps "
-                 "(default: the parent's std)"),
+                                            "in again from zero) | auto (restart when a target is new to the "
+                                            "source run, else continue)"),
+        init_std: str = typer.Option(
+            "auto", "--init-std", metavar="S|parent|auto",
+            help="start every joint's action std at S (action units; a run from scratch starts at 1), the "
+                 "parent's mean kept: more exploration and, under the KL-adaptive learning rate, larger steps; "
+                 "parent: the parent's std; auto: 1 when a target is new to the source run, else parent"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -93,7 +105,7 @@ def register(app: typer.Typer) -> None:
                 parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
                                                                            highlight=False))
                 targets = [r.name for r in resolve_robot_set(target)]
-                cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=init_std,
+                cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=parse_init_std(init_std),
                                             envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after)
@@ -107,16 +119,16 @@ def register(app: typer.Typer) -> None:
                 console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
                               f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
                 trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
+                why = {k: " (auto: " + ("a target is new to the source run" if unseen else
+                                        "the source run trained on every target") + ")"
+                       if k in record["auto"] else "" for k in ("curriculum", "init_std")}
                 console.print("penalty curriculum: " + (
                     f"continues at the parent's {record['curriculum_offset']} steps/robot"
-                    if record["curriculum"] == "continue" else "restarts at zero (the targets' own ramp)"),
-                    highlight=False)
-                if record["init_std"] is not None:
-                    console.print(f"action std: reset to {record['init_std']:g} on every joint", highlight=False)
-                elif unseen:
-                    console.print("[dim]hint: if the source run falls on these robots, --curriculum restart "
-                                  "--init-std 1 is the recipe measured to walk (docs/results, session 12)[/]",
-                                  highlight=False)
+                    if record["curriculum"] == "continue" else "restarts at zero (the targets' own ramp)")
+                    + why["curriculum"], highlight=False)
+                console.print("action std: " + ("the parent's" if record["init_std"] is None else
+                                                f"reset to {record['init_std']:g} on every joint") + why["init_std"],
+                              highlight=False)
                 console.print("domain randomisation: " + (  # (the MJX trainer randomises throughout)
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),

@@ -7,26 +7,31 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   fresh (they were estimated on the parent's batch of robots) and the step counter of the new
   run starts at 0, so its learning rate anneals linearly from ``lr_parent / 3`` to 0 over the
   fine-tuning budget (the paper's "learning rate divided by 3").
-- The reward curriculum continues where the parent stopped (``curriculum="continue"``, the
-  default): the env is told ``parent steps per robot + fine-tuning steps``, so a converged
-  policy keeps its final penalty coefficients instead of restarting the penalty ramp at zero.
-  ``curriculum="restart"`` (``urma finetune --curriculum restart``) ramps the penalties in
-  again from zero over the targets' own ramp, as a run from scratch does: for a target the
-  parent never saw, on which the parent falls at once, the tracking reward then is not buried
-  under full penalties while the policy adapts (docs/results, session 9, measures both).
+- Two choices depend on whether the source run saw the targets (``"auto"``, the default of
+  both): on robots it trained on, the paper's fine-tuning (only the learning rate changes);
+  when a target is new to it, the recipe measured to walk on the two held-out quadrupeds
+  (``--curriculum restart --init-std 1``; docs/results, sessions 12-13: silver_badger and
+  honey_badger walk within 1M steps, 0 falls in 16 episodes, where the parent's std falls and
+  training from scratch with the same budget stands still). Either can be given explicitly.
+- The reward curriculum continues where the parent stopped (``curriculum="continue"``): the
+  env is told ``parent steps per robot + fine-tuning steps``, so a converged policy keeps its
+  final penalty coefficients instead of restarting the penalty ramp at zero.
+  ``curriculum="restart"`` ramps the penalties in again from zero over the targets' own ramp,
+  as a run from scratch does: for a target the parent never saw, on which the parent falls at
+  once, the tracking reward then is not buried under full penalties while the policy adapts
+  (docs/results, session 9, measures both).
 - So does the randomisation schedule: a parent trained with randomisation is fine-tuned with
   it from the first step; a parent that was not yet randomised (its ``randomize_after`` not
   reached, e.g. the shipped quadruped policy) is fine-tuned without it for what is left of its
   ``randomize_after`` (``urma finetune --randomize-after N`` says otherwise). Comparing a
   randomised fine-tune with an unrandomised run from scratch (the cpu preset's first 3M steps)
   is unfair to the fine-tune: session 8 measured it (docs/results).
-- The action std is the parent's (a converged parent's is small: 0.22 for the shipped
-  quadruped policy) unless ``init_std`` (``urma finetune --init-std S``) resets every joint's
-  std to ``S`` with the mean untouched. With the KL-adaptive learning rate of the cpu preset a
-  small std also means small steps (the KL of a mean change grows as 1/std^2); on silver_badger,
-  where the shipped policy falls at once, ``--init-std 1 --curriculum restart`` walked within
-  the 1M-step budget where the parent's std did not (docs/results, session 12). Off by default:
-  the paper's fine-tuning changes only the learning rate.
+- The action std is the parent's (``init_std=None``; a converged parent's is small: 0.22 for
+  the shipped quadruped policy), or ``init_std`` (``urma finetune --init-std S``) resets every
+  joint's std to ``S`` with the mean untouched. With the KL-adaptive learning rate of the cpu
+  preset a small std also means small steps (the KL of a mean change grows as 1/std^2). On the
+  parent's own robots the reset costs falls (0.5 on the four shipped quadrupeds: 63 falls in
+  512 episodes against 41 without, session 12), hence only for new targets by default.
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
   for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
   cores), so a CPU fine-tune finishes in a sitting.
@@ -68,6 +73,9 @@ from .runs import RunInfo, refuse_pretrained_output
 
 LR_DIVISOR = 3.0
 CURRICULA = ("continue", "restart")
+AUTO = "auto"  # curriculum / init_std: decided by whether the source run saw the targets
+UNSEEN_CURRICULUM = "restart"  # the measured recipe for targets new to the source run
+UNSEEN_INIT_STD = 1.0
 DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
 INIT_STD_RANGE = (0.01, 2.0)  # networks.LOG_STD_MAX is log 2
 
@@ -114,19 +122,31 @@ class FinetuneEnv:
         self.inner.close()
 
 
-def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = "continue",
-                  init_std: float | None = None, **overrides):
+def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = AUTO,
+                  init_std: float | str | None = AUTO, **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
     ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero;
-    ``init_std``: the action std every joint starts with (None: the parent's)."""
+    ``init_std``: the action std every joint starts with (None: the parent's). ``"auto"`` (both
+    defaults): ``restart`` and ``UNSEEN_INIT_STD`` when a target is new to the source run, else
+    ``continue`` and the parent's std; the record's ``auto`` lists what was so decided."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
     parent_robots = list(meta.get("robots", pcfg.robots))
     if not targets:
         raise UrmaError("--target names no robot")
+    unseen = [t for t in targets if t not in parent_robots]
+    auto = []  # what followed from unseen
+    if curriculum == AUTO:
+        curriculum = UNSEEN_CURRICULUM if unseen else "continue"
+        auto.append("curriculum")
+    if init_std == AUTO:
+        init_std = UNSEEN_INIT_STD if unseen else None
+        auto.append("init_std")
+    elif isinstance(init_std, str):
+        raise UrmaError(f"--init-std {init_std!r}: give a number, {AUTO} or parent")
     if curriculum not in CURRICULA:
-        raise UrmaError(f"unknown --curriculum {curriculum!r} (choose {' or '.join(CURRICULA)})")
+        raise UrmaError(f"unknown --curriculum {curriculum!r} (choose {AUTO}, {' or '.join(CURRICULA)})")
     if init_std is not None and not (INIT_STD_RANGE[0] <= init_std <= INIT_STD_RANGE[1]):
         raise UrmaError(f"--init-std {init_std:g} is outside [{INIT_STD_RANGE[0]:g}, {INIT_STD_RANGE[1]:g}] "
                         "(the action std in action units; a run from scratch starts at 1)")
@@ -159,7 +179,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "learning_rate_divisor": LR_DIVISOR,
         "learning_rate": lr,
         "targets": list(targets),
-        "unseen_targets": [t for t in targets if t not in parent_robots],
+        "unseen_targets": unseen,
         "j_max": int(meta.get("j_max", 0)),
         "f_max": int(meta.get("f_max", 1)),
         "arch": arch,
@@ -168,6 +188,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "curriculum_offset": parent_steps if curriculum == "continue" else 0,
         "randomize_after": int(cfg.randomize_after),
         "init_std": None if init_std is None else float(init_std),
+        "auto": auto,  # which of curriculum / init_std followed from unseen_targets
     }
     if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
         record["parent_pretrained"] = parent.pretrained
