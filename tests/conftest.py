@@ -12,10 +12,40 @@ Tests slower than about 15 s on the project's 2-core machine are marked ``slow``
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+
+# XLA's CPU runtime without Eigen's thread pool, set before JAX is first imported: the tests
+# run in two processes on two cores (README: `python -m pytest -q -n 2`), and each process's
+# pool of spinning threads then takes the other's core. Measured on the whole suite with -n 2,
+# quiet 2-core machine: 772 s against 933 s with the pool (1,505 CPU-s against 1,782). The
+# tests' arrays are tiny, so one thread loses nothing. Inherited by the CLI subprocesses;
+# a user's `urma train` is not affected.
+if "xla_cpu_multi_thread_eigen" not in os.environ.get("XLA_FLAGS", ""):
+    os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " --xla_cpu_multi_thread_eigen=false").strip()
+
+# A persistent XLA compilation cache for this pytest run only (a fresh temporary folder,
+# removed at the end), set before JAX is first imported: the many trainers of the same tiny
+# config compile once (tests/evaluate/test_finetune.py: 0.88x the time without it, measured
+# side by side). pytest-xdist's workers and the CLI subprocesses the tests start inherit the
+# variable, so they share the folder. A JAX_COMPILATION_CACHE_DIR already set is kept.
+if "JAX_COMPILATION_CACHE_DIR" not in os.environ:
+    _JAX_CACHE: str | None = tempfile.mkdtemp(prefix="urma-test-xla-cache-")
+    os.environ["JAX_COMPILATION_CACHE_DIR"] = _JAX_CACHE
+    os.environ.setdefault("JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS", "0")
+else:
+    _JAX_CACHE = None
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if _JAX_CACHE is not None:
+        shutil.rmtree(_JAX_CACHE, ignore_errors=True)
+
 
 TINY_ENVS_PER_ROBOT = 4
 TINY_ROLLOUT_STEPS = 16
@@ -65,3 +95,12 @@ def tiny_run(tmp_path_factory) -> Callable[..., Path]:
         return cache[key]
 
     return get
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Files with ``slow`` tests first (each in its collected order): with ``-n 2 --dist
+    loadfile`` (the README's test command) a worker takes a whole file, so the longest files
+    start first and the short ones fill in at the end, instead of one long file running alone
+    at the end."""
+    slow_files = {item.path for item in items if item.get_closest_marker("slow")}
+    items.sort(key=lambda item: item.path not in slow_files)  # (sort is stable)

@@ -238,8 +238,9 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     assert res.exit_code == 0, res.output  # a resume may change it: config.yaml records the new value
     assert load_run_config(run).command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (
         run / "config.yaml").read_text()
-    cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=1,
-                         minibatches=1, command_resample_prob=0.0)
+    # (SMALL's sizes: the learner compiled for the CLI runs above is reused)
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=2,
+                         minibatches=2, command_resample_prob=0.0)
     tr = Trainer(cfg, tmp_path / "never")
     before = tr.env.command.copy()
     tr.train(max_iterations=1)

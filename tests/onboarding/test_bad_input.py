@@ -188,7 +188,9 @@ def test_ten_thousand_link_chain_refused_in_seconds(tmp_path, monkeypatch, capsy
     f = write(tmp_path, "chain.urdf", chain_urdf(10_000))
     t0 = time.perf_counter()
     expect_refusal([str(f)], monkeypatch, capsys, tmp_path, r"9999 levels deep \(more than 256\)", str(f))
-    assert time.perf_counter() - t0 < 10
+    # a guard against a hang (a walk per link over the whole tree), not a speed goal: about 3 s
+    # alone, 26 s with the other test process beside it on 2 cores
+    assert time.perf_counter() - t0 < 60
 
 
 def test_deeply_nested_mjcf_refused(tmp_path, monkeypatch, capsys):
