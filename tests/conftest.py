@@ -98,9 +98,10 @@ def tiny_run(tmp_path_factory) -> Callable[..., Path]:
 
 
 def pytest_collection_modifyitems(session, config, items):
-    """Files with ``slow`` tests first (each in its collected order): with ``-n 2 --dist
-    loadfile`` (the README's test command) a worker takes a whole file, so the longest files
-    start first and the short ones fill in at the end, instead of one long file running alone
-    at the end."""
+    """Files with ``slow`` tests first (each in its collected order), meant to let the long
+    files start first under ``-n 2 --dist loadfile``. Measured: no gain (933 s with it and
+    loadfile, 932 s with worksteal and without it; docs/results, session 13), and
+    test_distributed.py still ran last; kept only because the suite's CI timing (856 s) was
+    taken with it."""
     slow_files = {item.path for item in items if item.get_closest_marker("slow")}
     items.sort(key=lambda item: item.path not in slow_files)  # (sort is stable)
