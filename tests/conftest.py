@@ -29,6 +29,11 @@ import pytest
 if "xla_cpu_multi_thread_eigen" not in os.environ.get("XLA_FLAGS", ""):
     os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " --xla_cpu_multi_thread_eigen=false").strip()
 
+# OpenBLAS on one thread (as urma_cli/__init__.py sets it), before the test modules import NumPy:
+# beside a busy process on two cores (as the tests' two processes are) its spinning threads made
+# the network initialisation's QR decompositions 300x slower (a tiny run folder: 44 s against 18 s).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 # A persistent XLA compilation cache for this pytest run only (a fresh temporary folder,
 # removed at the end), set before JAX is first imported: the many trainers of the same tiny
 # config compile once (tests/evaluate/test_finetune.py: 0.88x the time without it, measured
@@ -95,13 +100,3 @@ def tiny_run(tmp_path_factory) -> Callable[..., Path]:
         return cache[key]
 
     return get
-
-
-def pytest_collection_modifyitems(session, config, items):
-    """Files with ``slow`` tests first (each in its collected order), meant to let the long
-    files start first under ``-n 2 --dist loadfile``. Measured: no gain (933 s with it and
-    loadfile, 932 s with worksteal and without it; docs/results, session 13), and
-    test_distributed.py still ran last; kept only because the suite's CI timing (856 s) was
-    taken with it."""
-    slow_files = {item.path for item in items if item.get_closest_marker("slow")}
-    items.sort(key=lambda item: item.path not in slow_files)  # (sort is stable)

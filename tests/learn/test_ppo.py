@@ -4,6 +4,7 @@ annealing, and PPO improving the return of a toy point-mass task within seconds.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import jax
 import jax.numpy as jnp
@@ -106,38 +107,50 @@ class PointMass:
         return self.obs(), reward, trunc, final
 
 
-def test_ppo_improves_toy_return():
-    cfg = ppo.PPOConfig(epochs=4, minibatches=4, learning_rate=5e-4)
+def _toy_rollout(env, obs, state, act, value, cfg, key, T=40):
+    """``T`` steps of ``env`` with the policy's sampled actions: (PPO batch, next obs, key, the
+    rollout's mean per-step reward); the value of the truncated episodes' final states is
+    bootstrapped into their last reward."""
+    bufs = {k: [] for k in ("obs", "a", "logp", "v", "r", "d")}
+    raw = []
+    for _ in range(T):
+        key, k = jax.random.split(key)
+        a, logp, v = (np.asarray(x) for x in act(state.params, obs, k))
+        nobs, r, trunc, final = env.step(a)
+        raw.append(float(r.mean()))
+        r = r + cfg.gamma * np.where(trunc, np.asarray(value(state.params, final)), 0.0)
+        for name, x in zip(bufs, (obs, a, logp, v, r, trunc)):
+            bufs[name].append(x)
+        obs = nobs
+    stack = lambda xs: jnp.asarray(np.stack(xs))  # noqa: E731
+    adv, ret = ppo.compute_gae(stack(bufs["r"]), stack(bufs["v"]), stack(bufs["d"]),
+                               value(state.params, obs), cfg.gamma, cfg.gae_lambda)
+    flat = lambda x: x.reshape((-1,) + x.shape[2:])  # noqa: E731
+    o = jax.tree_util.tree_map(lambda *xs, flat=flat: flat(jnp.asarray(np.stack(xs))), *bufs["obs"])
+    batch = ppo.Batch(o, flat(stack(bufs["a"])), flat(stack(bufs["logp"])), flat(adv), flat(ret),
+                      flat(stack(bufs["v"])))
+    return batch, obs, key, float(np.mean(raw))
+
+
+def _toy_learner(cfg):
     env = PointMass(64, seed=0)
     net = make_network("single", PointMass.J, 1)
     obs = env.obs()
     params = jax.jit(net.init)(jax.random.key(0), obs)
     opt = ppo.make_optimizer(cfg)
     state = ppo.TrainState(params, opt.init(params))
+    return env, net, obs, opt, state
+
+
+def test_ppo_improves_toy_return():
+    cfg = ppo.PPOConfig(epochs=4, minibatches=4, learning_rate=5e-4)
+    env, net, obs, opt, state = _toy_learner(cfg)
     act, value, update = ppo.make_act_fn(net), ppo.make_value_fn(net), ppo.make_update_fn(net, opt, cfg)
     key = jax.random.key(1)
-    T = 40
     returns = []
     for _ in range(14):
-        bufs = {k: [] for k in ("obs", "a", "logp", "v", "r", "d")}
-        raw = []
-        for _ in range(T):
-            key, k = jax.random.split(key)
-            a, logp, v = (np.asarray(x) for x in act(state.params, obs, k))
-            nobs, r, trunc, final = env.step(a)
-            raw.append(float(r.mean()))
-            r = r + cfg.gamma * np.where(trunc, np.asarray(value(state.params, final)), 0.0)
-            for name, x in zip(bufs, (obs, a, logp, v, r, trunc)):
-                bufs[name].append(x)
-            obs = nobs
-        returns.append(float(np.mean(raw)))
-        stack = lambda xs: jnp.asarray(np.stack(xs))  # noqa: E731
-        adv, ret = ppo.compute_gae(stack(bufs["r"]), stack(bufs["v"]), stack(bufs["d"]),
-                                   value(state.params, obs), cfg.gamma, cfg.gae_lambda)
-        flat = lambda x: x.reshape((-1,) + x.shape[2:])  # noqa: E731
-        o = jax.tree_util.tree_map(lambda *xs, flat=flat: flat(jnp.asarray(np.stack(xs))), *bufs["obs"])
-        batch = ppo.Batch(o, flat(stack(bufs["a"])), flat(stack(bufs["logp"])), flat(adv), flat(ret),
-                          flat(stack(bufs["v"])))
+        batch, obs, key, mean_reward = _toy_rollout(env, obs, state, act, value, cfg, key)
+        returns.append(mean_reward)
         key, k = jax.random.split(key)
         state, metrics = update(state, batch, cfg.learning_rate, k)
         metrics = jax.device_get(metrics)
@@ -148,13 +161,25 @@ def test_ppo_improves_toy_return():
                             "explained_variance", "action_std", "learning_rate", "grad_norm"}
 
 
+def test_kl_early_stop_skips_the_rest_of_the_update():
+    """KL early stop: the first minibatch step (KL 0 before it) is taken; the second sees the
+    policy's KL to the rollout's above ``target_kl`` (any real step exceeds 1e-7 here), so it
+    and the two steps after it are skipped, and Adam's step count stays at 1 (4 without the stop)."""
+    cfg = ppo.PPOConfig(epochs=2, minibatches=2, learning_rate=4e-4, target_kl=1e-7)
+    env, net, obs, opt, state = _toy_learner(cfg)
+    batch, *_ = _toy_rollout(env, obs, state, ppo.make_act_fn(net), ppo.make_value_fn(net), cfg,
+                             jax.random.key(1), T=8)
+    state, m = ppo.make_update_fn(net, opt, cfg)(state, batch, 4e-4, jax.random.key(0))
+    assert float(m["kl_stop_fraction"]) == 0.75
+    counts = [int(x) for x in jax.tree_util.tree_leaves(state.opt_state) if getattr(x, "dtype", None) == jnp.int32]
+    assert counts and all(c == 1 for c in counts), counts
+
+
 def test_first_update_is_small_with_warmup(tmp_path):
     """Regression for the iteration-1 blow-up (approx KL ~195): Adam's first steps are
     ``lr * sign(g)`` per parameter, which at lr 4e-4 moves URMA's mean by O(1) per step on real
     Go2 data. The cpu preset's step-size warm-up keeps the first steps small; without it one
     gradient step at the paper's lr 4e-4 already gives a KL far above PPO's usual ~0.01."""
-    from dataclasses import replace
-
     from urma_cli.learn.config import preset_config, with_overrides
     from urma_cli.learn.trainer import Trainer
 
@@ -178,13 +203,3 @@ def test_first_update_is_small_with_warmup(tmp_path):
     # first step is 1/warmup_updates of it
     assert 1e-4 < kls[0] < 0.1, kls
     assert kls[cfg.ppo.warmup_updates] < kls[0] / 100, kls
-
-    # KL early stop: the first step (KL 0 before it) is taken, the second sees KL > target and
-    # it and the two steps after it are skipped (Adam's step count stays at 1)
-    pc = replace(cfg.ppo, epochs=2, minibatches=2, warmup_updates=0, learning_rate=4e-4, target_kl=1e-3)
-    opt = ppo.make_optimizer(pc)
-    state, m = ppo.make_update_fn(tr.net, opt, pc)(ppo.TrainState(params, opt.init(params)), batch, 4e-4,
-                                                   jax.random.key(0))
-    assert float(m["kl_stop_fraction"]) == 0.75
-    counts = [int(x) for x in jax.tree_util.tree_leaves(state.opt_state) if getattr(x, "dtype", None) == jnp.int32]
-    assert counts and all(c == 1 for c in counts), counts

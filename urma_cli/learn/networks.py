@@ -50,7 +50,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
 
 import flax.linen as nn
 import jax
@@ -430,10 +429,6 @@ def budget_config(cfg: NetworkConfig, sample_obs, j_max: int, num_robots: int,
 
 def make_network(arch: str, j_max: int, num_robots: int, layer_norm: bool = True) -> ActorCritic:
     return ActorCritic(NetworkConfig(arch=arch, layer_norm=layer_norm), j_max=j_max, num_robots=num_robots)
-
-
-def init_params(net: ActorCritic, obs, key) -> Any:
-    return net.init(key, obs)
 
 
 def count_params(tree) -> int:

@@ -638,9 +638,16 @@ def _jitted_all_finite():
     return jax.jit(lambda tree: jnp.all(jnp.stack([jnp.all(jnp.isfinite(x)) for x in jax.tree_util.tree_leaves(tree)])))
 
 
+# XLA options for compiling the network's initialisation: it runs once, and its compile is
+# mostly the random-number generation of each parameter (one threefry per layer); without the
+# backend's optimisations that compile takes about half as long (55 normal draws of URMA's
+# layer shapes on 2 cores: 10.2 s -> 5.6 s; the run itself 0.05 -> 0.3 s).
+INIT_COMPILER_OPTIONS = {"xla_backend_optimization_level": 0}
+
+
 @functools.lru_cache(maxsize=8)
 def _jitted_init(net):
-    return jax.jit(net.init)
+    return jax.jit(net.init, compiler_options=INIT_COMPILER_OPTIONS)
 
 
 def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = True, shard=None,
