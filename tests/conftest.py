@@ -29,10 +29,11 @@ import pytest
 if "xla_cpu_multi_thread_eigen" not in os.environ.get("XLA_FLAGS", ""):
     os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " --xla_cpu_multi_thread_eigen=false").strip()
 
-# OpenBLAS on one thread (as urma_cli/__init__.py sets it), before the test modules import NumPy:
-# beside a busy process on two cores (as the tests' two processes are) its spinning threads made
-# the network initialisation's QR decompositions 300x slower (a tiny run folder: 44 s against 18 s).
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# urma's package __init__ puts OpenBLAS on one thread; imported here, before the test modules
+# import NumPy (beside a busy process on two cores, as the tests' two processes are, OpenBLAS's
+# spinning threads made the network initialisation's QR 300x slower: a tiny run folder took 44 s
+# against 18 s). It imports nothing heavy.
+import urma_cli  # noqa: E402, F401
 
 # A persistent XLA compilation cache for this pytest run only (a fresh temporary folder,
 # removed at the end), set before JAX is first imported: the many trainers of the same tiny
