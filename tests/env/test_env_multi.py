@@ -8,6 +8,7 @@ import pytest
 
 from urma_cli.env import EnvConfig, MultiRobotEnv
 from urma_cli.env.config import GROUPS
+from urma_cli.errors import UrmaError
 from urma_cli.registry import load_robot, robot_names
 
 KP_COL, TORQUE_COL = 16, 8   # columns of kp and torque limit in the 23-value joint description
@@ -170,6 +171,35 @@ def test_trunk_contact_terminates(a1):
         n_col = -res.info["reward_terms"]["collisions"] / (coef * env.dt)
         assert n_col[0] >= 1 and n_col[1] == 0
         assert env.episode_step[0] == 0 and env.episode_step[1] == 1   # row 0 was reset
+
+
+def test_fall_penalty_and_signed_reward_change_only_the_training_reward(a1, tmp_path, monkeypatch):
+    """``fall_penalty`` is taken from the reward of the step that falls (trunk on the floor), not
+    from a standing row's nor from an unstable row's (reward 0, as always); ``reward_clip=False``
+    gives the signed sum of the weighted terms where the paper's reward is clipped at 0."""
+    monkeypatch.chdir(tmp_path)              # MuJoCo writes its warnings to ./MUJOCO_LOG.TXT
+
+    def step(**kw):
+        with MultiRobotEnv([a1], _only(envs_per_robot=3, **kw), seed=0) as env:
+            env.reset()
+            qpos, _ = env.physics_state(0)
+            qpos[2] = 0.04
+            qpos[3:7] = [0.0, 1.0, 0.0, 0.0]     # upside down, trunk on the floor
+            env.set_physics_state(0, qpos=qpos)
+            _, qvel = env.physics_state(2)
+            qvel[6:] = 1e7                       # exploding joint velocities: unstable
+            env.set_physics_state(2, qvel=qvel)
+            res = env.step(np.zeros((3, env.J_max), np.float32))
+            return res, sum(res.info["reward_terms"].values())
+
+    (paper, signed_sum), (pen, _), (raw, _) = step(), step(fall_penalty=2.5), step(reward_clip=False)
+    np.testing.assert_array_equal(paper.terminated, [True, False, True])
+    assert paper.info["unstable"] == 1 and paper.reward[0] >= 0
+    np.testing.assert_allclose(pen.reward, paper.reward - [2.5, 0.0, 0.0], rtol=1e-6)
+    np.testing.assert_allclose(raw.reward[:2], signed_sum[:2], rtol=1e-5)
+    assert raw.reward[0] < 0 and paper.reward[0] == 0 and raw.reward[2] == 0   # upside down: penalties win
+    with pytest.raises(UrmaError, match="fall_penalty"):
+        MultiRobotEnv([a1], _only(envs_per_robot=1, fall_penalty=-1.0), seed=0)
 
 
 def test_standing_robot_feet_touch_and_nothing_else(a1):

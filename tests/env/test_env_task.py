@@ -128,6 +128,10 @@ def test_combine_rewards_weights_curriculum_dt_and_clip():
     expected0 = sum(w[k][0] for k in REWARD_TERMS)
     assert total[0] == pytest.approx(expected0)
     assert total[1] == 0.0                                          # sum < 0 is clipped
+    signed, w_signed = task.combine_rewards(np, raw, coef, cur, DT, clip=False)  # --no-reward-clip
+    np.testing.assert_allclose(signed, wa.sum(axis=1))
+    assert signed[1] < 0 and signed[0] == pytest.approx(expected0)
+    np.testing.assert_array_equal(w_signed, wa)
 
 
 def test_curriculum_ramp():

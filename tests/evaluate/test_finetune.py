@@ -56,6 +56,10 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert (mine["curriculum"], mine["init_std"], mine["auto"]) == ("continue", None, [])
     with pytest.raises(UrmaError, match="--init-std 'wide'"):
         plan_finetune(parent, ["unitree_a1"], init_std="wide")
+    # the reward options are the parent's unless given (None: keep)
+    assert (cfg.reward_clip, cfg.fall_penalty) == (src.reward_clip, src.fall_penalty) == (True, 0.0)
+    signed, _ = plan_finetune(parent, ["unitree_go1"], reward_clip=False, fall_penalty=None)
+    assert (signed.reward_clip, signed.fall_penalty) == (False, 0.0)
     from urma_cli.commands.finetune import parse_init_std
 
     assert [parse_init_std(t) for t in ("auto", "Parent", "0.5")] == ["auto", None, 0.5]

@@ -223,13 +223,16 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     never between resets), a resumed run keeps it unless ``--resume`` gives a new one, and a
     value outside [0, 1] is refused."""
     run = tmp_path / "run"
+    # (the reward options ride along: recorded like it and given to the training env)
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(run), "--command-resample-prob", "1",
-                  "--max-iterations", "1", *SMALL)
+                  "--no-reward-clip", "--fall-penalty", "3", "--max-iterations", "1", *SMALL)
     assert res.exit_code == 0, res.output
     text = (run / "config.yaml").read_text()
     assert "command_resample_prob: 1.0" in text and text.count("command_resample_prob: 1.0") == 2
+    assert text.count("reward_clip: false") == 2 and text.count("fall_penalty: 3.0") == 2
     tr = Trainer(load_run_config(run), run, resume=True)
     assert tr.env.cfg.command_resample_prob == 1.0
+    assert tr.env.cfg.reward_clip is False and tr.env.cfg.fall_penalty == 3.0
     before = tr.env.command.copy()
     tr.train(max_iterations=1)
     assert np.all(tr.env.command != before)  # redrawn every step: no env keeps its command

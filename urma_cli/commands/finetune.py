@@ -11,6 +11,7 @@ from rich.console import Console
 from ..errors import UrmaError
 from ..evaluate.runs import resolve_run
 from ..learn.stop import STOP
+from .train import FALL_PENALTY_HELP, REWARD_CLIP_HELP
 from .training_view import live_progress, report_end
 
 console = Console()
@@ -75,6 +76,10 @@ def register(app: typer.Typer) -> None:
             help="start every joint's action std at S (action units; a run from scratch starts at 1), the "
                  "parent's mean kept: more exploration and, under the KL-adaptive learning rate, larger steps; "
                  "parent: the parent's std; auto: 1 when a target is new to the source run, else parent"),
+        reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip",
+                                                help=REWARD_CLIP_HELP + "; default: the parent's"),
+        fall_penalty: float | None = typer.Option(None, "--fall-penalty",
+                                                  help=FALL_PENALTY_HELP + "; default: the parent's"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -108,7 +113,8 @@ def register(app: typer.Typer) -> None:
                 cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=parse_init_std(init_std),
                                             envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
-                                            env_threads=threads, randomize_after=randomize_after)
+                                            env_threads=threads, randomize_after=randomize_after,
+                                            reward_clip=reward_clip, fall_penalty=fall_penalty)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
                 console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
                               f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",

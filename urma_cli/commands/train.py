@@ -27,6 +27,16 @@ Explicit options override the preset. The run folder holds config.yaml, metrics.
 """
 
 
+REWARD_CLIP_HELP = ("the step's reward clipped at 0 from below (paper and default); --no-reward-clip trains on "
+                    "the signed sum, so the penalties still count when the velocity tracking earns nothing, as on "
+                    "the way to a fall (training only: `urma eval` scores with the paper's reward). Measured: the "
+                    "shipped policy fine-tuned 1M steps on its four quadrupeds fell in 60 of 1,024 evaluation "
+                    "episodes with it, 85 without (docs/results, session 15)")
+FALL_PENALTY_HELP = ("subtracted from the reward of the step that ends in a fall (trunk contact or height; not an "
+                     "unstable reset); paper and default 0; per-step rewards are about 0.02-0.05. 10 on top of "
+                     "--no-reward-clip gave 72 falls of 1,024 against 60 without it (session 15)")
+
+
 def register(app: typer.Typer) -> None:
     """Add ``urma train``; long because the command declares every option inline (typer's style)."""
 
@@ -90,6 +100,8 @@ def register(app: typer.Typer) -> None:
                  "0.002, twice per episode; `urma eval` always uses 0.002; with --resume: replaces the run's). Higher "
                  "values train on more command changes, the moments when URMA policies fall (docs/results, "
                  "session 10)"),
+        reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip", help=REWARD_CLIP_HELP),
+        fall_penalty: float | None = typer.Option(None, "--fall-penalty", help=FALL_PENALTY_HELP),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -124,7 +136,8 @@ def register(app: typer.Typer) -> None:
                                rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
                                epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
                                env_threads=threads, randomize_after=randomize_after, randomize_ramp=randomize_ramp,
-                               entropy_coef=entropy_coef, command_resample_prob=command_resample_prob)
+                               entropy_coef=entropy_coef, command_resample_prob=command_resample_prob,
+                               reward_clip=reward_clip, fall_penalty=fall_penalty)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             trainer = run.make_trainer(cfg, run_dir, resume=plan.resume, backend=backend)

@@ -8,6 +8,7 @@ robot's file (``enabled: true``).
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass, fields, replace
 
@@ -49,6 +50,8 @@ class EnvConfig:
     randomization_resample_prob: float = 0.002  # default when randomization.yaml gives none
     curriculum: bool = True           # penalty ramp min(t/T, 1); False = final coefficients
     curriculum_scale: float = 1.0     # multiplies every robot's ramp length T (rewards.yaml)
+    reward_clip: bool = True          # the step's reward clipped at 0 from below (SPEC §6); False: signed
+    fall_penalty: float = 0.0         # subtracted from the reward of a step that ends in a fall (paper: 0)
     # randomisation groups (see GROUPS)
     terrain: bool = True
     trunk: bool = True
@@ -109,3 +112,5 @@ def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
         raise UrmaError("first_env must be >= 0")
     if not 0.0 <= cfg.randomization_strength <= 1.0:
         raise UrmaError(f"randomization_strength must be in [0, 1] (got {cfg.randomization_strength})")
+    if not (math.isfinite(cfg.fall_penalty) and cfg.fall_penalty >= 0):
+        raise UrmaError(f"fall_penalty must be a finite number >= 0 (got {cfg.fall_penalty})")

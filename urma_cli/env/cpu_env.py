@@ -171,7 +171,8 @@ class MultiRobotEnv:
         a, target = task.actions_to_targets(np, a, self.joint_mask, params, self.last_action)
         phys = self._physics(target)
         prev = task.TaskState(self.command, self.last_action, self.air_time, self.episode_step, self.episode_return)
-        out = task.step_outcome(np, self.static, params, phys, prev, a, self.curriculum(), self.dt, cfg.episode_steps)
+        out = task.step_outcome(np, self.static, params, phys, prev, a, self.curriculum(), self.dt, cfg.episode_steps,
+                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty)
         info = step_info(weighted=out.weighted, xy_error=out.xy_error, yaw_error=out.yaw_error,
                          unstable=phys.unstable, done=out.done,
                          episode_return=out.episode_return, episode_length=out.episode_step,

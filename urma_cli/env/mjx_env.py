@@ -312,7 +312,8 @@ class MjxMultiRobotEnv:
                                             prev.last_action)
         robots, phys, tr = self._physics(robots, prm, target)
         curriculum = task.curriculum(jnp, cfg.curriculum, global_step, self.static.curriculum_steps)
-        out = task.step_outcome(jnp, self.static, params, phys, prev, a, curriculum, self.dt, cfg.episode_steps)
+        out = task.step_outcome(jnp, self.static, params, phys, prev, a, curriculum, self.dt, cfg.episode_steps,
+                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty)
         done = out.done
         pre = self._split(robots, last_action=a, contact=out.contact, air_time=out.air_time)
         result = StepOut(reward=out.reward, terminated=out.terminated, truncated=out.truncated, done=done,

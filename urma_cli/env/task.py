@@ -31,7 +31,8 @@ Missing (dropped) observations are set to :data:`urma_cli.env.config.MISSING` (0
 
 Rewards (paper table 2, SPEC §6): every term below returns its *signed* value (tracking terms
 positive, penalties negative); :func:`combine_rewards` multiplies by the robot's coefficient,
-the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0.
+the curriculum factor (penalties T3-T14 only) and dt, sums and clips at 0 (EnvConfig.reward_clip
+and EnvConfig.fall_penalty are opt-in departures: no clip, a cost on the step that falls).
   T7  counts joints outside the central 90 % of their (sampled) range (midpoint +- 0.45 range).
   T8  joint acceleration is the finite difference (qdot_t - qdot_{t-1}) / dt over a policy step.
   T9  torque is the actuator force, mean of tau^2 over the physics substeps.
@@ -243,8 +244,8 @@ def curriculum_factor(xp, global_step, curriculum_steps):
     return xp.where(T > 0, xp.minimum(t / xp.maximum(T, 1.0), 1.0), 1.0)
 
 
-def combine_rewards(xp, terms, coefficients, curriculum, dt):
-    """Weighted terms and the clipped total.
+def combine_rewards(xp, terms, coefficients, curriculum, dt, clip: bool = True):
+    """Weighted terms and their total, clipped at 0 from below (SPEC §6) unless ``clip`` is False.
 
     ``coefficients`` [B, 14] in REWARD_TERMS order, ``curriculum`` [B] (applied to T3..T14).
     Returns (reward [B] = max(sum_i coef_i * c_i * dt * term_i, 0), weighted [B, 14] in
@@ -254,7 +255,8 @@ def combine_rewards(xp, terms, coefficients, curriculum, dt):
     penalty = xp.asarray([name not in TRACKING_TERMS for name in REWARD_TERMS])
     ramp = xp.where(penalty, xp.asarray(curriculum)[..., None] * xp.ones_like(stacked), 1.0)
     weighted = coefficients * ramp * dt * stacked
-    return xp.maximum(xp.sum(weighted, axis=-1), 0.0), weighted
+    total = xp.sum(weighted, axis=-1)
+    return (xp.maximum(total, 0.0) if clip else total), weighted
 
 
 def tracking_errors(xp, lin_vel, ang_vel, command):
@@ -370,12 +372,16 @@ def actions_to_targets(xp, actions, joint_mask, params: SampledParams, last_acti
 
 
 def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsResult, prev: TaskState,
-                 action, curriculum, dt: float, episode_steps: int) -> StepOutcome:
+                 action, curriculum, dt: float, episode_steps: int, reward_clip: bool = True,
+                 fall_penalty: float = 0.0) -> StepOutcome:
     """Rewards, terminations and truncations of one policy step (paper table 2, SPEC §6).
 
     Unstable rows count as terminated with reward 0 and zero weighted terms and errors; their
     contacts, torques and previous velocities are ignored. ``action`` is the recorded action of
-    :func:`actions_to_targets`, ``curriculum`` [B] the penalty factor (:func:`curriculum`)."""
+    :func:`actions_to_targets`, ``curriculum`` [B] the penalty factor (:func:`curriculum`).
+    ``reward_clip`` False leaves the total unclipped; ``fall_penalty`` is subtracted from the
+    reward of a step that ends in a fall (a termination, not an unstable reset), after the
+    clip (EnvConfig; both off in the paper)."""
     bad = phys.unstable
     contact = phys.contact & ~bad[:, None] & static.foot_real
     qd_prev = xp.where(bad[:, None], 0.0, phys.qd_prev)
@@ -391,10 +397,13 @@ def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsRes
         joint_mask=static.joint_mask, height=height, nominal_height=static.nominal_height,
         n_collisions=n_col, contact=contact, air_time_prev=air_prev, foot_mask=static.foot_real,
         pair_left=static.pair_left, pair_right=static.pair_right, pair_mask=static.pair_mask, dt=dt)
-    reward, weighted = combine_rewards(xp, terms, static.coefficients, curriculum, dt)
+    reward, weighted = combine_rewards(xp, terms, static.coefficients, curriculum, dt, clip=reward_clip)
     xy_err, yaw_err = tracking_errors(xp, lin_vel, phys.ang_vel, prev.command)
-    terminated = terminations(xp, height_kind=static.height_kind, trunk_contact=phys.trunk_contact & ~bad,
-                              height=height, min_height=static.min_height) | bad
+    fell = terminations(xp, height_kind=static.height_kind, trunk_contact=phys.trunk_contact & ~bad,
+                        height=height, min_height=static.min_height)
+    if fall_penalty:
+        reward = xp.where(fell, reward - fall_penalty, reward)
+    terminated = fell | bad
     reward = xp.where(bad, 0.0, reward)
     episode_step = prev.episode_step + 1
     truncated = truncations(xp, episode_step, episode_steps) & ~terminated

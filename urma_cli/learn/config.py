@@ -123,6 +123,11 @@ class TrainConfig:
     # per env and step, the chance that the command is drawn anew (SPEC §2: twice per 1,000-step
     # episode on average); `urma eval` keeps the paper's 0.002 whatever a run trained with
     command_resample_prob: float = 0.002
+    # the step's reward: clipped at 0 from below (SPEC §6; False: signed, as legged_gym's
+    # only_positive_rewards=False), and this much subtracted on the step that falls (paper: 0).
+    # Training only: `urma eval` scores every run with the paper's reward
+    reward_clip: bool = True
+    fall_penalty: float = 0.0
     env_threads: int = 0  # 0 = all cores
     ppo: PPOConfig = field(default_factory=PPOConfig)
 
@@ -265,6 +270,8 @@ def validate(cfg: TrainConfig) -> None:
         raise UrmaError("--readout is an option of the urma architecture")
     if not 0.0 <= cfg.command_resample_prob <= 1.0:
         raise UrmaError(f"--command-resample-prob must be in [0, 1] (got {cfg.command_resample_prob})")
+    if not (finite_number(cfg.fall_penalty) and cfg.fall_penalty >= 0):
+        raise UrmaError(f"--fall-penalty must be a finite number >= 0 (got {cfg.fall_penalty})")
     if not cfg.curriculum_scale > 0:
         raise UrmaError(f"curriculum_scale must be positive (got {cfg.curriculum_scale})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:

@@ -136,7 +136,8 @@ class MjxTrainer(Trainer):
             # every host builds the same (global) env description; each materialises its shard
             return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot,
                                                     curriculum_scale=c.curriculum_scale,
-                                                    command_resample_prob=c.command_resample_prob), seed=seed,
+                                                    command_resample_prob=c.command_resample_prob,
+                                                    reward_clip=c.reward_clip, fall_penalty=c.fall_penalty), seed=seed,
                                     mjx_cfg=mjx_cfg)
 
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step
