@@ -89,18 +89,20 @@ def test_finetune_starts_from_the_parent_parameters(parent, tmp_path):
 def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatch):
     monkeypatch.chdir(parent.path.parent.parent)  # holds runs/<parent>: --from left out
     out = tmp_path / "ft_cli"
-    res = _invoke("finetune", "--target", "unitree_a1", "--run-dir", str(out), *SMALL)
+    res = _invoke("finetune", "--target", "unitree_a1", "--run-dir", str(out), "--no-reward-clip", *SMALL)
     assert res.exit_code == 0, res.output
     assert "using the newest run" in res.stdout and "/ 3 =" in res.stdout
     auto = "(auto: a target is new to the source run)"  # unitree_a1: the parent trained on unitree_go1
     text = " ".join(res.stdout.split())  # (rich wraps long lines at the runner's 80 columns)
     assert f"penalty curriculum: restarts at zero (the targets' own ramp) {auto}" in text
     assert f"action std: reset to 1 on every joint {auto}" in text
+    assert "training reward: signed (not clipped at 0)" in text and "(the parent's)" not in text
     conf = load_yaml(out / "config.yaml")
     ft, train = conf["finetune"], conf["train"]
     assert (ft["curriculum"], ft["init_std"], ft["auto"]) == ("restart", 1.0, ["curriculum", "init_std"])
     assert ft["parent_run"] == str(parent.path.resolve()) and ft["parent_checkpoint"] == parent.checkpoint.name
     assert train["robots"] == ["unitree_a1"] and train["steps"] == 64
+    assert train["reward_clip"] is False and conf["env"]["reward_clip"] is False
     assert train["ppo"]["learning_rate"] == pytest.approx(ft["parent_learning_rate"] / 3, rel=1e-5)
     with open(out / "metrics.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))

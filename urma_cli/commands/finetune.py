@@ -139,6 +139,12 @@ def register(app: typer.Typer) -> None:
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),
                     highlight=False)
+                if not cfg.reward_clip or cfg.fall_penalty:  # not the paper's reward: say so (it may be inherited)
+                    console.print("training reward: " + ("signed (not clipped at 0)" if not cfg.reward_clip else
+                                                         "clipped at 0") +
+                                  (f", {cfg.fall_penalty:g} off on a fall" if cfg.fall_penalty else "") +
+                                  (" (the parent's)" if (reward_clip, fall_penalty) == (None, None) else ""),
+                                  highlight=False)
                 console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
                               highlight=False)
             with closing(trainer), live_progress(console, trainer, quiet=quiet) as progress:
