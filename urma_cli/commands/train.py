@@ -30,8 +30,8 @@ Explicit options override the preset. The run folder holds config.yaml, metrics.
 REWARD_CLIP_HELP = ("the step's reward clipped at 0 from below (paper and default); --no-reward-clip trains on "
                     "the signed sum, so the penalties still count when the velocity tracking earns nothing, as on "
                     "the way to a fall (training only: `urma eval` scores with the paper's reward). Measured: the "
-                    "shipped policy fine-tuned 1M steps on its four quadrupeds fell in 60 of 1,024 evaluation "
-                    "episodes with it, 85 without (docs/results, session 15)")
+                    "shipped policy fine-tuned 1M steps on its four quadrupeds fell in 60 and 52 of 1,024 "
+                    "evaluation episodes with it (two seeds), 85 without (docs/results, session 15)")
 FALL_PENALTY_HELP = ("subtracted from the reward of the step that ends in a fall (trunk contact or height; not an "
                      "unstable reset); paper and default 0; per-step rewards are about 0.02-0.05. 10 on top of "
                      "--no-reward-clip gave 72 falls of 1,024 against 60 without it (session 15)")
