@@ -19,7 +19,10 @@
 #   env:   URMA="python -m urma_cli" to run a checkout without installing it;
 #          RANDOMIZE_AFTER=N to randomise the PPO phase from N steps per robot;
 #          ACTOR_LIN_VEL=1 to give the teachers' and the student's actors the trunk's linear
-#          velocity (`urma train --actor-lin-vel`)
+#          velocity (`urma train --actor-lin-vel`);
+#          NO_REWARD_CLIP=1 to train the student's PPO on the signed reward (`urma distill
+#          --no-reward-clip`, which the PPO continuation reads from config.yaml; the teachers
+#          keep the paper's; docs/results, session 15)
 set -euo pipefail
 
 out=${1:?usage: $0 OUT [BUDGET_MINUTES]}
@@ -31,6 +34,8 @@ distill_steps=${DISTILL_STEPS:-400000}
 randomize_after=${RANDOMIZE_AFTER:-20000000}
 obs_flags=()
 if [[ "${ACTOR_LIN_VEL:-0}" == 1 ]]; then obs_flags=(--actor-lin-vel); fi
+reward_flags=()
+if [[ "${NO_REWARD_CLIP:-0}" == 1 ]]; then reward_flags=(--no-reward-clip); fi
 
 mkdir -p "$out/runs" "$out/kept"
 start=$(date +%s)
@@ -51,7 +56,7 @@ for r in "${robots[@]}"; do
 done
 
 run_logged "$out/distill.log" $urma distill "${teachers[@]}" --steps "$distill_steps" \
-    --randomize-after "$randomize_after" --run-dir "$out/runs/quads4" "${obs_flags[@]}" -q
+    --randomize-after "$randomize_after" --run-dir "$out/runs/quads4" "${obs_flags[@]}" "${reward_flags[@]}" -q
 stamp "distillation done"
 
 left=$((deadline - $(date +%s) - 90))   # 90 s for the last iteration and its checkpoint
