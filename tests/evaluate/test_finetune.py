@@ -6,6 +6,7 @@ and the padding baseline is refused on robots outside its one-hot."""
 from __future__ import annotations
 
 import csv
+import dataclasses
 
 import jax
 import numpy as np
@@ -185,6 +186,11 @@ def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_p
             assert load_yaml(tmp_path / mode / "config.yaml")["finetune"]["curriculum"] == mode
         finally:
             trainer.close()
+    # a parent that is itself a fine-tune (its config.yaml's finetune record says its curriculum
+    # began at 1000 steps per robot): the new fine-tune continues where that chain stands
+    child = dataclasses.replace(parent, config={**parent.config, "finetune": {"curriculum_offset": 1000}})
+    _, rec = plan_finetune(child, ["unitree_a1"], curriculum="continue", **small)
+    assert rec["parent_steps_per_robot"] == parent_steps and rec["curriculum_offset"] == parent_steps + 1000
 
 
 def test_init_std_resets_the_exploration_noise_and_keeps_the_mean(parent, tmp_path):

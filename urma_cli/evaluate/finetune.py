@@ -164,6 +164,9 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
     kw = {k: v for k, v in overrides.items() if v is not None}
     parent_steps = int(meta.get("steps_per_robot", 0))
+    # where the parent's penalty curriculum stands: a parent that is itself a fine-tune
+    # continued its own parent's (as `urma eval` reads it, evaluate/policy.py)
+    parent_curriculum = parent_steps + int((parent.config.get("finetune") or {}).get("curriculum_offset", 0))
     # randomisation continues the parent's schedule: from the first step for a parent that was
     # randomised, after what is left of its randomize_after otherwise (overrides may say)
     kw.setdefault("randomize_after", max(0, pcfg.randomize_after - parent_steps))
@@ -185,7 +188,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "arch": arch,
         "optimizer": "fresh Adam moments; lr annealed linearly from lr_parent/3 to 0 over the budget",
         "curriculum": curriculum,
-        "curriculum_offset": parent_steps if curriculum == "continue" else 0,
+        "curriculum_offset": parent_curriculum if curriculum == "continue" else 0,
         "randomize_after": int(cfg.randomize_after),
         "init_std": None if init_std is None else float(init_std),
         "auto": auto,  # which of curriculum / init_std followed from unseen_targets
