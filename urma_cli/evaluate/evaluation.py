@@ -51,6 +51,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from scipy.stats import binomtest
@@ -249,13 +250,15 @@ def make_env(robots, cfg: EvalConfig):
     return env
 
 
-def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int, int], None] | None = None
-             ) -> list[RobotResult]:
-    """Evaluate ``policy`` (a :class:`~.policy.Policy`) on ``robots`` (registry ``Robot``s)."""
+def evaluate(policy, robots: Sequence, cfg: EvalConfig, progress: Callable[[int, int], None] | None = None,
+             on_step: Callable[[int, Any, np.ndarray], None] | None = None) -> list[RobotResult]:
+    """Evaluate ``policy`` (a :class:`~.policy.Policy`) on ``robots`` (registry ``Robot``s).
+    ``on_step(t, result, active)``, when given, sees every step's ``StepResult`` and the rows
+    still in their first episode before it (scripts/reward_clip_share.py reads the reward terms)."""
     cfg.validate()
     env = make_env(robots, cfg)
     try:
-        return _run(policy, env, robots, cfg, progress)
+        return _run(policy, env, robots, cfg, progress, on_step)
     finally:
         env.close()
 
@@ -279,7 +282,7 @@ def robot_by_robot(policy, env, robots) -> Callable:
     return act
 
 
-def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
+def _run(policy, env, robots, cfg: EvalConfig, progress, on_step=None) -> list[RobotResult]:
     names = [r.name for r in robots]
     policy.bind(names, env.J_max, env.F_max)
     transform = ObservationTransform(robots, env.robot_index, env.J_max, env.F_max, cfg.transform)
@@ -305,6 +308,8 @@ def _run(policy, env, robots, cfg: EvalConfig, progress) -> list[RobotResult]:
     for t in range(T):
         a = act(transform(obs))
         res = env.step(a)
+        if on_step is not None:
+            on_step(t, res, active.copy())
         info = res.info
         act_abs += np.where(active, np.abs(a).sum(axis=1) / n_joints, 0.0)
         xy += np.where(active, info["xy_error"], 0.0)

@@ -69,7 +69,7 @@ from ..learn.jax_trainer import MjxTrainer
 from ..learn.trainer import Trainer, load_run_config
 from ..yamlio import load_yaml, write_yaml
 from .policy import pad_observation
-from .runs import RunInfo, refuse_pretrained_output
+from .runs import RunInfo, curriculum_position, refuse_pretrained_output
 
 LR_DIVISOR = 3.0
 CURRICULA = ("continue", "restart")
@@ -164,9 +164,9 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
     kw = {k: v for k, v in overrides.items() if v is not None}
     parent_steps = int(meta.get("steps_per_robot", 0))
-    # where the parent's penalty curriculum stands: a parent that is itself a fine-tune
-    # continued its own parent's (as `urma eval` reads it, evaluate/policy.py)
-    parent_curriculum = parent_steps + int((parent.config.get("finetune") or {}).get("curriculum_offset", 0))
+    # where the parent's penalty curriculum stands (a parent that is itself a fine-tune
+    # continued its own parent's; `urma eval` reads it the same way)
+    parent_curriculum = curriculum_position(parent.config, parent_steps)
     # randomisation continues the parent's schedule: from the first step for a parent that was
     # randomised, after what is left of its randomize_after otherwise (overrides may say)
     kw.setdefault("randomize_after", max(0, pcfg.randomize_after - parent_steps))

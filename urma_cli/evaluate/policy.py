@@ -30,7 +30,7 @@ from ..errors import UrmaError
 from ..learn import networks
 from ..learn.checkpoint import read_meta, read_weights
 from ..learn.config import TrainConfig
-from .runs import RunInfo
+from .runs import RunInfo, curriculum_position
 
 
 def zero_observation(batch: int, j: int, f: int):
@@ -102,9 +102,8 @@ class Policy:
         self.f_max = int(meta.get("f_max", net_rec.get("f_max", 1)))
         self.train_robots = list(meta.get("robots", self.cfg.robots))
         self.steps_per_robot = int(meta.get("steps_per_robot", 0))
-        ft = run.config.get("finetune") or {}
         # where the run's reward curriculum stands (a fine-tuning run continues its parent's)
-        self.curriculum_steps = self.steps_per_robot + int(ft.get("curriculum_offset", 0))
+        self.curriculum_steps = curriculum_position(run.config, self.steps_per_robot)
         if self.j_max <= 0:
             raise UrmaError("checkpoint does not record j_max", path=run.checkpoint)
         # the baselines' widths are sized per robot set at training time (config.yaml: network)

@@ -57,6 +57,13 @@ class RunInfo:
         return f"{PRETRAINED}:{self.pretrained}" if self.pretrained else self.path.name
 
 
+def curriculum_position(config: dict[str, Any], steps_per_robot: int) -> int:
+    """Where a run's penalty curriculum stands after ``steps_per_robot`` of its own steps: a
+    fine-tuning run (config.yaml's ``finetune`` record) continued its parent's from
+    ``curriculum_offset``."""
+    return int(steps_per_robot) + int((config.get("finetune") or {}).get("curriculum_offset", 0))
+
+
 def pretrained_name(run: Path | str) -> str | None:
     """The shipped run ``run`` names (``pretrained`` -> :data:`DEFAULT_PRETRAINED`,
     ``pretrained:NAME`` -> NAME), or None when it is no such spelling."""
