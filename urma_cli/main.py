@@ -11,7 +11,7 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-from .commands import add_robot, bench, check, distill, evaluate, export, finetune, plot, render, robots, train
+from .commands import add_robot, bench, cache, check, distill, evaluate, export, finetune, plot, render, robots, train
 from .errors import UrmaError
 
 app = typer.Typer(
@@ -27,7 +27,7 @@ app = typer.Typer(
 )
 
 # one module per command, in the order `urma --help` lists them; each has register(app)
-COMMANDS = (add_robot, robots, train, distill, check, bench, finetune, evaluate, plot, render, export)
+COMMANDS = (add_robot, robots, train, distill, check, bench, finetune, evaluate, plot, render, export, cache)
 for _command in COMMANDS:
     _command.register(app)
 

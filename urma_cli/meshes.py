@@ -35,6 +35,10 @@ mesh assets (``<name>__part<k>``, same scale) and every geom using the mesh gets
 geom per further part, in the same body with the same pose and visual attributes, each with
 its part's colour as ``rgba`` (unless the source geom sets its own colour or material).
 
+``urma cache`` lists the cache (:func:`cache_entries`) and removes what no load can reach any
+more (:func:`prune_cache`: folders of another :data:`FORMAT`, incomplete or abandoned ones) or
+all of it; nothing is removed on its own.
+
 A file that cannot be decoded raises a one-line :class:`~.errors.UrmaError` naming it; ``urma
 add-robot`` catches it and leaves that visual out with a note (:mod:`.onboarding.urdf`).
 """
@@ -320,6 +324,71 @@ def _write_cache(folder: Path, decoded) -> list[Part]:
     if parts is None:
         raise UrmaError("the mesh cache folder is incomplete after writing it", path=folder)
     return parts
+
+
+@dataclass(frozen=True)
+class CacheEntry:
+    """One folder of the mesh cache: a source file's parts (``format`` from its parts.json; None
+    when the folder is incomplete, unreadable or a conversion's temporary folder)."""
+
+    path: Path
+    format: str | None
+    bytes: int
+    mtime: float
+
+    @property
+    def current(self) -> bool:
+        """Can this version of urma use the folder? (Its :data:`FORMAT` is part of the key.)"""
+        return self.format == FORMAT
+
+
+def _folder_bytes(folder: Path) -> int:
+    return sum(f.stat().st_size for f in folder.rglob("*") if f.is_file())
+
+
+def cache_entries(root: Path | None = None) -> list[CacheEntry]:
+    """Every folder of the mesh cache, oldest first (an absent cache has none)."""
+    root = cache_dir() if root is None else root
+    if not root.is_dir():
+        return []
+    entries = []
+    for folder in root.iterdir():
+        if not folder.is_dir():
+            continue
+        fmt = None
+        if not folder.name.startswith(".") and cached_parts(folder) is not None:
+            try:
+                fmt = json.loads((folder / "parts.json").read_text()).get("format")
+            except (OSError, ValueError, AttributeError):
+                fmt = None
+        entries.append(CacheEntry(folder, fmt if isinstance(fmt, str) else None, _folder_bytes(folder),
+                                  folder.stat().st_mtime))
+    return sorted(entries, key=lambda e: e.mtime)
+
+
+TEMP_GRACE_S = 3600.0  # a temporary folder younger than this may be a conversion still running
+
+
+def prune_cache(root: Path | None = None, *, everything: bool = False, now: float | None = None) -> list[CacheEntry]:
+    """Remove the folders this version of urma cannot use: those of another :data:`FORMAT`
+    (written by an older or newer urma: their key differs, so no load ever reaches them),
+    incomplete ones, and conversions' temporary folders older than :data:`TEMP_GRACE_S`
+    (a conversion that was killed). ``everything``: remove every folder. Returns the removed."""
+    import time
+
+    now = time.time() if now is None else now
+    removed = []
+    for e in cache_entries(root):
+        if e.current and not everything:
+            continue
+        if not everything and e.path.name.startswith(".") and now - e.mtime < TEMP_GRACE_S:
+            continue  # possibly another process converting right now
+        try:
+            shutil.rmtree(e.path)
+        except OSError as exc:
+            raise UrmaError(f"cannot remove a mesh cache folder ({exc.strerror or exc})", path=e.path) from None
+        removed.append(e)
+    return removed
 
 
 _GEOM_COPY = ("pos", "quat", "group", "contype", "conaffinity", "condim", "mass", "density", "margin", "gap",

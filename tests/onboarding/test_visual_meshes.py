@@ -188,3 +188,47 @@ def test_user_robot_with_a_broken_dae(tmp_path, monkeypatch, capsys):
     msg = str(exc.value)
     assert msg == f"{tmp_path / 'src' / 'box.dae'}: COLLADA file without geometry (no <instance_geometry> in its scene)"
     assert load_model(folder / "model.xml", visual=False).nu == 12  # training never reads it
+
+
+def test_urma_cache_prunes_what_no_load_reaches_and_clears(tmp_path, monkeypatch, capsys):
+    """`urma cache`: the folder's size; --prune removes other formats' folders, incomplete ones
+    and abandoned temporary ones, keeps this version's and a conversion still running; --clear
+    removes the rest, and the next load converts again."""
+    import os
+    import time
+
+    monkeypatch.setenv("URMA_CACHE_DIR", str(tmp_path / "c"))
+    f = tmp_path / "box.dae"
+    f.write_text(box_dae())
+    parts = meshes.convert(f)  # one folder of the current format
+    root = meshes.cache_dir()
+    old = root / ("0" * 32)
+    old.mkdir()
+    (old / "part0.stl").write_bytes(parts[0].file.read_bytes())
+    (old / "parts.json").write_text(json.dumps({"format": "urma-visual-mesh-3", "parts": [
+        {"file": "part0.stl", "rgba": None, "faces": 4}]}))
+    broken = root / ("1" * 32)
+    broken.mkdir()
+    (broken / "parts.json").write_text("{")
+    abandoned, running = root / ".abc.killed", root / ".def.running"
+    for d in (abandoned, running):
+        d.mkdir()
+        (d / "part0.stl").write_bytes(b"x" * 100)
+    hour_ago = time.time() - 2 * meshes.TEMP_GRACE_S
+    os.utime(abandoned, (hour_ago, hour_ago))
+
+    code, out, err = run_cli(["cache", "--json"], monkeypatch, capsys)
+    info = json.loads(out)
+    assert code == 0 and (info["entries"], info["current"], info["unusable"], info["removed"]) == (5, 1, 4, 0)
+    assert info["bytes"] > info["unusable_bytes"] > 0 and info["path"] == str(root)
+
+    code, out, err = run_cli(["cache", "--prune"], monkeypatch, capsys)
+    assert code == 0 and "removed 3 folders" in out
+    assert sorted(p.name for p in root.iterdir()) == sorted([parts[0].file.parent.name, running.name])
+    assert meshes.convert(f) == parts  # still served from the cache
+
+    code, out, err = run_cli(["cache", "--prune", "--clear"], monkeypatch, capsys)
+    assert code == 2 and "exclude each other" in err and "Traceback" not in err
+    code, out, err = run_cli(["cache", "--clear"], monkeypatch, capsys)
+    assert code == 0 and "removed 2 folders" in out and "empty" in out and not list(root.iterdir())
+    assert [p.rgba for p in meshes.convert(f)] == [p.rgba for p in parts]  # converted again
