@@ -10,7 +10,10 @@ Copies into a new folder, in the layout of a run folder:
 - ``config.yaml``;
 - the newest *valid* checkpoint only, ``checkpoints/ckpt_<iteration>.json`` + ``.msgpack``
   (valid: the JSON side file reads, its weights file exists and matches the SHA-256 it records;
-  older or broken checkpoints are left behind);
+  older or broken checkpoints are left behind), its weights without the optimizer state
+  (``learn.checkpoint.params_only``: a third of the size; evaluating, rendering, exporting and
+  fine-tuning read the parameters alone, a fine-tune starts a fresh Adam; resuming a shipped
+  run is refused) and its side file with their SHA-256 and ``params_only: true``;
 - ``metrics.csv`` and ``curves.png`` when the run has them;
 
 and writes ``pretrained.yaml``: the source run, robots, architecture, preset, steps per robot,
@@ -43,6 +46,7 @@ except ImportError:  # run from a checkout without the package installed
 
 from urma_cli import __version__
 from urma_cli.errors import UrmaError
+from urma_cli.learn.checkpoint import params_only
 from urma_cli.paths import pretrained_dir
 from urma_cli.yamlio import load_yaml, write_yaml
 
@@ -100,8 +104,10 @@ def ship(run_dir: Path, name: str, command: str | None = None, root: Path | None
     try:
         (tmp / "checkpoints").mkdir(parents=True)
         shutil.copy2(cfg_path, tmp / "config.yaml")
-        shutil.copy2(side, tmp / "checkpoints" / side.name)
-        shutil.copy2(pack, tmp / "checkpoints" / pack.name)
+        weights = params_only(pack.read_bytes())  # a policy to use and fine-tune, not to resume
+        (tmp / "checkpoints" / pack.name).write_bytes(weights)
+        shipped_meta = dict(meta, sha256=hashlib.sha256(weights).hexdigest(), params_only=True)
+        (tmp / "checkpoints" / side.name).write_text(json.dumps(shipped_meta, indent=1, sort_keys=True) + "\n")
         copied = [f for f in EXTRAS if (run_dir / f).is_file()]
         for f in copied:
             shutil.copy2(run_dir / f, tmp / f)

@@ -4,6 +4,7 @@ folder is read-only (fine-tuning from it writes its run under runs/, nothing int
 
 from __future__ import annotations
 
+import hashlib
 import importlib.util
 import json
 import subprocess
@@ -85,6 +86,40 @@ def test_ship_copies_the_newest_checkpoint_only(shipped):
     assert meta["steps_per_robot"] == side["steps_per_robot"] == 64 and meta["checkpoint"] == "ckpt_00000002.json"
     assert meta["wall_time_s"] == pytest.approx(side["wall_time"], rel=1e-3, abs=0.05)
     assert meta["command"].startswith("urma train --robots unitree_a1")
+    # the weights without the optimizer state: the same parameters at a third of the size
+    import flax.serialization
+    import numpy as np
+
+    src = flax.serialization.msgpack_restore((run / "checkpoints" / "ckpt_00000002.msgpack").read_bytes())
+    blob = (dest / "checkpoints" / "ckpt_00000002.msgpack").read_bytes()
+    got = flax.serialization.msgpack_restore(blob)
+    assert set(src) == {"params", "opt_state"} and set(got) == {"params"}
+    from flax import traverse_util
+
+    flat = lambda t: {k: np.asarray(v) for k, v in traverse_util.flatten_dict(t).items()}  # noqa: E731
+    a, b = flat(src["params"]), flat(got["params"])
+    assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
+    assert len(blob) < 0.4 * (run / "checkpoints" / "ckpt_00000002.msgpack").stat().st_size
+    shipped_side = json.loads((dest / "checkpoints" / "ckpt_00000002.json").read_text())
+    assert shipped_side["params_only"] is True and shipped_side["sha256"] == hashlib.sha256(blob).hexdigest()
+    assert ({k: v for k, v in shipped_side.items() if k not in ("sha256", "params_only")}
+            == {k: v for k, v in side.items() if k != "sha256"})
+
+
+def test_a_shipped_run_is_not_resumed_in_a_copy(pretrained_env, tmp_path, monkeypatch, capsys):
+    """Its checkpoint has no optimizer state: `urma train --resume` on a copy of the folder
+    refuses in one line (fine-tuning is the way to continue it) and writes no checkpoint."""
+    import shutil
+
+    _, root = pretrained_env
+    copy = tmp_path / "copy"
+    shutil.copytree(root / DEFAULT_PRETRAINED, copy)
+    before = sorted(p.name for p in (copy / "checkpoints").iterdir())
+    code, out, err = run_cli(["train", "--resume", "--run-dir", str(copy), "--threads", "1", "--quiet"],
+                             monkeypatch, capsys)
+    assert code == 2 and "parameters only" in err and "not resumed" in err, err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert sorted(p.name for p in (copy / "checkpoints").iterdir()) == before
 
 
 def test_ship_refuses_a_run_without_checkpoint(tmp_path):
@@ -201,6 +236,11 @@ def test_every_shipped_run_loads_and_acts_on_its_robots(name, monkeypatch):
     card = load_yaml(run.path / "pretrained.yaml")
     assert card["name"] == name and card["checkpoint"] == run.checkpoint.name
     assert list(card["robots"]) == policy.train_robots and card["steps_per_robot"] == policy.steps_per_robot
+    import flax.serialization
+
+    weights = run.checkpoint.with_suffix(".msgpack")
+    assert set(flax.serialization.msgpack_restore(weights.read_bytes())) == {"params"}  # no optimizer state
+    assert weights.stat().st_size < 4_000_000  # "a few MB" (issue 10)
     robots = resolve_robot_set(",".join(policy.train_robots))
     env = MultiRobotEnv(robots, EnvConfig.evaluation(envs_per_robot=1, threads=1))
     try:

@@ -248,7 +248,7 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
         raise UrmaError("run folder exists; choose another --run-dir (or --resume it)", path=run_dir)
     trainer = _make_trainer(cfg, run_dir, record, False, backend or run_backend(parent.config))
     try:
-        state, _ = load_checkpoint(parent.checkpoint, trainer.state)
+        state, _ = load_checkpoint(parent.checkpoint, trainer.state, optimizer=False)  # a fresh Adam below
         params = state.params
         if record.get("init_std") is not None:  # exploration reset: the mean stays the parent's
             params = networks.reset_action_std(params, record["init_std"])

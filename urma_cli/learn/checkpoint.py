@@ -1,6 +1,7 @@
 """Checkpoints without pickle: ``ckpt_<iteration>.msgpack`` + ``ckpt_<iteration>.json``.
 
-The msgpack file (``flax.serialization.to_bytes``) holds the parameters and the Optax state;
+The msgpack file (``flax.serialization.to_bytes``) holds the parameters and the Optax state
+(a shipped policy's, the parameters only: :func:`params_only`);
 the JSON side file holds everything else: step counters, RNG states (JAX key data and the
 numpy bit-generator state), the configuration, the robot list, the architecture and the
 SHA-256 of the msgpack file. Both are written to a temporary file in the same folder, flushed
@@ -117,17 +118,41 @@ def newest_valid_checkpoint(folder: Path, warn=None) -> Path | None:
     return None
 
 
-def load_checkpoint(path: Path, template: TrainState) -> tuple[TrainState, dict[str, Any]]:
-    """Restore a checkpoint into the structure of ``template`` (a freshly initialised state)."""
+def params_only(blob: bytes) -> bytes:
+    """The weights of a checkpoint without its optimizer state: what a shipped policy needs
+    (evaluating, rendering, exporting and fine-tuning read the parameters alone; a fine-tune
+    starts a fresh Adam) at a third of the size (Adam keeps two moments per parameter)."""
+    state = flax.serialization.msgpack_restore(blob)
+    if not isinstance(state, dict) or "params" not in state:
+        raise UrmaError("checkpoint weights hold no parameters")
+    return flax.serialization.msgpack_serialize({"params": state["params"]})
+
+
+def load_checkpoint(path: Path, template: TrainState, optimizer: bool = True) -> tuple[TrainState, dict[str, Any]]:
+    """Restore a checkpoint into the structure of ``template`` (a freshly initialised state).
+
+    ``optimizer=False``: the parameters alone (the template's optimizer state is returned),
+    which also reads a checkpoint shipped without its optimizer state (:func:`params_only`);
+    resuming one (``optimizer=True``) is refused in one line."""
     meta = read_meta(path)
     pack, blob = read_weights(path, meta)
-    target = {"params": template.params, "opt_state": template.opt_state}
     try:
-        restored = flax.serialization.from_bytes(target, blob)
-    except Exception as exc:  # structure mismatch: other architecture or robot set
+        raw = flax.serialization.msgpack_restore(blob)
+    except Exception as exc:
+        raise UrmaError(f"unreadable checkpoint weights ({str(exc).splitlines()[0][:120]})", path=pack) from None
+    if not isinstance(raw, dict) or "params" not in raw:
+        raise UrmaError("checkpoint weights hold no parameters", path=pack)
+    if optimizer and "opt_state" not in raw:
+        raise UrmaError("the checkpoint holds the parameters only, without the optimizer state (a shipped "
+                        "policy): it can be evaluated or fine-tuned (urma finetune --from), not resumed", path=pack)
+    try:  # structure mismatch: other architecture or robot set
+        params = flax.serialization.from_state_dict(template.params, raw["params"])
+        opt_state = flax.serialization.from_state_dict(template.opt_state, raw["opt_state"]) if optimizer \
+            else template.opt_state
+    except Exception as exc:
         raise UrmaError(f"checkpoint does not fit this network ({str(exc).splitlines()[0][:160]})", path=pack) from None
     shapes_ok = jax.tree_util.tree_all(jax.tree_util.tree_map(
-        lambda a, b: np.shape(a) == np.shape(b), restored["params"], template.params))
+        lambda a, b: np.shape(a) == np.shape(b), params, template.params))
     if not shapes_ok:
         raise UrmaError("checkpoint parameter shapes do not fit this network", path=pack)
-    return TrainState(restored["params"], restored["opt_state"]), meta
+    return TrainState(params, opt_state), meta
