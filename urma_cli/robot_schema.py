@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from types import MappingProxyType
@@ -290,9 +291,18 @@ def mesh_file(uri: str, model_dir: Path) -> Path:
     return resolve_uri(uri, model_dir)
 
 
+def visual_meshes_required() -> bool:
+    """Must every mesh file of model.xml exist for the robot to load? Yes, unless
+    ``URMA_REQUIRE_VISUAL_MESHES=0``: a machine that only trains (a GPU node without the mesh
+    packages, such as ``example-robot-data``) simulates without meshes (``load_spec(visual=False)``
+    drops them); rendering there fails in one line naming the missing file."""
+    return os.environ.get("URMA_REQUIRE_VISUAL_MESHES", "1").strip() != "0"
+
+
 def check_model(folder: Path, info: RobotInfo) -> None:
     """The names robot.yaml gives exist in model.xml, actuators follow the joint order, and
-    every mesh file is there (safe XML parse only: no MuJoCo compile)."""
+    every mesh file is there (unless :func:`visual_meshes_required` says not; safe XML parse
+    only: no MuJoCo compile)."""
     model_path = folder / "model.xml"
     robot_yaml = folder / "robot.yaml"
     root = read_xml(model_path, "MJCF")
@@ -310,6 +320,8 @@ def check_model(folder: Path, info: RobotInfo) -> None:
     actuated = [e.get("joint") for a in root.iter("actuator") for e in a]
     if actuated != list(info.joints):
         raise fail("actuator", "must drive the joints of robot.yaml, one each, in their order", actuated, model_path)
+    if not visual_meshes_required():
+        return
     for mesh in root.iter("mesh"):
         uri = mesh.get("file")
         if uri and not mesh_file(uri, folder).is_file():

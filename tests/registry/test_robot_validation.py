@@ -221,6 +221,17 @@ def test_missing_mesh_is_refused_by_check_and_train(tmp_path, monkeypatch, capsy
         assert f"{d / 'model.xml'}: mesh['solo12_hip_fe_fl'].file: file not found" in line, line
         assert "no_such_mesh.stl" in line, line
     assert not (tmp_path / "run").exists()
+    # a machine that only trains (URMA_REQUIRE_VISUAL_MESHES=0): the robot loads and simulates
+    # without its meshes; rendering it fails in one line naming the missing file
+    from urma_cli.registry import load_robot
+
+    monkeypatch.setenv("URMA_REQUIRE_VISUAL_MESHES", "0")
+    robot = load_robot("broken_solo")
+    assert robot.load_model(visual=False).nu == len(robot.info.joints) == 12
+    code, out, err = run_cli(["render", "--from", "pretrained", "--robot", "broken_solo", "--seconds", "0.1", "--out",
+                              str(tmp_path / "v.gif")], monkeypatch, capsys)
+    line = one_error_line(code, out, err)
+    assert "no_such_mesh.stl" in line and not (tmp_path / "v.gif").exists(), line
 
 
 # ---- a run's config.yaml ---------------------------------------------------------------------
