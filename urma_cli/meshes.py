@@ -361,8 +361,11 @@ def cache_entries(root: Path | None = None) -> list[CacheEntry]:
                 fmt = json.loads((folder / "parts.json").read_text()).get("format")
             except (OSError, ValueError, AttributeError):
                 fmt = None
-        entries.append(CacheEntry(folder, fmt if isinstance(fmt, str) else None, _folder_bytes(folder),
-                                  folder.stat().st_mtime))
+        try:
+            size, mtime = _folder_bytes(folder), folder.stat().st_mtime
+        except OSError:  # renamed or removed meanwhile (another process finishing a conversion)
+            continue
+        entries.append(CacheEntry(folder, fmt if isinstance(fmt, str) else None, size, mtime))
     return sorted(entries, key=lambda e: e.mtime)
 
 
@@ -385,6 +388,8 @@ def prune_cache(root: Path | None = None, *, everything: bool = False, now: floa
             continue  # possibly another process converting right now
         try:
             shutil.rmtree(e.path)
+        except FileNotFoundError:  # gone meanwhile
+            continue
         except OSError as exc:
             raise UrmaError(f"cannot remove a mesh cache folder ({exc.strerror or exc})", path=e.path) from None
         removed.append(e)
