@@ -29,9 +29,15 @@
 set -uo pipefail
 export PYTHONUNBUFFERED=1
 
-budget=${1:-480}
+budget=480
 dry=0
-for a in "$@"; do [[ "$a" == --dry-run ]] && dry=1; done
+for a in "$@"; do
+    case "$a" in
+        --dry-run) dry=1 ;;
+        *[!0-9]* | "") echo "usage: $0 [BUDGET_S=480] [--dry-run] (got '$a')" >&2; exit 2 ;;
+        *) budget=$a ;;
+    esac
+done
 out=${OUT:-/tmp/gpu_out}
 mkdir -p "$out"
 start=$(date +%s)

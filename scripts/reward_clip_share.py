@@ -4,8 +4,9 @@ before a fall, with the mean tracking and penalty reward per second (docs/result
 
     python scripts/reward_clip_share.py --from pretrained --robots unitree_a1,unitree_go1 --episodes 32 --seed 1
 
-It runs `urma eval`'s episodes through its own loop (the same command schedules, mean actions,
-no randomisation, final penalty coefficients) and reads each step's weighted reward terms.
+It runs `urma eval`'s episodes (its evaluation loop, through ``evaluate(on_step=...)``: the
+same command schedules, mean actions, no randomisation, final penalty coefficients) and reads
+each step's weighted reward terms.
 """
 
 from __future__ import annotations
