@@ -100,11 +100,26 @@ def content_key(data: bytes) -> str:
 
 def cached_parts(folder: Path) -> list[Part] | None:
     """The parts of a complete cache folder, or None (absent, incomplete or unreadable)."""
+    return _complete_parts(folder, _read_manifest(folder))
+
+
+def _read_manifest(folder: Path) -> dict | None:
+    """A cache folder's parts.json, or None (absent or unreadable)."""
     try:
         manifest = json.loads((folder / "parts.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return manifest if isinstance(manifest, dict) else None
+
+
+def _complete_parts(folder: Path, manifest: dict | None) -> list[Part] | None:
+    """The parts ``manifest`` lists, when every one of their files is in ``folder``."""
+    if manifest is None:
+        return None
+    try:
         parts = [Part(folder / p["file"], None if p["rgba"] is None else tuple(float(x) for x in p["rgba"]),
                       int(p["faces"])) for p in manifest["parts"]]
-    except (OSError, ValueError, KeyError, TypeError):
+    except (ValueError, KeyError, TypeError):
         return None
     if not parts or not all(p.file.is_file() for p in parts):
         return None
@@ -356,11 +371,10 @@ def cache_entries(root: Path | None = None) -> list[CacheEntry]:
         if not folder.is_dir():
             continue
         fmt = None
-        if not folder.name.startswith(".") and cached_parts(folder) is not None:
-            try:
-                fmt = json.loads((folder / "parts.json").read_text()).get("format")
-            except (OSError, ValueError, AttributeError):
-                fmt = None
+        if not folder.name.startswith("."):
+            manifest = _read_manifest(folder)  # read once: complete? and of which format
+            if _complete_parts(folder, manifest) is not None:
+                fmt = manifest.get("format")
         try:
             size, mtime = _folder_bytes(folder), folder.stat().st_mtime
         except OSError:  # renamed or removed meanwhile (another process finishing a conversion)

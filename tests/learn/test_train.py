@@ -253,3 +253,21 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad"), "--command-resample-prob", "1.5",
                   *SMALL)
     assert isinstance(res.exception, UrmaError) and "--command-resample-prob must be in [0, 1]" in str(res.exception)
+
+
+def test_every_env_field_of_a_train_config_reaches_both_backends_envs():
+    """A field TrainConfig and EnvConfig share by name is a training option of the env: it is in
+    ``TrainConfig.env_options()``, which the CPU trainer's and the MJX trainer's env factories
+    both pass on (so a new option cannot reach one backend and not the other)."""
+    from dataclasses import fields, replace
+
+    from urma_cli.env.config import EnvConfig
+    from urma_cli.learn.config import TrainConfig
+
+    shared = {f.name for f in fields(TrainConfig)} & {f.name for f in fields(EnvConfig)}
+    cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=3, command_resample_prob=0.25,
+                         reward_clip=False, fall_penalty=2.0)
+    options = cfg.env_options()
+    assert set(options) == shared
+    env_cfg = replace(EnvConfig(), **options)  # the MJX trainer's factory
+    assert all(getattr(env_cfg, k) == getattr(cfg, k) for k in shared)

@@ -148,6 +148,13 @@ class TrainConfig:
         """Budget in samples (all robots)."""
         return self.steps * len(self.robots)
 
+    def env_options(self) -> dict[str, Any]:
+        """The EnvConfig fields a training run sets (the rest are the env's own defaults):
+        what every backend's env factory passes on, in one place."""
+        return {"envs_per_robot": self.envs_per_robot, "curriculum_scale": self.curriculum_scale,
+                "command_resample_prob": self.command_resample_prob, "reward_clip": self.reward_clip,
+                "fall_penalty": self.fall_penalty}
+
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["robots"] = list(self.robots)

@@ -134,11 +134,7 @@ class MjxTrainer(Trainer):
             base = env_cfg or EnvConfig()
 
             # every host builds the same (global) env description; each materialises its shard
-            return MjxMultiRobotEnv(robots, replace(base, envs_per_robot=c.envs_per_robot,
-                                                    curriculum_scale=c.curriculum_scale,
-                                                    command_resample_prob=c.command_resample_prob,
-                                                    reward_clip=c.reward_clip, fall_penalty=c.fall_penalty), seed=seed,
-                                    mjx_cfg=mjx_cfg)
+            return MjxMultiRobotEnv(robots, replace(base, **c.env_options()), seed=seed, mjx_cfg=mjx_cfg)
 
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step
         cfg = replace(cfg, randomize_after=0, randomize_ramp=0)

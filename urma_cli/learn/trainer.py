@@ -657,10 +657,9 @@ def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = 
     ``shard`` (distributed.Shard): this process's share."""
     make = EnvConfig if randomize else EnvConfig.unrandomized
     n, first = (cfg.envs_per_robot, 0) if shard is None else (shard.local_envs, shard.first_env)
-    return MultiRobotEnv(robots, make(envs_per_robot=n, threads=cfg.env_threads, curriculum_scale=cfg.curriculum_scale,
-                                      randomization_strength=strength,
-                                      command_resample_prob=cfg.command_resample_prob, reward_clip=cfg.reward_clip,
-                                      fall_penalty=cfg.fall_penalty), seed=seed, first_env=first)
+    options = {**cfg.env_options(), "envs_per_robot": n}
+    return MultiRobotEnv(robots, make(threads=cfg.env_threads, randomization_strength=strength, **options),
+                         seed=seed, first_env=first)
 
 
 def load_run_config(run_dir: Path) -> TrainConfig:
