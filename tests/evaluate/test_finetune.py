@@ -61,6 +61,12 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert (cfg.reward_clip, cfg.fall_penalty) == (src.reward_clip, src.fall_penalty) == (True, 0.0)
     signed, _ = plan_finetune(parent, ["unitree_go1"], reward_clip=False, fall_penalty=None)
     assert (signed.reward_clip, signed.fall_penalty) == (False, 0.0)
+    # so is GAE's lambda; the learning rate stays the parent's / 3 whatever PPO option is given
+    assert cfg.ppo.gae_lambda == src.ppo.gae_lambda
+    longer, _ = plan_finetune(parent, ["unitree_go1"], gae_lambda=0.95)
+    assert longer.ppo.gae_lambda == 0.95 and longer.ppo.learning_rate == src.ppo.learning_rate / 3
+    with pytest.raises(UrmaError, match="--gae-lambda must be in"):
+        plan_finetune(parent, ["unitree_go1"], gae_lambda=1.5)
     from urma_cli.commands.finetune import parse_init_std
 
     assert [parse_init_std(t) for t in ("auto", "Parent", "0.5")] == ["auto", None, 0.5]

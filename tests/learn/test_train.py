@@ -225,12 +225,14 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     run = tmp_path / "run"
     # (the reward options ride along: recorded like it and given to the training env)
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(run), "--command-resample-prob", "1",
-                  "--no-reward-clip", "--fall-penalty", "3", "--max-iterations", "1", *SMALL)
+                  "--no-reward-clip", "--fall-penalty", "3", "--gae-lambda", "0.95", "--max-iterations", "1", *SMALL)
     assert res.exit_code == 0, res.output
     text = (run / "config.yaml").read_text()
     assert "command_resample_prob: 1.0" in text and text.count("command_resample_prob: 1.0") == 2
     assert text.count("reward_clip: false") == 2 and text.count("fall_penalty: 3.0") == 2
+    assert "gae_lambda: 0.95" in text
     tr = Trainer(load_run_config(run), run, resume=True)
+    assert tr.cfg.ppo.gae_lambda == 0.95
     assert tr.env.cfg.command_resample_prob == 1.0
     assert tr.env.cfg.reward_clip is False and tr.env.cfg.fall_penalty == 3.0
     before = tr.env.command.copy()
@@ -253,6 +255,8 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad"), "--command-resample-prob", "1.5",
                   *SMALL)
     assert isinstance(res.exception, UrmaError) and "--command-resample-prob must be in [0, 1]" in str(res.exception)
+    res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad2"), "--gae-lambda", "-0.1", *SMALL)
+    assert isinstance(res.exception, UrmaError) and "--gae-lambda must be in [0, 1]" in str(res.exception)
 
 
 def test_every_env_field_of_a_train_config_reaches_both_backends_envs():

@@ -78,6 +78,8 @@ def register(app: typer.Typer) -> None:
                  "parent: the parent's std; auto: 1 when a target is new to the source run, else parent"),
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip",
                                                 help=REWARD_CLIP_HELP + "; default: the parent's"),
+        gae_lambda: float | None = typer.Option(
+            None, "--gae-lambda", help="GAE lambda (default: the parent's; paper: 0.9)"),
         fall_penalty: float | None = typer.Option(None, "--fall-penalty",
                                                   help=FALL_PENALTY_HELP + "; default: the parent's"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
@@ -114,7 +116,8 @@ def register(app: typer.Typer) -> None:
                                             envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after,
-                                            reward_clip=reward_clip, fall_penalty=fall_penalty)
+                                            reward_clip=reward_clip, fall_penalty=fall_penalty,
+                                            gae_lambda=gae_lambda)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
                 console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
                               f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",

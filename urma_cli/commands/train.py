@@ -57,6 +57,9 @@ def register(app: typer.Typer) -> None:
                                                    help="initial learning rate (annealed linearly to 0 over --steps)"),
         entropy_coef: float | None = typer.Option(
             None, "--entropy-coef", help="entropy bonus per joint (paper: 0; default: the preset's)"),
+        gae_lambda: float | None = typer.Option(
+            None, "--gae-lambda", help="GAE lambda (paper: 0.9; higher values carry what happened further back "
+                                       "in time into the advantage, e.g. a fall seconds after its cause)"),
         seed: int | None = typer.Option(None, "--seed", help="random seed (default: 0)"),
         run_dir: Path | None = typer.Option(None, "--run-dir",
                                             help="run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>)"),
@@ -136,7 +139,8 @@ def register(app: typer.Typer) -> None:
                                rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
                                epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
                                env_threads=threads, randomize_after=randomize_after, randomize_ramp=randomize_ramp,
-                               entropy_coef=entropy_coef, command_resample_prob=command_resample_prob,
+                               entropy_coef=entropy_coef, gae_lambda=gae_lambda,
+                               command_resample_prob=command_resample_prob,
                                reward_clip=reward_clip, fall_penalty=fall_penalty)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)

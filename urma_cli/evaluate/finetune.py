@@ -64,7 +64,7 @@ from ..env.factory import resolve_backend
 from ..errors import UrmaError
 from ..learn import distributed, networks, ppo
 from ..learn.checkpoint import load_checkpoint, read_meta
-from ..learn.config import TrainConfig, validate
+from ..learn.config import PPO_OPTIONS, TrainConfig, validate
 from ..learn.jax_trainer import MjxTrainer
 from ..learn.trainer import Trainer, load_run_config
 from ..yamlio import load_yaml, write_yaml
@@ -163,6 +163,8 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     if steps is None:
         steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
     kw = {k: v for k, v in overrides.items() if v is not None}
+    # PPO options given (e.g. gae_lambda; the parent's otherwise); the learning rate is always the parent's / 3
+    ppo_kw = {k: kw.pop(k) for k in PPO_OPTIONS if k in kw and k != "learning_rate"}
     parent_steps = int(meta.get("steps_per_robot", 0))
     # where the parent's penalty curriculum stands (a parent that is itself a fine-tune
     # continued its own parent's; `urma eval` reads it the same way)
@@ -170,7 +172,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     # randomisation continues the parent's schedule: from the first step for a parent that was
     # randomised, after what is left of its randomize_after otherwise (overrides may say)
     kw.setdefault("randomize_after", max(0, pcfg.randomize_after - parent_steps))
-    cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, learning_rate=lr),
+    cfg = replace(pcfg, robots=tuple(targets), steps=int(steps), ppo=replace(pcfg.ppo, **ppo_kw, learning_rate=lr),
                   randomize_ramp=0, **kw)
     validate(cfg)
     record = {

@@ -245,10 +245,13 @@ def default_preset() -> str:
     return "cpu" if jax.default_backend() == "cpu" else "paper"
 
 
+PPO_OPTIONS = ("epochs", "minibatches", "learning_rate", "entropy_coef", "gae_lambda")  # options of TrainConfig.ppo
+
+
 def with_overrides(cfg: TrainConfig, **kw) -> TrainConfig:
-    """Explicit options (not None) override the preset; ``epochs``/``minibatches`` go to PPO."""
-    ppo_kw = {k: kw.pop(k) for k in ("epochs", "minibatches", "learning_rate", "entropy_coef")
-              if kw.get(k) is not None}
+    """Explicit options (not None) override the preset; :data:`PPO_OPTIONS` go to PPO."""
+    ppo_kw = {k: kw.pop(k) for k in PPO_OPTIONS if k in kw}
+    ppo_kw = {k: v for k, v in ppo_kw.items() if v is not None}
     kw = {k: v for k, v in kw.items() if v is not None}
     cfg = replace(cfg, **kw)
     if ppo_kw:
@@ -285,6 +288,8 @@ def validate(cfg: TrainConfig) -> None:
         raise UrmaError("epochs and minibatches must be positive")
     if not cfg.ppo.entropy_coef >= 0:
         raise UrmaError(f"--entropy-coef must be >= 0 (got {cfg.ppo.entropy_coef})")
+    if not 0.0 <= cfg.ppo.gae_lambda <= 1.0:
+        raise UrmaError(f"--gae-lambda must be in [0, 1] (got {cfg.ppo.gae_lambda})")
     if not cfg.ppo.learning_rate >= 0:
         raise UrmaError(f"--learning-rate must be >= 0 (got {cfg.ppo.learning_rate})")
     if cfg.batch_size < cfg.ppo.minibatches:

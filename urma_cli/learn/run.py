@@ -60,7 +60,7 @@ def new_run(robots: str, exclude: str | None = None, arch: str | None = None, pr
             run_dir: Path | None = None, **options) -> RunPlan:
     """A new run on the robot set ``robots`` (all | group | NAME,NAME, less ``exclude``): the
     preset (default: by JAX backend, config.default_preset) with ``options`` over it (TrainConfig
-    fields and epochs / minibatches / learning_rate / entropy_coef; None keeps the preset's),
+    fields and config.PPO_OPTIONS; None keeps the preset's),
     in ``run_dir`` (default runs/<YYYYmmdd-HHMMSS>-<arch>), which must not hold a run."""
     names = [r.name for r in resolve_robot_set(robots, exclude)]
     arch = arch or "urma"
