@@ -324,3 +324,56 @@ def test_padding_baseline_refuses_robots_it_has_no_id_for(tiny_run):
         evaluate(policy, [load_robot("unitree_a1")], EvalConfig(episodes=1, seconds=0.1, threads=1))
     res = evaluate(policy, [load_robot("unitree_go1")], EvalConfig(episodes=1, seconds=0.1, threads=1))
     assert res[0].robot == "unitree_go1" and res[0].lengths[0] >= 1
+
+
+def test_checkpoint_picks_another_checkpoint_than_the_newest(run_dir, tiny_run, tmp_path):
+    """``--checkpoint N`` evaluates the run's checkpoint of iteration N, ``--checkpoint FILE``
+    a checkpoint kept elsewhere (same numbers as by iteration); an iteration the run lacks, a
+    checkpoint of another architecture or robot set and a corrupt one are refused in one line;
+    finetune's parent is the chosen checkpoint."""
+    import shutil
+
+    from urma_cli.evaluate.finetune import plan_finetune
+    from urma_cli.evaluate.runs import resolve_run
+
+    trained = tiny_run(("unitree_go1",), iterations=2)  # newest: after 2 PPO iterations
+    run = tmp_path / "run"
+    shutil.copytree(trained, run)
+    (initial,) = sorted((run_dir / "checkpoints").glob("ckpt_*.json"))  # the initial parameters
+    kept = tmp_path / "kept"
+    kept.mkdir()
+    for f in (initial, initial.with_suffix(".msgpack")):
+        shutil.copy(f, run / "checkpoints")
+        shutil.copy(f, kept)
+    newest = sorted((run / "checkpoints").glob("ckpt_*.json"))[-1]
+    assert newest.name != initial.name
+    iteration = str(int(initial.stem.split("_")[1]))
+
+    def rows(*extra):
+        res = _invoke("eval", "--from", str(run), "--json", *extra, *QUICK)
+        assert res.exit_code == 0, res.output
+        return json.loads(res.stdout)
+
+    default, by_iteration = rows(), rows("--checkpoint", iteration)
+    by_file = rows("--checkpoint", str(kept / initial.with_suffix(".msgpack").name))
+    assert default[0]["checkpoint"] == newest.name and by_iteration[0]["checkpoint"] == initial.name
+    assert by_iteration[0]["mean_abs_action"] != default[0]["mean_abs_action"]
+    assert {k: v for k, v in by_file[0].items() if k != "checkpoint_path"} == \
+        {k: v for k, v in by_iteration[0].items() if k != "checkpoint_path"}
+    assert by_file[0]["checkpoint_path"] == str(kept / initial.name)
+
+    res = _invoke("eval", "--from", str(run), "--checkpoint", "999", *QUICK)
+    assert isinstance(res.exception, UrmaError) and "no checkpoint of that iteration" in str(res.exception)
+    assert f"it has: {iteration}, {int(newest.stem.split('_')[1])}" in str(res.exception)
+    other = sorted((tiny_run(("unitree_go1",), arch="single", train=False) / "checkpoints").glob("*.json"))[-1]
+    res = _invoke("eval", "--from", str(run), "--checkpoint", str(other), *QUICK)
+    assert isinstance(res.exception, UrmaError) and "is a 'single' checkpoint" in str(res.exception)
+    elsewhere = sorted((tiny_run(("unitree_a1",), train=False) / "checkpoints").glob("*.json"))[-1]
+    res = _invoke("eval", "--from", str(run), "--checkpoint", str(elsewhere), *QUICK)
+    assert isinstance(res.exception, UrmaError) and "was trained on unitree_a1" in str(res.exception)
+    (kept / initial.with_suffix(".msgpack").name).write_bytes(b"not the weights")
+    res = _invoke("eval", "--from", str(run), "--checkpoint", str(kept / initial.name), *QUICK)
+    assert isinstance(res.exception, UrmaError) and "checksum" in str(res.exception)
+
+    _, record = plan_finetune(resolve_run(run, checkpoint=iteration), ["unitree_go1"])
+    assert record["parent_checkpoint"] == initial.name

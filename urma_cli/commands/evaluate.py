@@ -10,7 +10,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from ..evaluate.runs import refuse_pretrained_output, resolve_run
+from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
 
 console = Console()
 err = Console(stderr=True)
@@ -110,6 +110,7 @@ def register(app: typer.Typer) -> None:
         from_: Path | None = typer.Option(None, "--from",
                                           help="run folder, runs/NAME, or pretrained / pretrained:NAME "
                                                "(a shipped, read-only run) (default: newest under runs/)"),
+        checkpoint: str | None = typer.Option(None, "--checkpoint", help=CHECKPOINT_HELP),
         robots: str | None = typer.Option(None, "--robots", "-r",
                                           help="robots to evaluate: all | group | NAME,NAME (default: the run's)"),
         exclude: str | None = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
@@ -155,7 +156,8 @@ def register(app: typer.Typer) -> None:
         note = err if as_json else console
         backend = resolve_backend(backend)
         refuse_pretrained_output(plot, "bar chart")
-        runs = [resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False))]
+        runs = [resolve_run(from_, announce=lambda p: note.print(f"using the newest run: {p}", highlight=False),
+                            checkpoint=checkpoint)]
         if compare is not None:
             runs.append(resolve_run(compare))
         tcfg = TransformConfig(drop=parse_drop(drop), perturb=parse_perturb(perturb), shuffle_descriptions=shuffle,

@@ -8,7 +8,7 @@ import typer
 from rich.console import Console
 
 from ..errors import UrmaError
-from ..evaluate.runs import refuse_pretrained_output, resolve_run
+from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
 
 console = Console()
 
@@ -27,6 +27,7 @@ def register(app: typer.Typer) -> None:
         from_: Path | None = typer.Option(None, "--from",
                                           help="run folder, runs/NAME, or pretrained / pretrained:NAME "
                                                "(a shipped, read-only run) (default: newest under runs/)"),
+        checkpoint: str | None = typer.Option(None, "--checkpoint", help=CHECKPOINT_HELP),
         out: Path = typer.Option(Path("policy.onnx"), "--out", "-o",
                                  help="ONNX file to write (manifest: same name .yaml)"),
         robot: str | None = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
@@ -44,7 +45,8 @@ def register(app: typer.Typer) -> None:
             import onnx  # noqa: F401
         except ImportError:
             raise UrmaError("the onnx package is not installed (pip install 'urma[export]')") from None
-        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False))
+        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False),
+                          checkpoint=checkpoint)
         policy = Policy(run)
         r = load_robot(robot or run.robots[0])
         rep = export_policy(policy, r, out, verify=not no_verify)

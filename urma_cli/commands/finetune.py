@@ -9,7 +9,7 @@ import typer
 from rich.console import Console
 
 from ..errors import UrmaError
-from ..evaluate.runs import resolve_run
+from ..evaluate.runs import CHECKPOINT_HELP, resolve_run
 from ..learn.stop import STOP
 from .train import FALL_PENALTY_HELP, REWARD_CLIP_HELP
 from .training_view import live_progress, report_end
@@ -51,6 +51,7 @@ def register(app: typer.Typer) -> None:
                                           help="source run: a run folder, runs/NAME, or pretrained / "
                                                "pretrained:NAME (a shipped, read-only run) "
                                                "(default: newest under runs/)"),
+        checkpoint: str | None = typer.Option(None, "--checkpoint", help=CHECKPOINT_HELP),
         steps: int | None = typer.Option(None, "--steps",
                                          help="fine-tuning budget, steps per robot (default: by preset)"),
         run_dir: Path | None = typer.Option(None, "--run-dir",
@@ -110,7 +111,7 @@ def register(app: typer.Typer) -> None:
                 if not target:
                     raise UrmaError("--target is required (the robot(s) to fine-tune on)")
                 parent = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}",
-                                                                           highlight=False))
+                                                                           highlight=False), checkpoint=checkpoint)
                 targets = [r.name for r in resolve_robot_set(target)]
                 cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=parse_init_std(init_std),
                                             envs_per_robot=envs_per_robot,

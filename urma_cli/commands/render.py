@@ -8,7 +8,7 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from ..evaluate.runs import refuse_pretrained_output, resolve_run
+from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
 
 console = Console()
 
@@ -25,6 +25,7 @@ def register(app: typer.Typer) -> None:
         from_: Path | None = typer.Option(None, "--from",
                                           help="run folder, runs/NAME, or pretrained / pretrained:NAME "
                                                "(a shipped, read-only run) (default: newest under runs/)"),
+        checkpoint: str | None = typer.Option(None, "--checkpoint", help=CHECKPOINT_HELP),
         robot: str | None = typer.Option(None, "--robot", help="robot to render (default: the run's first)"),
         out: Path = typer.Option(Path("policy.mp4"), "--out", "-o", help="video file (.mp4 or .gif)"),
         seconds: float = typer.Option(5.0, "--seconds", help="video length in seconds"),
@@ -44,7 +45,8 @@ def register(app: typer.Typer) -> None:
         from ..evaluate.render import render_video
         from ..registry import load_robot
 
-        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False))
+        run = resolve_run(from_, announce=lambda p: console.print(f"using the newest run: {p}", highlight=False),
+                          checkpoint=checkpoint)
         r = load_robot(robot or run.robots[0])
         policy = Policy(run)
         progress = Progress(TextColumn("[bold]rendering[/]"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),

@@ -57,6 +57,7 @@ class Comparison:
         for res in evaluate(self.policies[k], list(self.robots), self.cfg, progress=progress):
             s = res.summary()
             s.update(run=self.labels[k], run_path=str(run.path), checkpoint=run.checkpoint.name,
+                     checkpoint_path=str(run.checkpoint),
                      zero_shot=res.robot in unseen)
             out.append(s)
         return out

@@ -15,6 +15,10 @@ and are read-only: :func:`refuse_pretrained_output` keeps every command's output
 or ``pretrained:NAME``, the shipped run. (For those two spellings a folder ``X`` or ``runs/X``
 counts only if it is a run folder, with a ``config.yaml``: in a checkout ``pretrained/`` is the
 folder of all shipped runs, not a run.)
+
+``--checkpoint`` (eval, render, export, finetune) picks another checkpoint than the newest: an
+iteration of the run's ``checkpoints/`` or a checkpoint file elsewhere (e.g. one copied aside
+while the run kept only its last few), which must belong to a run of the same architecture.
 """
 
 from __future__ import annotations
@@ -29,6 +33,8 @@ from ..paths import pretrained_dir
 from ..yamlio import load_yaml
 
 RUNS_ROOT = Path("runs")
+CHECKPOINT_HELP = ("checkpoint of --from to use instead of its newest: an iteration number (see the run's "
+                   "checkpoints/) or a checkpoint's .json/.msgpack file")
 PRETRAINED = "pretrained"               # --from pretrained, --from pretrained:NAME
 DEFAULT_PRETRAINED = "urma_quadrupeds"  # the run --from pretrained means
 
@@ -110,9 +116,11 @@ def refuse_pretrained_output(path: Path | str | None, what: str = "output") -> N
         raise UrmaError(f"the pretrained runs are read-only shipped data; write the {what} elsewhere", path=path)
 
 
-def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=None) -> RunInfo:
+def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=None,
+                checkpoint: str | None = None) -> RunInfo:
     """The run ``--from`` names (a folder, ``runs/NAME``, ``pretrained``, ``pretrained:NAME``),
-    or the newest run under ``root`` (``announce(path)`` is told)."""
+    or the newest run under ``root`` (``announce(path)`` is told); ``checkpoint`` (``--checkpoint``:
+    an iteration or a checkpoint file, see :func:`chosen_checkpoint`) instead of its newest."""
     # learn/ loads JAX (about 2.5 s, measured with python -X importtime), and every command imports
     # this module at start-up for refuse_pretrained_output: so learn/ is imported here, when a run is read
     from ..learn.checkpoint import list_checkpoints, newest_valid_checkpoint
@@ -153,6 +161,10 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
     from ..learn.config import TrainConfig  # (JAX: see above)
 
     TrainConfig.from_dict(config["train"], path=cfg_path)  # types, robot names, known keys: one line
+    if checkpoint is not None:
+        chosen = chosen_checkpoint(path, checkpoint, str(config["train"].get("arch", "urma")),
+                                   [str(r) for r in config["train"]["robots"]])
+        return RunInfo(path=path, config=config, checkpoint=chosen, pretrained=pretrained)
     if not list_checkpoints(path / "checkpoints"):
         raise UrmaError("the run has no checkpoint yet", path=path / "checkpoints")
     newest = newest_valid_checkpoint(path / "checkpoints", warn=_warn)
@@ -160,6 +172,40 @@ def resolve_run(run: Path | str | None, root: Path | str = RUNS_ROOT, announce=N
         raise UrmaError("no checkpoint of the run is readable (every one is corrupt or incomplete)",
                         path=path / "checkpoints")
     return RunInfo(path=path, config=config, checkpoint=newest, pretrained=pretrained)
+
+
+def chosen_checkpoint(run_dir: Path, choice: str, arch: str, robots: list[str]) -> Path:
+    """The side file (JSON) of the checkpoint ``--checkpoint CHOICE`` names: an iteration number
+    (``ckpt_<N>.json`` in ``run_dir/checkpoints``) or the path of a checkpoint's ``.json`` or
+    ``.msgpack``; its weights checked against their checksum, and written by a run of
+    architecture ``arch`` on ``robots`` (the run's)."""
+    from ..learn.checkpoint import list_checkpoints, read_meta, read_weights
+
+    text = str(choice).strip()
+    if text.isdigit():
+        path = Path(run_dir) / "checkpoints" / f"ckpt_{int(text):08d}.json"
+        if not path.is_file():
+            have = [str(int(p.stem.split("_")[1])) for p in list_checkpoints(Path(run_dir) / "checkpoints")]
+            raise UrmaError(f"--checkpoint {text}: the run has no checkpoint of that iteration (it has: "
+                            f"{', '.join(have) or 'none'})", path=Path(run_dir) / "checkpoints")
+    else:
+        path = Path(text)
+        if path.suffix == ".msgpack":
+            path = path.with_suffix(".json")
+        if path.suffix != ".json":
+            raise UrmaError("--checkpoint: give an iteration number or a checkpoint's .json or .msgpack file",
+                            path=path)
+        if not path.is_file():
+            raise UrmaError("--checkpoint: no such checkpoint (its .json side file is missing)", path=path)
+    meta = read_meta(path)
+    read_weights(path, meta)  # present and matching its checksum: one line otherwise
+    if str(meta.get("arch", arch)) != arch:
+        raise UrmaError(f"--checkpoint is a '{meta.get('arch')}' checkpoint; the run {run_dir} is '{arch}'",
+                        path=path)
+    if "robots" in meta and list(meta["robots"]) != list(robots):
+        raise UrmaError(f"--checkpoint was trained on {', '.join(map(str, meta['robots']))}; the run {run_dir} "
+                        f"on {', '.join(robots)}", path=path)
+    return path
 
 
 def _warn(message: str) -> None:
