@@ -68,3 +68,44 @@ def test_the_script_prints_the_tables_and_draws_them(tmp_path):
                          capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 1 and "rowless.json: not an `urma eval --json` file" in res.stderr
     assert "'seed'" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_falls_along_training_pool_the_seeds_of_each_checkpoint(tmp_path):
+    """scripts/falls_vs_steps.py: the rows of one checkpoint and robot are pooled over files
+    (seeds), placed at the checkpoint's steps per robot (read from its side file), ordered by
+    steps; rows written without ``checkpoint_path`` are refused in one line naming the file."""
+    sides = {}
+    for it, steps in ((874, 3_579_904), (1804, 7_389_184)):
+        sides[it] = tmp_path / f"ckpt_{it:08d}.json"
+        sides[it].write_text(json.dumps({"steps_per_robot": steps}))
+
+    def row(it, seed, falls, xy):
+        return {"run": "go2_long", "robot": "unitree_go2", "checkpoint_path": str(sides[it]), "seed": seed,
+                "episodes": 64, "falls": falls, "xy_error": xy}
+
+    files = []
+    for name, rows in {"late_s1": [row(1804, 1, 2, 0.12)], "early_s1": [row(874, 1, 9, 0.17)],
+                       "early_s2": [row(874, 2, 7, 0.18)], "late_s2": [row(1804, 2, 1, 0.13)]}.items():
+        files.append(tmp_path / f"{name}.json")
+        files[-1].write_text(json.dumps(rows))
+    from urma_cli.evaluate.fall_timing import falls_by_checkpoint
+
+    groups = falls_by_checkpoint([r for f in files for r in json.loads(f.read_text())],
+                                 lambda p: json.loads(Path(p).read_text())["steps_per_robot"])
+    assert [(g.steps_per_robot, g.falls, g.episodes) for g in groups] == [(3_579_904, 16, 128), (7_389_184, 3, 128)]
+    lo, hi = groups[1].fall_interval()
+    assert lo < 3 / 128 < hi and 0 < lo and hi < 0.07
+    png = tmp_path / "falls.png"
+    script = str(ROOT / "scripts" / "falls_vs_steps.py")
+    res = subprocess.run([sys.executable, script, *map(str, files), "--out", str(png)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    lines = [ln for ln in res.stdout.splitlines() if ln.startswith("go2_long")]
+    assert len(lines) == 2 and "3,579,904" in lines[0] and "16/128" in lines[0] and "0.170-0.180" in lines[0]
+    assert "7,389,184" in lines[1] and "3/128" in lines[1]
+    assert png.stat().st_size > 10_000
+    old = tmp_path / "old.json"
+    old.write_text(json.dumps([{k: v for k, v in row(874, 3, 1, 0.2).items() if k != "checkpoint_path"}]))
+    res = subprocess.run([sys.executable, script, str(old)], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 1 and "old.json: rows without checkpoint_path" in res.stderr
+    assert "Traceback" not in res.stderr

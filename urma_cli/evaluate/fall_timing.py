@@ -111,3 +111,41 @@ def per_thousand(falls, steps) -> list[float]:
 
 
 __all__ = ["Episode", "episodes_of", "hazard_by_time_since_change", "risk_per_change", "per_thousand"]
+
+
+@dataclass
+class CheckpointFalls:
+    """One robot under one checkpoint, pooled over every evaluation of it (e.g. several seeds)."""
+
+    run: str
+    robot: str
+    checkpoint: str             # the checkpoint's side file (``checkpoint_path`` of the rows)
+    steps_per_robot: int
+    falls: int
+    episodes: int
+    xy_errors: list[float]      # one per evaluation
+
+    def fall_interval(self, confidence: float = 0.95) -> tuple[float, float]:
+        """Wilson's interval of the fall rate (as ``urma eval`` reports it)."""
+        from scipy.stats import binomtest
+
+        ci = binomtest(self.falls, self.episodes).proportion_ci(confidence, method="wilson")
+        return float(ci.low), float(ci.high)
+
+
+def falls_by_checkpoint(rows: Iterable[dict], steps_of) -> list[CheckpointFalls]:
+    """Rows of ``urma eval --json`` pooled per (checkpoint, robot), ordered by run, robot and
+    steps; ``steps_of(checkpoint_path)`` gives a checkpoint's steps per robot (its side file's
+    ``steps_per_robot``). Rows without ``checkpoint_path`` (written before urma recorded it)
+    raise ``KeyError``."""
+    groups: dict[tuple[str, str], CheckpointFalls] = {}
+    for r in rows:
+        path = str(r["checkpoint_path"])
+        g = groups.get((path, r["robot"]))
+        if g is None:
+            g = groups[(path, r["robot"])] = CheckpointFalls(str(r["run"]), str(r["robot"]), path,
+                                                             int(steps_of(path)), 0, 0, [])
+        g.falls += int(r["falls"])
+        g.episodes += int(r["episodes"])
+        g.xy_errors.append(float(r["xy_error"]))
+    return sorted(groups.values(), key=lambda g: (g.run, g.robot, g.steps_per_robot))
