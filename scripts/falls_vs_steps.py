@@ -9,7 +9,9 @@ pooled; urma_cli/evaluate/fall_timing.py).
 Prints one row per run, robot and checkpoint (falls, episodes, the rate's 95 % Wilson interval,
 the xy error of each evaluation) and, with --out, draws the rates with their intervals; one
 line per run and robot. A checkpoint's steps come from its side file (`checkpoint_path` in the
-JSON), so the files must still exist where they were evaluated.
+JSON), so the files must still exist where they were evaluated; for a fine-tuning run (its
+config.yaml beside `run_path` has a `finetune` record) the parent's steps per robot are added,
+so that a fine-tune sits where its training history puts it.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from pathlib import Path
 from urma_cli.errors import UrmaError
 from urma_cli.evaluate.fall_timing import falls_by_checkpoint
 from urma_cli.learn.checkpoint import read_meta
+from urma_cli.yamlio import load_yaml
 
 
 def _rows(paths: list[Path]) -> list[dict]:
@@ -41,11 +44,21 @@ def _rows(paths: list[Path]) -> list[dict]:
     return rows
 
 
-def _steps_of(path: str) -> int:
+def _steps_of(row: dict) -> int:
+    """The steps per robot of the row's checkpoint, plus its parent's for a fine-tune."""
+    path = row["checkpoint_path"]
     try:
-        return int(read_meta(Path(path))["steps_per_robot"])
+        steps = int(read_meta(Path(path))["steps_per_robot"])
     except (UrmaError, KeyError, TypeError, ValueError) as exc:
         sys.exit(f"{path}: cannot read the checkpoint's steps per robot ({exc})")
+    config = Path(str(row.get("run_path", ""))) / "config.yaml"
+    if row.get("run_path") and config.is_file():
+        try:
+            record = (load_yaml(config) or {}).get("finetune") or {}
+            steps += int(record.get("parent_steps_per_robot", 0))
+        except (UrmaError, AttributeError, TypeError, ValueError) as exc:
+            sys.exit(f"{config}: cannot read the fine-tuning record ({exc})")
+    return steps
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -54,11 +67,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, help="PNG to draw the fall rates into")
     args = ap.parse_args(argv)
     groups = falls_by_checkpoint(_rows(args.evals), _steps_of)
-    print(f"{'run':<24} {'robot':<12} {'steps/robot':>12} {'falls':>10} {'rate':>6}  95 % interval   xy error m/s")
+    print(f"{'run':<28} {'robot':<12} {'steps/robot':>12} {'falls':>10} {'rate':>6}  95 % interval   xy error m/s")
     for g in groups:
         lo, hi = g.fall_interval()
         xy = f"{min(g.xy_errors):.3f}-{max(g.xy_errors):.3f}"
-        print(f"{g.run:<24} {g.robot:<12} {g.steps_per_robot:>12,} {g.falls:>4}/{g.episodes:<5} "
+        print(f"{g.run:<28} {g.robot:<12} {g.steps_per_robot:>12,} {g.falls:>4}/{g.episodes:<5} "
               f"{100 * g.falls / g.episodes:5.1f}%  {100 * lo:4.1f}-{100 * hi:4.1f} %    {xy}")
     if args.out is not None:
         import matplotlib

@@ -91,7 +91,7 @@ def test_falls_along_training_pool_the_seeds_of_each_checkpoint(tmp_path):
     from urma_cli.evaluate.fall_timing import falls_by_checkpoint
 
     groups = falls_by_checkpoint([r for f in files for r in json.loads(f.read_text())],
-                                 lambda p: json.loads(Path(p).read_text())["steps_per_robot"])
+                                 lambda r: json.loads(Path(r["checkpoint_path"]).read_text())["steps_per_robot"])
     assert [(g.steps_per_robot, g.falls, g.episodes) for g in groups] == [(3_579_904, 16, 128), (7_389_184, 3, 128)]
     lo, hi = groups[1].fall_interval()
     assert lo < 3 / 128 < hi and 0 < lo and hi < 0.07
@@ -104,6 +104,15 @@ def test_falls_along_training_pool_the_seeds_of_each_checkpoint(tmp_path):
     assert len(lines) == 2 and "3,579,904" in lines[0] and "16/128" in lines[0] and "0.170-0.180" in lines[0]
     assert "7,389,184" in lines[1] and "3/128" in lines[1]
     assert png.stat().st_size > 10_000
+    # a fine-tune's checkpoint sits at its parent's steps plus its own
+    run = tmp_path / "ft"
+    run.mkdir()
+    (run / "config.yaml").write_text("finetune: {parent_steps_per_robot: 3702784}\n")
+    ft = tmp_path / "ft.json"
+    ft.write_text(json.dumps([{**row(874, 1, 2, 0.2), "run": "ft", "run_path": str(run)}]))
+    res = subprocess.run([sys.executable, script, str(ft)], capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert f"{3_579_904 + 3_702_784:,}" in res.stdout
     old = tmp_path / "old.json"
     old.write_text(json.dumps([{k: v for k, v in row(874, 3, 1, 0.2).items() if k != "checkpoint_path"}]))
     res = subprocess.run([sys.executable, script, str(old)], capture_output=True, text=True, cwd=ROOT)

@@ -120,7 +120,7 @@ class CheckpointFalls:
     run: str
     robot: str
     checkpoint: str             # the checkpoint's side file (``checkpoint_path`` of the rows)
-    steps_per_robot: int
+    steps_per_robot: int        # as ``steps_of`` counts them (falls_vs_steps.py adds a fine-tune's parent's)
     falls: int
     episodes: int
     xy_errors: list[float]      # one per evaluation
@@ -135,16 +135,15 @@ class CheckpointFalls:
 
 def falls_by_checkpoint(rows: Iterable[dict], steps_of) -> list[CheckpointFalls]:
     """Rows of ``urma eval --json`` pooled per (checkpoint, robot), ordered by run, robot and
-    steps; ``steps_of(checkpoint_path)`` gives a checkpoint's steps per robot (its side file's
-    ``steps_per_robot``). Rows without ``checkpoint_path`` (written before urma recorded it)
-    raise ``KeyError``."""
+    steps; ``steps_of(row)`` gives the steps per robot of the row's checkpoint. Rows without
+    ``checkpoint_path`` (written before urma recorded it) raise ``KeyError``."""
     groups: dict[tuple[str, str], CheckpointFalls] = {}
     for r in rows:
         path = str(r["checkpoint_path"])
         g = groups.get((path, r["robot"]))
         if g is None:
             g = groups[(path, r["robot"])] = CheckpointFalls(str(r["run"]), str(r["robot"]), path,
-                                                             int(steps_of(path)), 0, 0, [])
+                                                             int(steps_of(r)), 0, 0, [])
         g.falls += int(r["falls"])
         g.episodes += int(r["episodes"])
         g.xy_errors.append(float(r["xy_error"]))
