@@ -377,3 +377,7 @@ def test_checkpoint_picks_another_checkpoint_than_the_newest(run_dir, tiny_run, 
 
     _, record = plan_finetune(resolve_run(run, checkpoint=iteration), ["unitree_go1"])
     assert record["parent_checkpoint"] == initial.name
+    res = _invoke("finetune", "--resume", "--run-dir", str(run), "--checkpoint", iteration)
+    assert isinstance(res.exception, UrmaError) and "--checkpoint picks the parent" in str(res.exception)
+    res = _invoke("eval", "--from", str(run), "--checkpoint", "\u00b2", *QUICK)  # a digit, not an iteration
+    assert isinstance(res.exception, UrmaError) and "give an iteration number" in str(res.exception)

@@ -102,6 +102,9 @@ def register(app: typer.Typer) -> None:
             resolve_backend(backend)  # an unknown name fails before anything is built
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             if resume:
+                if checkpoint is not None:
+                    raise UrmaError("--checkpoint picks the parent of a new fine-tune; --resume continues the run "
+                                    "in --run-dir from its newest checkpoint")
                 if run_dir is None:
                     raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
                 trainer = resume_finetune(run_dir, backend=backend)

@@ -18,7 +18,8 @@ folder of all shipped runs, not a run.)
 
 ``--checkpoint`` (eval, render, export, finetune) picks another checkpoint than the newest: an
 iteration of the run's ``checkpoints/`` or a checkpoint file elsewhere (e.g. one copied aside
-while the run kept only its last few), which must belong to a run of the same architecture.
+while the run kept only its last few), which must come from a run of the same architecture on
+the same robots.
 """
 
 from __future__ import annotations
@@ -182,7 +183,7 @@ def chosen_checkpoint(run_dir: Path, choice: str, arch: str, robots: list[str]) 
     from ..learn.checkpoint import list_checkpoints, read_meta, read_weights
 
     text = str(choice).strip()
-    if text.isdigit():
+    if text.isascii() and text.isdigit():
         path = Path(run_dir) / "checkpoints" / f"ckpt_{int(text):08d}.json"
         if not path.is_file():
             have = [str(int(p.stem.split("_")[1])) for p in list_checkpoints(Path(run_dir) / "checkpoints")]
