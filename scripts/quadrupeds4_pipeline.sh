@@ -17,6 +17,9 @@
 #
 #   usage: scripts/quadrupeds4_pipeline.sh OUT [BUDGET_MINUTES=120]
 #   env:   URMA="python -m urma_cli" to run a checkout without installing it;
+#          TEACHER_ITERATIONS=N for longer teachers (default 440 = 1.8M steps each; a Go2-only
+#          student falls as its teacher does, and Go2's MLP needed ~1,800 = 7.4M steps to stop
+#          falling: docs/results, session 17); DISTILL_STEPS=N (default 400000);
 #          RANDOMIZE_AFTER=N to randomise the PPO phase from N steps per robot;
 #          ACTOR_LIN_VEL=1 to give the teachers' and the student's actors the trunk's linear
 #          velocity (`urma train --actor-lin-vel`);
