@@ -10,12 +10,17 @@ Prints two tables (all rows of all files pooled) and, with --out, draws them as 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from urma_cli.evaluate.evaluation import CHANGE_WINDOW_S
-from urma_cli.evaluate.fall_timing import episodes_of, hazard_by_time_since_change, per_thousand, risk_per_change
+from urma_cli.evaluate.fall_timing import (
+    episodes_of,
+    hazard_by_time_since_change,
+    per_thousand,
+    read_eval_rows,
+    risk_per_change,
+)
 
 
 def _load(paths: list[Path]) -> tuple[list[dict], list]:
@@ -24,11 +29,9 @@ def _load(paths: list[Path]) -> tuple[list[dict], list]:
     rows, episodes = [], []
     for p in paths:
         try:
-            data = json.loads(Path(p).read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            sys.exit(f"{p}: cannot read an `urma eval --json` file ({exc})")
-        if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
-            sys.exit(f"{p}: not an `urma eval --json` file (expected a list of rows)")
+            data = read_eval_rows(p)
+        except ValueError as exc:
+            sys.exit(str(exc))
         try:
             episodes += episodes_of(data)
         except (ValueError, TypeError, KeyError) as exc:

@@ -17,12 +17,11 @@ so that a fine-tune sits where its training history puts it.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
 from urma_cli.errors import UrmaError
-from urma_cli.evaluate.fall_timing import falls_by_checkpoint
+from urma_cli.evaluate.fall_timing import falls_by_checkpoint, read_eval_rows
 from urma_cli.learn.checkpoint import read_meta
 from urma_cli.yamlio import load_yaml
 
@@ -31,11 +30,9 @@ def _rows(paths: list[Path]) -> list[dict]:
     rows = []
     for p in paths:
         try:
-            data = json.loads(Path(p).read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            sys.exit(f"{p}: cannot read an `urma eval --json` file ({exc})")
-        if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
-            sys.exit(f"{p}: not an `urma eval --json` file (expected a list of rows)")
+            data = read_eval_rows(p)
+        except ValueError as exc:
+            sys.exit(str(exc))
         missing = [r.get("robot", "?") for r in data if "checkpoint_path" not in r]
         if missing:
             sys.exit(f"{p}: rows without checkpoint_path ({', '.join(missing)}): evaluated by an urma before "

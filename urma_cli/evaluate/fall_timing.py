@@ -113,6 +113,21 @@ def per_thousand(falls, steps) -> list[float]:
 __all__ = ["Episode", "episodes_of", "hazard_by_time_since_change", "risk_per_change", "per_thousand"]
 
 
+def read_eval_rows(path) -> list[dict]:
+    """The rows of a saved ``urma eval --json`` file; ``ValueError`` with one line naming the
+    file when it does not read or is not a list of rows (the scripts print it and exit)."""
+    import json
+    from pathlib import Path
+
+    try:
+        data = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path}: cannot read an `urma eval --json` file ({exc})") from None
+    if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
+        raise ValueError(f"{path}: not an `urma eval --json` file (expected a list of rows)")
+    return data
+
+
 @dataclass
 class CheckpointFalls:
     """One robot under one checkpoint, pooled over every evaluation of it (e.g. several seeds)."""
