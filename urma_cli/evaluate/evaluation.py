@@ -147,6 +147,12 @@ CHANGE_WINDOW = 200  # steps (4 s): "after a command change" in RobotResult.fall
 CHANGE_WINDOW_S = CHANGE_WINDOW / CONTROL_HZ  # the same window in seconds, as the reports print it
 
 
+def wilson_interval(falls: int, episodes: int, confidence: float = 0.95) -> tuple[float, float]:
+    """Wilson score interval of a fall rate of ``falls`` in ``episodes``."""
+    ci = binomtest(int(falls), int(episodes)).proportion_ci(confidence, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
 @dataclass
 class RobotResult:
     robot: str
@@ -167,8 +173,7 @@ class RobotResult:
 
     def fall_interval(self, confidence: float = 0.95) -> tuple[float, float]:
         """Wilson score interval of the fall rate (``confidence``, over the episodes run)."""
-        ci = binomtest(int(self.falls.sum()), int(self.episodes)).proportion_ci(confidence, method="wilson")
-        return float(ci.low), float(ci.high)
+        return wilson_interval(int(self.falls.sum()), int(self.episodes), confidence)
 
     def fall_episodes(self) -> list[dict]:
         """One entry per fall: episode index, the step it fell at, the command it was following."""

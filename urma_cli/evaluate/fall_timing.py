@@ -24,7 +24,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .evaluation import CHANGE_WINDOW, CONTROL_HZ, EvalConfig, changed_at, command_schedule, last_change
+from .evaluation import (
+    CHANGE_WINDOW,
+    CONTROL_HZ,
+    EvalConfig,
+    changed_at,
+    command_schedule,
+    last_change,
+    wilson_interval,
+)
 
 TIME_BINS = (0, 25, 50, 75, 100, 150, 200)  # steps since the last change; the last bin is open
 SIZE_BINS = (0.0, 0.5, 1.0, 1.5)       # |delta| of one command component (m/s or rad/s)
@@ -142,10 +150,7 @@ class CheckpointFalls:
 
     def fall_interval(self, confidence: float = 0.95) -> tuple[float, float]:
         """Wilson's interval of the fall rate (as ``urma eval`` reports it)."""
-        from scipy.stats import binomtest
-
-        ci = binomtest(self.falls, self.episodes).proportion_ci(confidence, method="wilson")
-        return float(ci.low), float(ci.high)
+        return wilson_interval(self.falls, self.episodes, confidence)
 
 
 def falls_by_checkpoint(rows: Iterable[dict], steps_of) -> list[CheckpointFalls]:
