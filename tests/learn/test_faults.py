@@ -70,7 +70,7 @@ def test_train_resume_on_a_locked_run_exits_with_one_line(a1_run, tmp_path, monk
     rows_before = (run / "metrics.csv").read_text()
     lock = RunLock(run)  # another process writing this run
     try:
-        code, out, err = run_cli(["train", *TINY, "--resume", "--run-dir", str(run), "--steps", "10000"],
+        code, out, err = run_cli(["train", "--resume", "--run-dir", str(run), "--steps", "10000", "--quiet"],
                                  monkeypatch, capsys)
     finally:
         lock.release()

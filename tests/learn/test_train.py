@@ -220,7 +220,8 @@ def test_actor_lin_vel_is_recorded_resumed_and_read_by_the_policy(tmp_path):
 def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_path):
     """``urma train --command-resample-prob P`` is recorded in config.yaml (train and env), the
     training env draws a new command with that chance per env and step (1: every step, 0:
-    never between resets), a resumed run keeps it unless ``--resume`` gives a new one, and a
+    never between resets), a resumed run keeps it unless ``--resume`` gives a new one (so does
+    ``--randomize-after``; options a resume cannot change are refused when they differ), and a
     value outside [0, 1] is refused."""
     run = tmp_path / "run"
     # (the reward options ride along: recorded like it and given to the training env)
@@ -239,10 +240,19 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     tr.train(max_iterations=1)
     assert np.all(tr.env.command != before)  # redrawn every step: no env keeps its command
     tr.close()
-    res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--max-iterations", "1", "-q")
-    assert res.exit_code == 0, res.output  # a resume may change it: config.yaml records the new value
-    assert load_run_config(run).command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (
-        run / "config.yaml").read_text()
+    # a resume refuses the options it would not use when they differ from the run's (the same
+    # values, as in a repeated command line, are accepted)
+    res = _invoke("--resume", "--run-dir", str(run), "--gae-lambda", "0.9", "--robots", "unitree_a1",
+                  "--no-reward-clip", "--epochs", "2", "-q")
+    assert isinstance(res.exception, UrmaError), res.output
+    assert str(res.exception) == (f"{run / 'config.yaml'}: --resume keeps the run's settings: --robots unitree_a1 "
+                                  "(the run's: unitree_go2); --gae-lambda 0.9 (the run's: 0.95)")
+    res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--randomize-after", "123456",
+                  "--robots", "unitree_go2", "--no-reward-clip", "--max-iterations", "1", "-q")
+    assert res.exit_code == 0, res.output  # a resume may change these: config.yaml records the new values
+    resumed = load_run_config(run)
+    assert resumed.command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (run / "config.yaml").read_text()
+    assert resumed.randomize_after == 123456 and resumed.ppo.gae_lambda == 0.95
     # (SMALL's sizes: the learner compiled for the CLI runs above is reused)
     cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=2,
                          minibatches=2, command_resample_prob=0.0)

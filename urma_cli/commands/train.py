@@ -42,8 +42,9 @@ def register(app: typer.Typer) -> None:
 
     @app.command("train", help=HELP)
     def train(
-        robots: str = typer.Option("all", "--robots", "-r",
-                                   help="all | quadrupeds | humanoids | bipeds | hexapods | NAME,NAME"),
+        robots: str | None = typer.Option(None, "--robots", "-r",
+                                          help="all | quadrupeds | humanoids | bipeds | hexapods | NAME,NAME "
+                                               "(default: all)"),
         exclude: str | None = typer.Option(None, "--exclude", help="comma-separated robots to leave out"),
         arch: str | None = typer.Option(None, "--arch", help="urma | multi_head | padding | single (default: urma)"),
         preset: str | None = typer.Option(None, "--preset", help="paper | cpu (default: by jax backend)"),
@@ -64,7 +65,10 @@ def register(app: typer.Typer) -> None:
         run_dir: Path | None = typer.Option(None, "--run-dir",
                                             help="run folder (default: runs/<YYYYmmdd-HHMMSS>-<arch>)"),
         resume: bool = typer.Option(False, "--resume",
-                                    help="continue the run in --run-dir (default: the newest under runs/)"),
+                                    help="continue the run in --run-dir (default: the newest under runs/) with its config.yaml; "
+                                         "it takes --steps, --checkpoint-every, --threads, --command-resample-prob "
+                                         "and --randomize-after, and refuses other options that differ from the "
+                                         "run's"),
         checkpoint_every: int | None = typer.Option(None, "--checkpoint-every",
                                                     help="steps per robot between checkpoints"),
         no_layer_norm: bool = typer.Option(False, "--no-layer-norm", help="LayerNorm ablation (paper appendix)"),
@@ -91,7 +95,8 @@ def register(app: typer.Typer) -> None:
         randomize_after: int | None = typer.Option(
             None, "--randomize-after",
             help="steps per robot before domain randomisation, observation noise and dropout start "
-                 "(cpu preset: 3M; paper: 0; the mjx backend always randomises from the start)"),
+                 "(cpu preset: 3M; paper: 0; the mjx backend always randomises from the start; with --resume: "
+                 "replaces the run's, and a run past its old value trains unrandomised again until the new one)"),
         randomize_ramp: int | None = typer.Option(
             None, "--randomize-ramp",
             help="steps per robot over which the randomisation then grows from the nominal robot to the "
@@ -130,9 +135,18 @@ def register(app: typer.Typer) -> None:
         refuse_pretrained_output(run_dir, "run (fine-tune a shipped run with `urma finetune --from pretrained`)")
         if resume:
             plan = run.resume_run(run_dir, arch, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
-                                  command_resample_prob=command_resample_prob)
+                                  command_resample_prob=command_resample_prob, randomize_after=randomize_after,
+                                  same=dict(robots=robots, exclude=exclude, preset=preset,
+                                            envs_per_robot=envs_per_robot, rollout_steps=rollout_steps,
+                                            epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
+                                            entropy_coef=entropy_coef, gae_lambda=gae_lambda, seed=seed,
+                                            layer_norm=False if no_layer_norm else None, decoder_readout=readout,
+                                            std_head=std_head, desc_contrast=desc_contrast,
+                                            actor_lin_vel=actor_lin_vel, init_temperature=init_temperature,
+                                            randomize_ramp=randomize_ramp, reward_clip=reward_clip,
+                                            fall_penalty=fall_penalty))
         else:
-            plan = run.new_run(robots, exclude, arch, preset, run_dir, layer_norm=False if no_layer_norm else None,
+            plan = run.new_run(robots or "all", exclude, arch, preset, run_dir, layer_norm=False if no_layer_norm else None,
                                decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
                                actor_lin_vel=actor_lin_vel,
                                init_temperature=init_temperature, steps=steps, envs_per_robot=envs_per_robot,

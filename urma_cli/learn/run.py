@@ -28,7 +28,7 @@ from ..env.factory import resolve_backend
 from ..errors import UrmaError
 from ..registry import resolve_robot_set
 from . import distributed
-from .config import TrainConfig, default_preset, preset_config, with_overrides
+from .config import PPO_OPTIONS, TrainConfig, default_preset, preset_config, with_overrides
 from .jax_trainer import MjxTrainer
 from .runlock import LOCK_NAME
 from .stop import STOP
@@ -79,11 +79,16 @@ def new_run(robots: str, exclude: str | None = None, arch: str | None = None, pr
 
 def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: int | None = None,
                checkpoint_every: int | None = None, env_threads: int | None = None,
-               command_resample_prob: float | None = None) -> RunPlan:
+               command_resample_prob: float | None = None, randomize_after: int | None = None,
+               same: dict | None = None) -> RunPlan:
     """Continue the run in ``run_dir`` (default: the newest under runs/ with a checkpoint) with
     its config.yaml; ``steps`` extends or shortens the budget (the lr anneals over it),
-    ``checkpoint_every``, ``env_threads`` and ``command_resample_prob`` replace the run's (None
-    keeps them; config.yaml then records the new value). ``arch``, when given, must be the run's."""
+    ``checkpoint_every``, ``env_threads``, ``command_resample_prob`` and ``randomize_after``
+    replace the run's (None keeps them; config.yaml then records the new value; a run already
+    past its old ``randomize_after`` trains unrandomised again until the new one). ``arch``, when
+    given, must be the run's, and so must the options in ``same`` (``robots``/``exclude`` as
+    :func:`new_run` takes them, TrainConfig fields and PPO_OPTIONS; None: not given): a resume
+    does not change them, so one that differs is refused rather than ignored."""
 
     def find_run() -> dict:  # process 0 reads the run folder; a distributed run's others get its answer
         found = Path(run_dir) if run_dir is not None else newest_run_dir()
@@ -98,9 +103,38 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
     cfg = TrainConfig.from_dict(found["train"], path=folder / "config.yaml")
     if arch is not None and arch != cfg.arch:
         raise UrmaError(f"--arch {arch} does not match the run's architecture '{cfg.arch}'", path=folder)
+    differing = settings_differing(cfg, **(same or {}))
+    if differing:
+        raise UrmaError(f"--resume keeps the run's settings: {'; '.join(differing)}", path=folder / "config.yaml")
     cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=env_threads,
-                         command_resample_prob=command_resample_prob)
+                         command_resample_prob=command_resample_prob, randomize_after=randomize_after)
     return RunPlan(cfg, folder, resume=True)
+
+
+OPTION_NAMES = {"layer_norm": "--no-layer-norm", "decoder_readout": "--readout/--no-readout",
+                "desc_contrast": "--desc-contrast/--no-desc-contrast",
+                "actor_lin_vel": "--actor-lin-vel/--no-actor-lin-vel",
+                "reward_clip": "--reward-clip/--no-reward-clip"}  # command-line names that are not --field-name
+
+
+def settings_differing(cfg: TrainConfig, robots: str | None = None, exclude: str | None = None,
+                       **options) -> list[str]:
+    """The given options (not None) whose value is not ``cfg``'s, as "--name VALUE (the run's:
+    VALUE)"; ``robots`` and ``exclude`` are compared as the robot set they name."""
+    out = []
+    if robots is not None or exclude is not None:
+        names = [r.name for r in resolve_robot_set(robots or "all", exclude)]
+        if names != list(cfg.robots):
+            out.append(f"--robots {','.join(names)} (the run's: {','.join(cfg.robots)})")
+    wanted = with_overrides(cfg, **options)
+    for name, value in options.items():
+        if value is None:
+            continue
+        have, want = ((cfg.ppo, wanted.ppo) if name in PPO_OPTIONS else (cfg, wanted))
+        if getattr(want, name) != getattr(have, name):
+            out.append(f"{OPTION_NAMES.get(name, '--' + name.replace('_', '-'))} {value} "
+                       f"(the run's: {getattr(have, name)})")
+    return out
 
 
 def new_distill_run(robots: list[str], steps: int, ppo_steps: int, preset: str | None = None,
