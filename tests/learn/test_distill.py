@@ -88,6 +88,23 @@ def test_distilled_student_imitates_its_teacher_and_ppo_continues(teacher, tmp_p
     assert int(rows[-1]["steps_per_robot"]) >= 352
 
 
+def test_a_teacher_may_be_one_checkpoint_of_its_run(teacher, tmp_path):
+    """``--teacher RUN/checkpoints/ckpt_<N>.json`` distils that checkpoint, not the run's newest
+    (a copy of the run holds a newer one), and is what distill.yaml records."""
+    from urma_cli.learn.checkpoint import list_checkpoints
+    from urma_cli.learn.distill import load_teachers
+
+    run = tmp_path / "teacher"
+    shutil.copytree(teacher, run)
+    older = list_checkpoints(run / "checkpoints")[-1]
+    for ext in (".json", ".msgpack"):
+        shutil.copy(older.with_suffix(ext), (run / "checkpoints" / "ckpt_00000099").with_suffix(ext))
+    assert list_checkpoints(run / "checkpoints")[-1].name == "ckpt_00000099.json"
+    by_file = load_teachers([older.with_suffix(".msgpack")])["unitree_a1"]
+    assert by_file.policy.run.checkpoint == older and by_file.run == str(older.with_suffix(".msgpack"))
+    assert load_teachers([run])["unitree_a1"].policy.run.checkpoint.name == "ckpt_00000099.json"
+
+
 @pytest.mark.slow
 def test_bad_teachers_are_refused_in_one_line(teacher, tiny_run, tmp_path, monkeypatch, capsys):
     urma_run = tiny_run(("unitree_a1",))
@@ -95,6 +112,8 @@ def test_bad_teachers_are_refused_in_one_line(teacher, tiny_run, tmp_path, monke
         (["--teacher", str(urma_run)], "has no state-independent log-std"),
         (["--teacher", str(teacher), "--teacher", str(teacher)], "two teachers for unitree_a1"),
         (["--teacher", str(tmp_path / "nowhere")], "run folder not found"),
+        (["--teacher", str(teacher / "config.yaml")], "a --teacher is a run folder or a checkpoint"),
+        (["--teacher", str(teacher / "checkpoints" / "ckpt_00000777.json")], "no such checkpoint"),
         (["--teacher", str(teacher), "--teacher-decay", "2"], "--teacher-decay must be in [0, 1]"),
     ]:
         code, o, e = run_cli(["distill", *args, "--steps", "32", "--run-dir", str(tmp_path / "r"), *SMALL],

@@ -28,7 +28,9 @@ def register(app: typer.Typer) -> None:
     @app.command("distill", help=HELP)
     def distill(
         teacher: list[str] = typer.Option(..., "--teacher", "-t",
-                                          help="a single-robot run to imitate (repeat: one per robot)"),
+                                          help="a single-robot run to imitate (repeat: one per robot): its folder "
+                                               "(newest checkpoint) or one of its checkpoints, "
+                                               "RUN/checkpoints/ckpt_<N>.json"),
         steps: int = typer.Option(1_000_000, "--steps", help="distillation budget, env steps per robot"),
         teacher_decay: float = typer.Option(0.5, "--teacher-decay",
                                             help="fraction of --steps over which teacher-driven envs go 1 -> 0"),

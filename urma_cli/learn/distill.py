@@ -36,7 +36,7 @@ import optax
 
 from ..errors import UrmaError
 from ..evaluate.policy import Policy
-from ..evaluate.runs import resolve_run
+from ..evaluate.runs import RunInfo, resolve_run
 from ..registry import load_robot
 from ..yamlio import write_yaml
 from .config import TrainConfig
@@ -56,11 +56,24 @@ class Teacher(NamedTuple):
     log_std: np.ndarray   # [J_robot] the teacher's state-independent log-std
 
 
+def teacher_run(spec: str | Path) -> RunInfo:
+    """The run ``--teacher`` names: a run folder (its newest checkpoint), or one checkpoint of a
+    run, ``RUN/checkpoints/ckpt_<N>.json`` (or ``.msgpack``), to distil an earlier point of it."""
+    path = Path(spec)
+    if path.suffix in (".json", ".msgpack") and path.parent.name == "checkpoints":
+        return resolve_run(path.parent.parent, checkpoint=str(path))
+    if path.is_file():
+        raise UrmaError("a --teacher is a run folder or a checkpoint in its checkpoints/ folder "
+                        "(ckpt_<N>.json)", path=path)
+    return resolve_run(spec)
+
+
 def load_teachers(runs: list[str | Path]) -> dict[str, Teacher]:
-    """``{robot: Teacher}``: each run must have been trained on exactly one robot, one run per robot."""
+    """``{robot: Teacher}``: each run (a folder or one of its checkpoints, :func:`teacher_run`) must
+    have been trained on exactly one robot, one run per robot."""
     teachers: dict[str, Teacher] = {}
     for spec in runs:
-        info = resolve_run(spec)
+        info = teacher_run(spec)
         if len(info.robots) != 1:
             raise UrmaError(f"a teacher is a single-robot run; this one was trained on {', '.join(info.robots)}",
                             path=info.path)
