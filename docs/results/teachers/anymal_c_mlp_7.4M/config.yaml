@@ -20,7 +20,7 @@ train:
   command_resample_prob: 0.002
   reward_clip: true
   fall_penalty: 0.0
-  env_threads: 0
+  env_threads: 1
   ppo: {gamma: 0.99, gae_lambda: 0.9, clip: 0.1, value_coef: 1.0, entropy_coef: 0.0, max_grad_norm: 5.0,
     learning_rate: 0.0004, anneal_lr: true, epochs: 2, minibatches: 4, adam_eps: 1.0e-05, warmup_updates: 80,
     target_kl: 0.02, adaptive_kl: 0.01, per_robot_advantages: true}
@@ -28,7 +28,7 @@ train:
   minibatch_size: 1024
 robots:
 - {name: anymal_c, morphology: quadruped, joints: 12}
-env: {envs_per_robot: 64, threads: 0, timestep: 0.005, substeps: 4, episode_steps: 1000, command_resample_prob: 0.002,
+env: {envs_per_robot: 64, threads: 1, timestep: 0.005, substeps: 4, episode_steps: 1000, command_resample_prob: 0.002,
   randomization_resample_prob: 0.002, curriculum: true, curriculum_scale: 0.2, reward_clip: true, fall_penalty: 0.0,
   terrain: false, trunk: false, feet: false, joints: false, control: false, control_unseen: false, delay: false,
   pushes: false, initial_state: false, observation_noise: false, observation_dropout: false, unstable_threshold: 1000.0,
