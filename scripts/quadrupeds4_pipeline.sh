@@ -25,7 +25,9 @@
 #          velocity (`urma train --actor-lin-vel`);
 #          NO_REWARD_CLIP=1 to train the student's PPO on the signed reward (`urma distill
 #          --no-reward-clip`, which the PPO continuation reads from config.yaml; the teachers
-#          keep the paper's; docs/results, session 15)
+#          keep the paper's; docs/results, session 15);
+#          TEACHER_ROOT=DIR to skip step 1 and distil the teachers kept in DIR, one folder
+#          <robot>_mlp_* per robot (docs/results/teachers: MLPs of 7.3-8.0M steps, session 18)
 set -euo pipefail
 
 out=${1:?usage: $0 OUT [BUDGET_MINUTES]}
@@ -52,6 +54,15 @@ run_logged() {  # run_logged LOG CMD...: the command's output goes to LOG; on fa
 stamp "start, budget ${budget_min} min"
 teachers=()
 for r in "${robots[@]}"; do
+    if [[ -n "${TEACHER_ROOT:-}" ]]; then
+        shopt -s nullglob; found=("$TEACHER_ROOT/${r}"_mlp_*/); shopt -u nullglob
+        if (( ${#found[@]} != 1 )); then
+            echo "$0: $TEACHER_ROOT: expected one folder ${r}_mlp_* (found ${#found[@]})" >&2; exit 1
+        fi
+        teachers+=(--teacher "${found[0]%/}")
+        stamp "teacher $r: ${found[0]%/}"
+        continue
+    fi
     run_logged "$out/teacher_$r.log" $urma train --robots "$r" --arch single --preset cpu \
         --max-iterations "$teacher_iterations" --run-dir "$out/runs/teacher_$r" "${obs_flags[@]}" -q
     teachers+=(--teacher "$out/runs/teacher_$r")
