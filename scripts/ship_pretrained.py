@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Ship a finished run as a pretrained run: ``pretrained/NAME/``, which ``--from pretrained:NAME``
-reads (``--from pretrained`` is NAME = ``urma_quadrupeds``, ``DEFAULT_PRETRAINED`` in
+reads (``--from pretrained`` is NAME = ``urma_quadrupeds_long``, ``DEFAULT_PRETRAINED`` in
 ``urma_cli/evaluate/runs.py``).
 
     python scripts/ship_pretrained.py RUN_DIR NAME --command "urma train --robots quadrupeds ..."

@@ -25,7 +25,7 @@ Falls are shown as count/episodes with the fall rate's 95 % Wilson interval: 0 f
 
 Transfer experiments (paper §4 and appendix): --robots NAME evaluates zero-shot on robots the run never saw (URMA handles any robot; the padding baseline only its training robots); --drop feet|joints|NAME,... sets those observations to the env's missing value (0); --perturb ATTR=FACTOR,... multiplies a raw joint-description attribute (gains = kp,kd,sigma_a; kp; kd; sigma_a; armature; friction; damping; stiffness; torque_limit; velocity_limit; nominal; range; mass; size; position; axis; child_joints) in the descriptions only, not in the physics; --shuffle-descriptions permutes the joint descriptions across joints.
 
-Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (eval writes only --plot, where you say)."""
+Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds_long), --from pretrained:NAME another shipped run; shipped runs are read-only (eval writes only --plot, where you say)."""
 
 
 def _fmt(v, spec="{:.3f}"):

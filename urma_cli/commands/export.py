@@ -18,7 +18,7 @@ The ONNX graph computes the deterministic action (the policy mean); beside it is
 
 ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
 
-URMA runs only. --robot defaults to the run's first training robot; any registry robot works (zero-shot). Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the ONNX file and manifest go to --out)."""
+URMA runs only. --robot defaults to the run's first training robot; any registry robot works (zero-shot). Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds_long), --from pretrained:NAME another shipped run; shipped runs are read-only (the ONNX file and manifest go to --out)."""
 
 
 def register(app: typer.Typer) -> None:

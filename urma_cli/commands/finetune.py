@@ -28,7 +28,7 @@ Targets outside the training set: URMA just works (zero-shot start). multi_head 
 
 --backend cpu trains with the MuJoCo C engine, --backend mjx with the fully jitted MJX trainer (as `urma train --backend`); the default is the source run's backend (the fine-tuning run's own with --resume). On mjx a multi_head/single parent needs targets with exactly its joint and foot counts (observations cannot be padded inside the jitted step).
 
-Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the fine-tuning run is written under runs/)."""
+Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds_long), --from pretrained:NAME another shipped run; shipped runs are read-only (the fine-tuning run is written under runs/)."""
 
 
 def parse_init_std(text: str) -> float | str | None:

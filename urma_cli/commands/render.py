@@ -16,7 +16,7 @@ HELP = """Render an offscreen MuJoCo video of a policy driving one robot.
 
 The run's policy acts with deterministic actions, randomisation off and a constant --command; frames show the robot's visual meshes (its collision shapes when it has none) from a camera tracking the trunk. Writes seconds x fps frames as .mp4 (H.264 via imageio-ffmpeg) or .gif.
 
-Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds), --from pretrained:NAME another shipped run; shipped runs are read-only (the video goes to --out)."""
+Offscreen OpenGL: MUJOCO_GL if set, else EGL, else OSMesa (whichever works); on Debian/Ubuntu `apt-get install -y libegl1` or `libosmesa6` provides one. Without --from the newest run under runs/ is used. --from pretrained uses the shipped pretrained policy (pretrained/urma_quadrupeds_long), --from pretrained:NAME another shipped run; shipped runs are read-only (the video goes to --out)."""
 
 
 def register(app: typer.Typer) -> None:

@@ -37,7 +37,7 @@ RUNS_ROOT = Path("runs")
 CHECKPOINT_HELP = ("checkpoint of --from to use instead of its newest: an iteration number (see the run's "
                    "checkpoints/) or a checkpoint's .json/.msgpack file")
 PRETRAINED = "pretrained"               # --from pretrained, --from pretrained:NAME
-DEFAULT_PRETRAINED = "urma_quadrupeds"  # the run --from pretrained means
+DEFAULT_PRETRAINED = "urma_quadrupeds_long"  # the run --from pretrained means
 
 
 @dataclass(frozen=True)

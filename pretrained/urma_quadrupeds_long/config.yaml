@@ -1,0 +1,52 @@
+train:
+  robots: [unitree_a1, unitree_go1, unitree_go2, anymal_c]
+  arch: urma
+  preset: cpu
+  steps: 20000000
+  envs_per_robot: 64
+  rollout_steps: 64
+  seed: 0
+  checkpoint_every: 250000
+  keep_checkpoints: 3
+  layer_norm: true
+  init_temperature: 0.1
+  decoder_readout: false
+  std_head: paper
+  desc_contrast: false
+  actor_lin_vel: false
+  curriculum_scale: 0.2
+  randomize_after: 20000000
+  randomize_ramp: 0
+  command_resample_prob: 0.002
+  reward_clip: false
+  fall_penalty: 0.0
+  env_threads: 0
+  ppo: {gamma: 0.99, gae_lambda: 0.9, clip: 0.1, value_coef: 1.0, entropy_coef: 0.0, max_grad_norm: 5.0,
+    learning_rate: 0.0004, anneal_lr: true, epochs: 2, minibatches: 4, adam_eps: 1.0e-05, warmup_updates: 80,
+    target_kl: 0.02, adaptive_kl: 0.01, per_robot_advantages: true}
+  batch_size: 16384
+  minibatch_size: 4096
+robots:
+- {name: unitree_a1, morphology: quadruped, joints: 12}
+- {name: unitree_go1, morphology: quadruped, joints: 12}
+- {name: unitree_go2, morphology: quadruped, joints: 12}
+- {name: anymal_c, morphology: quadruped, joints: 12}
+env: {envs_per_robot: 64, threads: 0, timestep: 0.005, substeps: 4, episode_steps: 1000, command_resample_prob: 0.002,
+  randomization_resample_prob: 0.002, curriculum: true, curriculum_scale: 0.2, reward_clip: false, fall_penalty: 0.0,
+  terrain: false, trunk: false, feet: false, joints: false, control: false, control_unseen: false, delay: false,
+  pushes: false, initial_state: false, observation_noise: false, observation_dropout: false, unstable_threshold: 1000.0,
+  randomization_strength: 1.0}
+parallel: {processes: 1, envs_per_robot: 64, envs_per_robot_per_process: 64}
+network:
+  arch: urma
+  j_max: 12
+  f_max: 4
+  num_robots: 4
+  policy_params: 431648
+  head_width: 256
+  padding_core: [576, 424, 256]
+  layer_norm: true
+  decoder_readout: false
+  std_head: paper
+  desc_contrast: false
+  actor_lin_vel: false
