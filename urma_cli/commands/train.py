@@ -133,29 +133,21 @@ def register(app: typer.Typer) -> None:
 
         writer = dist.is_writer()  # process 0 (the only one in a one-process run)
         refuse_pretrained_output(run_dir, "run (fine-tune a shipped run with `urma finetune --from pretrained`)")
+        # the options a resume may change, and those only a new run takes (a resume refuses them
+        # when they differ from the run's config.yaml: learn/run.py resume_run)
+        changeable = dict(steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
+                          command_resample_prob=command_resample_prob, randomize_after=randomize_after)
+        fixed = dict(envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, epochs=epochs,
+                     minibatches=minibatches, learning_rate=learning_rate, entropy_coef=entropy_coef,
+                     gae_lambda=gae_lambda, seed=seed, layer_norm=False if no_layer_norm else None,
+                     decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
+                     actor_lin_vel=actor_lin_vel, init_temperature=init_temperature, randomize_ramp=randomize_ramp,
+                     reward_clip=reward_clip, fall_penalty=fall_penalty)
         if resume:
-            plan = run.resume_run(run_dir, arch, steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
-                                  command_resample_prob=command_resample_prob, randomize_after=randomize_after,
-                                  same=dict(robots=robots, exclude=exclude, preset=preset,
-                                            envs_per_robot=envs_per_robot, rollout_steps=rollout_steps,
-                                            epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
-                                            entropy_coef=entropy_coef, gae_lambda=gae_lambda, seed=seed,
-                                            layer_norm=False if no_layer_norm else None, decoder_readout=readout,
-                                            std_head=std_head, desc_contrast=desc_contrast,
-                                            actor_lin_vel=actor_lin_vel, init_temperature=init_temperature,
-                                            randomize_ramp=randomize_ramp, reward_clip=reward_clip,
-                                            fall_penalty=fall_penalty))
+            plan = run.resume_run(run_dir, arch, **changeable,
+                                  same=dict(robots=robots, exclude=exclude, preset=preset, **fixed))
         else:
-            plan = run.new_run(robots or "all", exclude, arch, preset, run_dir, layer_norm=False if no_layer_norm else None,
-                               decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
-                               actor_lin_vel=actor_lin_vel,
-                               init_temperature=init_temperature, steps=steps, envs_per_robot=envs_per_robot,
-                               rollout_steps=rollout_steps, seed=seed, checkpoint_every=checkpoint_every,
-                               epochs=epochs, minibatches=minibatches, learning_rate=learning_rate,
-                               env_threads=threads, randomize_after=randomize_after, randomize_ramp=randomize_ramp,
-                               entropy_coef=entropy_coef, gae_lambda=gae_lambda,
-                               command_resample_prob=command_resample_prob,
-                               reward_clip=reward_clip, fall_penalty=fall_penalty)
+            plan = run.new_run(robots or "all", exclude, arch, preset, run_dir, **changeable, **fixed)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():  # Ctrl-C / SIGTERM: stop after the running iteration (learn/stop.py)
             trainer = run.make_trainer(cfg, run_dir, resume=plan.resume, backend=backend)
