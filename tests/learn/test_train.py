@@ -247,6 +247,10 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     assert isinstance(res.exception, UrmaError), res.output
     assert str(res.exception) == (f"{run / 'config.yaml'}: --resume keeps the run's settings: --robots unitree_a1 "
                                   "(the run's: unitree_go2); --gae-lambda 0.9 (the run's: 0.95)")
+    res = _invoke("--resume", "--run-dir", str(run), "--reward-clip", "--no-layer-norm", "-q")
+    assert isinstance(res.exception, UrmaError), res.output  # on/off options read as their flags
+    assert str(res.exception) == (f"{run / 'config.yaml'}: --resume keeps the run's settings: --no-layer-norm "
+                                  "(the run's: layer norm on); --reward-clip (the run's: --no-reward-clip)")
     res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--randomize-after", "123456",
                   "--robots", "unitree_go2", "--no-reward-clip", "--max-iterations", "1", "-q")
     assert res.exit_code == 0, res.output  # a resume may change these: config.yaml records the new values

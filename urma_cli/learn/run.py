@@ -111,10 +111,18 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
     return RunPlan(cfg, folder, resume=True)
 
 
-OPTION_NAMES = {"layer_norm": "--no-layer-norm", "decoder_readout": "--readout/--no-readout",
-                "desc_contrast": "--desc-contrast/--no-desc-contrast",
-                "actor_lin_vel": "--actor-lin-vel/--no-actor-lin-vel",
-                "reward_clip": "--reward-clip/--no-reward-clip"}  # command-line names that are not --field-name
+BOOL_FLAGS = {"layer_norm": ("layer norm on", "--no-layer-norm"), "decoder_readout": ("--readout", "--no-readout"),
+              "desc_contrast": ("--desc-contrast", "--no-desc-contrast"),
+              "actor_lin_vel": ("--actor-lin-vel", "--no-actor-lin-vel"),
+              "reward_clip": ("--reward-clip", "--no-reward-clip")}  # (when on, when off) on the command line
+
+
+def _as_option(name: str, value, run: bool = False) -> str:
+    """``value`` of the setting ``name`` as the command line gives it ("--gae-lambda 0.9",
+    "--no-reward-clip"); the run's (``run``): "0.95", "--no-reward-clip"."""
+    if name in BOOL_FLAGS:
+        return BOOL_FLAGS[name][0 if value else 1]
+    return f"{value}" if run else f"--{name.replace('_', '-')} {value}"
 
 
 def settings_differing(cfg: TrainConfig, robots: str | None = None, exclude: str | None = None,
@@ -132,8 +140,8 @@ def settings_differing(cfg: TrainConfig, robots: str | None = None, exclude: str
             continue
         have, want = ((cfg.ppo, wanted.ppo) if name in PPO_OPTIONS else (cfg, wanted))
         if getattr(want, name) != getattr(have, name):
-            out.append(f"{OPTION_NAMES.get(name, '--' + name.replace('_', '-'))} {value} "
-                       f"(the run's: {getattr(have, name)})")
+            out.append(f"{_as_option(name, getattr(want, name))} "
+                       f"(the run's: {_as_option(name, getattr(have, name), run=True)})")
     return out
 
 
