@@ -47,7 +47,7 @@ def test_export_cli_matches_jax_and_writes_manifest(policy, tmp_path):
 
     out = tmp_path / "a1.onnx"
     res = CliRunner().invoke(app, ["export", "--from", str(policy.run.path), "--robot", "unitree_a1",
-                                   "--out", str(out)])
+                                   "--out", str(out), "--command-slew", "2"])
     assert res.exit_code == 0, res.output
     assert "max |error|" in res.stdout
     robot = load_robot("unitree_a1")  # zero-shot: the run was trained on go1 only
@@ -57,6 +57,7 @@ def test_export_cli_matches_jax_and_writes_manifest(policy, tmp_path):
     assert [j["name"] for j in man["joints"]] == robot.joints
     assert [j["nominal"] for j in man["joints"]] == pytest.approx(list(robot.nominal_qpos), abs=1e-6)
     assert man["control"]["rate_hz"] == 50
+    assert man["command"]["slew_per_s"] == 2.0 and "--command-slew 2" in man["command"]["note"]
     for k in ("kp", "kd", "sigma_a"):
         assert man["control"][k] == pytest.approx(float(getattr(robot.control, k)))
     assert man["observation"]["missing_value"] == 0.0
@@ -79,6 +80,10 @@ def test_export_robot_without_foot_observations(policy, tmp_path):
     assert not rep["feet_observed"]
     feed = _check_equivalence(policy, robot, rep["onnx"])
     assert "foot_obs" not in feed
+    assert load_yaml(rep["manifest"])["command"]["slew_per_s"] == 0.0  # step changes unless told
+    with pytest.raises(UrmaError, match="--command-slew must be >= 0"):
+        export_policy(policy, robot, tmp_path / "neg.onnx", command_slew=-1.0)
+    assert not (tmp_path / "neg.onnx").exists()
 
 
 @pytest.mark.slow

@@ -112,7 +112,13 @@ def test_render_errors(run_dir, tmp_path):
     for args, msg in ((["--out", str(tmp_path / "x.avi")], ".mp4 or .gif"),
                       (["--out", str(tmp_path / "x.gif"), "--command", "1,2"], "three values"),
                       (["--out", str(tmp_path / "x.gif"), "--fps", "60"], "control rate"),
-                      (["--out", str(tmp_path / "x.mp4"), "--width", "161"], "even")):
+                      (["--out", str(tmp_path / "x.mp4"), "--width", "161"], "even"),
+                      (["--out", str(tmp_path / "x.gif"), "--command", "0,0.5,0;0,-0.5,0"], "needs its start time"),
+                      (["--out", str(tmp_path / "x.gif"), "--command", "0,0.5,0;0,-0.5,0@1;0,0,0@0.5"],
+                       "not after the one before"),
+                      (["--out", str(tmp_path / "x.gif"), "--command", "0,0.5,0@1"], "starts at 0 s"),
+                      (["--out", str(tmp_path / "x.gif"), "--command", "0,0.5,0;0,x,0@1"], "numbers"),
+                      (["--out", str(tmp_path / "x.gif"), "--command-slew", "-1"], ">= 0")):
         res = call(*args)
         assert isinstance(res.exception, UrmaError) and msg in str(res.exception), (args, res.output)
 
@@ -122,3 +128,61 @@ def test_frame_schedule():
 
     assert frame_steps(1.0, 25) == list(range(0, 50, 2))
     assert len(frame_steps(2.0, 10)) == 20 and frame_steps(0.1, 50) == [0, 1, 2, 3, 4]
+
+
+def test_command_schedule_steps_and_slew():
+    import numpy as np
+
+    from urma_cli.evaluate.render import command_table, describe_command, parse_command
+
+    segs = parse_command("0,0.8,0; 0,-0.8,0.5@0.5")
+    assert [t for t, _ in segs] == [0.0, 0.5]
+    table = command_table(segs, 40)  # 50 Hz: the second segment from step 25
+    assert np.allclose(table[:25], [0, 0.8, 0]) and np.allclose(table[25:], [0, -0.8, 0.5])
+    slewed = command_table(segs, 200, slew=1.0)  # 1 per s = 0.02 per step: 1.6 m/s takes 80 steps
+    assert np.allclose(slewed[:25], [0, 0.8, 0])
+    assert np.allclose(np.diff(slewed[24:], axis=0)[:80, 1], -0.02)
+    assert np.allclose(slewed[105:], [0, -0.8, 0.5]) and not np.allclose(slewed[100], [0, -0.8, 0.5])
+    assert np.allclose(command_table(np.array([0.3, 0.0, 0.1]), 5), [0.3, 0.0, 0.1])
+    assert np.allclose(parse_command(None)[0][1], [0.5, 0.0, 0.0])
+    assert describe_command(segs, 1.0) == ("commands 0, 0.8, 0 from 0 s; 0, -0.8, 0.5 from 0.5 s, "
+                                           "followed at most 1 per s")
+
+
+SCHEDULE = """
+import json, sys
+from pathlib import Path
+from urma_cli.evaluate.policy import Policy
+from urma_cli.evaluate.render import parse_command, render_video
+from urma_cli.evaluate.runs import resolve_run
+from urma_cli.registry import load_robot
+seen = []
+import urma_cli.evaluate.evaluation as ev
+orig = ev.with_command
+def spy(obs, command):
+    seen.append([float(c) for c in command[0]])
+    return orig(obs, command)
+ev.with_command = spy
+rep = render_video(Policy(resolve_run(Path(sys.argv[1]))), load_robot("unitree_go1"), Path(sys.argv[2]), seconds=0.4,
+                   command=parse_command("0.3,0,0;0,-0.3,0@0.2"), fps=25, width=160, height=120, command_slew=1.0)
+print(json.dumps({"seen": seen, "table": rep["commands"].tolist(), "frames": rep["frames"]}))
+"""
+
+
+def test_render_follows_the_command_schedule(run_dir, backend, tmp_path):
+    import json
+
+    import numpy as np
+
+    from urma_cli.evaluate.render import command_table, parse_command
+
+    r = subprocess.run([sys.executable, "-c", SCHEDULE, str(run_dir), str(tmp_path / "s.gif")],
+                       env=dict(os.environ, MUJOCO_GL=backend), capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    res = json.loads(r.stdout.strip().splitlines()[-1])
+    want = command_table(parse_command("0.3,0,0;0,-0.3,0@0.2"), 20, slew=1.0)
+    assert res["frames"] == 10
+    assert np.allclose(res["seen"], want[:len(res["seen"])], atol=1e-6) and len(res["seen"]) == 18
+    # 50 Hz: step 10 (0.2 s) starts the second segment, approached by 0.02 per step
+    assert np.allclose(res["seen"][9], [0.3, 0, 0]) and np.allclose(res["seen"][12], [0.3 - 0.06, -0.06, 0])
+    assert np.allclose(res["table"], want[:18])

@@ -14,7 +14,7 @@ console = Console()
 
 HELP = """Export a URMA actor for one robot as ONNX, with a deployment manifest.
 
-The ONNX graph computes the deterministic action (the policy mean); beside it is a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, and the description vectors the network is given.
+The ONNX graph computes the deterministic action (the policy mean); beside it is a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, the description vectors the network is given, and how the velocity command is fed (--command-slew R: rate-limited to R per second, the way `urma eval --command-slew R` scores it; the shipped pretrained policy falls in 0 of 1,024 evaluation episodes at 2 against 14 with step changes, docs/results twentieth session).
 
 ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
 
@@ -32,6 +32,10 @@ def register(app: typer.Typer) -> None:
                                  help="ONNX file to write (manifest: same name .yaml)"),
         robot: str | None = typer.Option(None, "--robot", help="robot to export for (default: the run's first)"),
         no_verify: bool = typer.Option(False, "--no-verify", help="skip the onnxruntime check"),
+        command_slew: float = typer.Option(0.0, "--command-slew",
+                                           help="record in the manifest that the velocity command is to be "
+                                                "rate-limited to this much per second per component before the "
+                                                "policy (m/s or rad/s per s; 0: step changes)"),
     ) -> None:
         # the export loads numpy, JAX and MuJoCo (about 3 s, measured with python -X importtime):
         # imported when the command runs, so that `urma --help` does not pay it
@@ -40,6 +44,8 @@ def register(app: typer.Typer) -> None:
         from ..registry import load_robot
 
         refuse_pretrained_output(out, "ONNX file")
+        if not command_slew >= 0:
+            raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
 
         try:
             import onnx  # noqa: F401
@@ -49,7 +55,7 @@ def register(app: typer.Typer) -> None:
                           checkpoint=checkpoint)
         policy = Policy(run)
         r = load_robot(robot or run.robots[0])
-        rep = export_policy(policy, r, out, verify=not no_verify)
+        rep = export_policy(policy, r, out, verify=not no_verify, command_slew=command_slew)
         console.print(f"wrote {rep['onnx']} ({r.name}: {rep['joints']} joints, {rep['feet']} feet"
                       f"{'' if rep['feet_observed'] else ', no foot observations'}) and {rep['manifest']}",
                       highlight=False)

@@ -248,7 +248,20 @@ def onnx_inputs(obs, J: int, F: int, feet_observed: bool, lin_vel: bool = False)
     return feed
 
 
-def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | None) -> dict[str, Any]:
+def command_section(slew: float) -> dict[str, Any]:
+    """The manifest's ``command``: how the operator's velocity command reaches ``general``'s
+    command columns (step changes, or rate-limited by ``slew`` per second per component)."""
+    if slew > 0:
+        note = (f"rate-limit the operator's command before the policy: each control step it moves at most "
+                f"{slew:g} / rate_hz toward the target, per component (m/s, m/s, rad/s); `urma eval "
+                f"--command-slew {slew:g}` scores the policy fed this way")
+    else:
+        note = "the operator's command as it is (step changes, as in training and `urma eval`)"
+    return {"slew_per_s": float(slew), "note": note}
+
+
+def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | None,
+             command_slew: float = 0.0) -> dict[str, Any]:
     import descriptors
 
     ctl = robot.control
@@ -285,6 +298,7 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
                     "q_target = q_nominal + sigma_a * action"),
             "kp": float(ctl.kp), "kd": float(ctl.kd), "sigma_a": float(ctl.sigma_a),
         },
+        "command": command_section(command_slew),
         "joints": [{"name": n, "nominal": float(robot.nominal_qpos[i]),
                     "range": [float(v) for v in dj[n].range] if n in dj else None,
                     "torque_limit": float(dj[n].torque_limit) if n in dj else None,
@@ -317,10 +331,13 @@ def manifest(robot, policy, onnx_path: Path, desc: dict, verification: dict | No
     }
 
 
-def export_policy(policy, robot, out: Path, verify: bool = True) -> dict[str, Any]:
-    """Write ``out`` (.onnx) and ``out`` with suffix ``.yaml`` (the manifest). Returns a report."""
+def export_policy(policy, robot, out: Path, verify: bool = True, command_slew: float = 0.0) -> dict[str, Any]:
+    """Write ``out`` (.onnx) and ``out`` with suffix ``.yaml`` (the manifest, its ``command``
+    section recording ``command_slew``). Returns a report."""
     import onnx
 
+    if not (np.isfinite(command_slew) and command_slew >= 0):
+        raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
     if policy.arch != "urma":
         raise UrmaError(f"export writes URMA actors only; the run {policy.run.label} is a '{policy.arch}' baseline")
     out = Path(out)
@@ -339,7 +356,7 @@ def export_policy(policy, robot, out: Path, verify: bool = True) -> dict[str, An
     if verify:
         verification = verify_export(policy, robot, out)
     man_path = out.with_suffix(".yaml")
-    write_yaml(man_path, manifest(robot, policy, out, desc, verification))
+    write_yaml(man_path, manifest(robot, policy, out, desc, verification, command_slew))
     return {"onnx": out, "manifest": man_path, "verification": verification, "joints": J, "feet": F,
             "feet_observed": desc["feet_observed"]}
 

@@ -1,13 +1,15 @@
 """``urma render``: an offscreen MuJoCo video of a policy driving one robot.
 
 The policy acts in the ordinary (collision-only) environment with randomisation off and a
-constant command; after every policy step the simulated ``qpos`` is copied into the robot's
-*visual* model (``load_spec(visual=True)``: the same joints plus the package meshes) with a
-render-only look added (:func:`add_look`: checker floor, gradient sky, a shadow-casting
-sun-like spot light that follows the trunk; never in a training model), and frames are
-rendered from a MuJoCo tracking camera (``mjCAMERA_TRACKING`` on the trunk body), so the robot
-stays in frame as it walks across the floor. A model without visual meshes is drawn with its
-collision primitives (geom group 3, hidden otherwise). A fall resets the robot as in training.
+constant command, or a schedule of them (``--command 'VX,VY,YAW;VX,VY,YAW@T'``, optionally
+rate-limited by ``--command-slew`` as in ``urma eval``); after every policy step the
+simulated ``qpos`` is copied into the robot's *visual* model (``load_spec(visual=True)``: the
+same joints plus the package meshes) with a render-only look added (:func:`add_look`:
+checker floor, gradient sky, a shadow-casting sun-like spot light that follows the trunk;
+never in a training model), and frames are rendered from a MuJoCo tracking camera
+(``mjCAMERA_TRACKING`` on the trunk body), so the robot stays in frame as it walks across the
+floor. A model without visual meshes is drawn with its collision primitives (geom group 3,
+hidden otherwise). A fall resets the robot as in training.
 ``seconds * fps`` frames are written (fps at most the 50 Hz control rate; frame ``i`` shows the
 state after ``floor(i * 50 / fps)`` policy steps).
 
@@ -72,16 +74,65 @@ def select_backend() -> str:
     return b
 
 
-def parse_command(text: str | None) -> np.ndarray:
-    if not text:
-        return np.array([0.5, 0.0, 0.0])
-    try:
-        vals = [float(v) for v in text.split(",")]
-    except ValueError:
-        raise UrmaError(f"--command expects VX,VY,YAW numbers, got '{text}'") from None
-    if len(vals) != 3:
-        raise UrmaError(f"--command expects three values VX,VY,YAW, got {len(vals)}")
-    return np.array(vals)
+DEFAULT_COMMAND = (0.5, 0.0, 0.0)
+
+
+def parse_command(text: str | None) -> list[tuple[float, np.ndarray]]:
+    """``--command``: one ``VX,VY,YAW`` held for the whole video, or segments separated by ``;``
+    each from its start time in seconds, ``VX,VY,YAW;VX,VY,YAW@T;...`` (the first starts at 0).
+    Returns [(start_s, command [3]), ...] with increasing start times."""
+    if not text or not text.strip():
+        return [(0.0, np.array(DEFAULT_COMMAND))]
+    segments: list[tuple[float, np.ndarray]] = []
+    for i, part in enumerate(text.split(";")):
+        vec, at, start = part.strip(), None, 0.0
+        if "@" in vec:
+            vec, at = (v.strip() for v in vec.split("@", 1))
+        try:
+            vals = [float(v) for v in vec.split(",")]
+            if at is not None:
+                start = float(at)
+        except ValueError:
+            raise UrmaError(f"--command expects VX,VY,YAW numbers (segments: VX,VY,YAW@SECONDS;...), "
+                            f"got '{part.strip()}'") from None
+        if len(vals) != 3:
+            raise UrmaError(f"--command expects three values VX,VY,YAW, got {len(vals)} in '{part.strip()}'")
+        if not all(math.isfinite(v) for v in [*vals, start]):
+            raise UrmaError(f"--command values must be finite numbers, got '{part.strip()}'")
+        if i == 0 and start != 0.0:
+            raise UrmaError("--command: the first segment starts at 0 s (give it no @SECONDS)")
+        if i > 0:
+            if at is None:
+                raise UrmaError(f"--command: segment {i + 1} '{part.strip()}' needs its start time, "
+                                "VX,VY,YAW@SECONDS")
+            if start <= segments[-1][0]:
+                raise UrmaError(f"--command: segment {i + 1} starts at {start:g} s, not after the one before "
+                                f"({segments[-1][0]:g} s)")
+        segments.append((start, np.array(vals)))
+    return segments
+
+
+def command_table(segments, steps: int, slew: float = 0.0) -> np.ndarray:
+    """The command [steps, 3] of each policy step ``t`` (at t / 50 s): the last segment started
+    by then, followed at most ``slew`` per second per component when ``slew`` > 0 (as
+    ``urma eval --command-slew``)."""
+    from .evaluation import slew_limited
+
+    if isinstance(segments, np.ndarray) or not isinstance(segments[0], tuple):  # one VX,VY,YAW
+        segments = [(0.0, np.asarray(segments, dtype=np.float64))]
+    t = np.arange(steps) / CONTROL_HZ
+    starts = np.array([s for s, _ in segments])
+    which = np.searchsorted(starts, t + 1e-9, side="right") - 1
+    table = np.stack([c for _, c in segments]).astype(np.float64)[which]
+    return slew_limited(table[None], slew)[0]
+
+
+def describe_command(segments, slew: float = 0.0) -> str:
+    """'command 0.5, 0, 0' or 'commands 0, 0.8, 0 from 0 s; 0, -0.8, 0 from 2.5 s' (+ the slew)."""
+    fmt = [", ".join(f"{c:g}" for c in cmd) for _, cmd in segments]
+    text = (f"command {fmt[0]}" if len(segments) == 1 else
+            "commands " + "; ".join(f"{f} from {s:g} s" for f, (s, _) in zip(fmt, segments)))
+    return text + (f", followed at most {slew:g} per s" if slew > 0 else "")
 
 
 def frame_steps(seconds: float, fps: int) -> list[int]:
@@ -216,10 +267,15 @@ class RenderScene:
         self.renderer.close()
 
 
-def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0.0, 0.0), fps: int = 25,
-                 width: int = 640, height: int = 480, seed: int = 0, progress=None) -> dict:
+def render_video(policy, robot, out: Path, seconds: float = 5.0, command=DEFAULT_COMMAND, fps: int = 25,
+                 width: int = 640, height: int = 480, seed: int = 0, progress=None, command_slew: float = 0.0) -> dict:
+    """Write the video; ``command`` is one VX,VY,YAW or :func:`parse_command`'s segments, the
+    policy's command at each step :func:`command_table`'s. Returns the file, frame count, falls
+    and the per-step commands the policy saw."""
     out = Path(out)
     validate_video(out, seconds, fps, width, height)
+    if not (math.isfinite(command_slew) and command_slew >= 0):
+        raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
     backend = select_backend()
     # MuJoCo reads MUJOCO_GL when first imported: the env (which imports it) only after select_backend
     from ..env import EnvConfig, MultiRobotEnv
@@ -227,7 +283,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
 
     steps_at = frame_steps(seconds, fps)
     total = steps_at[-1]
-    cmd = np.asarray(command, dtype=np.float64)
+    commands = command_table(command, total + 1, command_slew)
     env = MultiRobotEnv([robot], EnvConfig.evaluation(envs_per_robot=1, threads=1, episode_steps=total + 10,
                                                       command_resample_prob=0.0), seed=seed)
     scene = None
@@ -255,6 +311,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
                 k += 1
             if k >= len(steps_at):
                 break
+            cmd = commands[step]
             env.command[:] = cmd
             obs = with_command(obs, np.broadcast_to(cmd, (1, 3)))
             res = env.step(policy(obs))
@@ -268,7 +325,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=(0.5, 0
     out.parent.mkdir(parents=True, exist_ok=True)
     _write(out, frames, fps)
     return {"path": out, "frames": len(frames), "fps": fps, "seconds": seconds, "falls": falls, "backend": backend,
-            "width": width, "height": height}
+            "width": width, "height": height, "commands": commands[:total]}
 
 
 def time_bar(frames: np.ndarray) -> np.ndarray:
