@@ -14,7 +14,7 @@ console = Console()
 
 HELP = """Export a URMA actor for one robot as ONNX, with a deployment manifest.
 
-The ONNX graph computes the deterministic action (the policy mean); beside it is a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, the description vectors the network is given, and how the velocity command is fed (--command-slew R: rate-limited to R per second, the way `urma eval --command-slew R` scores it; the shipped pretrained policy falls in 0 of 1,024 evaluation episodes at 2 against 14 with step changes, docs/results twentieth session).
+The ONNX graph computes the deterministic action (the policy mean); beside it is a deployment manifest (same name, .yaml): joint order and names, nominal pose, kp, kd, sigma_a, control rate 50 Hz, the observation layout with its scales and missing value, the ONNX inputs/outputs, the description vectors the network is given, and how the velocity command is fed (--command-slew R: rate-limited to R per second, the way `urma eval --command-slew R` scores it; the shipped pretrained policy falls in 0 of 2,048 evaluation episodes at 2, and in 14 of 1,024 with step changes; docs/results, twentieth session).
 
 ONNX inputs: joint_obs [batch, J, 3], joint_desc [batch, J, 23], foot_obs [batch, F, 2], foot_desc [batch, F, 10] (absent for robots without foot observations), general [batch, 16]. Outputs: action [batch, J] and joint_target = q_nominal + sigma_a * action. The export is checked with onnxruntime against JAX on real observations (printed max error).
 
