@@ -39,13 +39,13 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         # the export loads numpy, JAX and MuJoCo (about 3 s, measured with python -X importtime):
         # imported when the command runs, so that `urma --help` does not pay it
+        from ..evaluate.command_rate import check_command_slew
         from ..evaluate.onnx_export import export_policy
         from ..evaluate.policy import Policy
         from ..registry import load_robot
 
         refuse_pretrained_output(out, "ONNX file")
-        if not command_slew >= 0:
-            raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
+        check_command_slew(command_slew)  # refused before the policy is loaded
 
         try:
             import onnx  # noqa: F401

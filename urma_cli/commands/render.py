@@ -8,7 +8,6 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from ..errors import UrmaError
 from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
 
 console = Console()
@@ -41,11 +40,11 @@ def register(app: typer.Typer) -> None:
         height: int = typer.Option(480, "--height", help="frame height in pixels"),
         seed: int = typer.Option(0, "--seed", help="env seed"),
     ) -> None:
-        from ..evaluate.render import describe_command, parse_command, select_backend, validate_video  # numpy: later
+        from ..evaluate.command_rate import check_command_slew  # numpy: not for --help
+        from ..evaluate.render import describe_command, parse_command, select_backend, validate_video
 
         cmd = parse_command(command)
-        if not command_slew >= 0:
-            raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
+        check_command_slew(command_slew)  # refused before any model is loaded
         validate_video(out, seconds, fps, width, height)
         refuse_pretrained_output(out, "video")
         backend = select_backend()  # sets MUJOCO_GL, which MuJoCo reads when first imported: so after it

@@ -63,9 +63,9 @@ from ..env.factory import resolve_backend
 from ..env.task import OBS_SCALES
 from ..env.types import critic_columns, general_columns
 from ..errors import UrmaError
+from .command_rate import CONTROL_HZ, check_command_slew, slew_limited
 from .transforms import ObservationTransform, TransformConfig
 
-CONTROL_HZ = 50
 METRICS = ("mean_return", "std_return", "mean_episode_length", "fall_rate", "xy_error", "yaw_error",
            "mean_abs_action")
 
@@ -97,8 +97,7 @@ class EvalConfig:
             raise UrmaError("--episodes must be at least 1")
         if self.seconds <= 0:
             raise UrmaError("--seconds must be positive")
-        if not (np.isfinite(self.command_slew) and self.command_slew >= 0):
-            raise UrmaError(f"--command-slew must be >= 0 (got {self.command_slew})")
+        check_command_slew(self.command_slew)
         unknown = [g for g in self.randomize_groups if g not in GROUPS]
         if unknown:
             raise UrmaError(f"--randomize-only: unknown group '{unknown[0]}' (groups: {', '.join(GROUPS)})")
@@ -116,20 +115,6 @@ def command_schedule(seed: int, episodes: int, steps: int, resample_prob: float 
         resample[0] = True
         idx = np.maximum.accumulate(np.where(resample, np.arange(steps), 0))
         out[e] = new[idx]
-    return out
-
-
-def slew_limited(sched: np.ndarray, rate: float, dt: float = 1.0 / CONTROL_HZ) -> np.ndarray:
-    """Schedules ``sched`` [B, T, 3] followed at most ``rate`` per second per component: each
-    step moves at most ``rate * dt`` toward the schedule's value (the first step is the
-    schedule's). ``rate`` 0 returns ``sched`` itself (step changes)."""
-    if rate <= 0:
-        return sched
-    out = np.empty_like(sched)
-    out[:, 0] = sched[:, 0]
-    step = rate * dt
-    for t in range(1, sched.shape[1]):
-        out[:, t] = out[:, t - 1] + np.clip(sched[:, t] - out[:, t - 1], -step, step)
     return out
 
 

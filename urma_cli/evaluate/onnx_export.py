@@ -52,6 +52,7 @@ from ..env.types import (
 )
 from ..errors import UrmaError
 from ..yamlio import write_yaml
+from .command_rate import check_command_slew
 
 OPSET = 17
 IR_VERSION = 8
@@ -336,8 +337,7 @@ def export_policy(policy, robot, out: Path, verify: bool = True, command_slew: f
     section recording ``command_slew``). Returns a report."""
     import onnx
 
-    if not (np.isfinite(command_slew) and command_slew >= 0):
-        raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
+    check_command_slew(command_slew)
     if policy.arch != "urma":
         raise UrmaError(f"export writes URMA actors only; the run {policy.run.label} is a '{policy.arch}' baseline")
     out = Path(out)

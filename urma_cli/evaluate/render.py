@@ -31,8 +31,8 @@ import numpy as np
 
 from ..errors import UrmaError
 from ..registry import load_spec
+from .command_rate import CONTROL_HZ, check_command_slew, slew_limited
 
-CONTROL_HZ = 50
 BACKENDS = ("egl", "osmesa")
 _PROBE = ("import mujoco\n"
           "m = mujoco.MjModel.from_xml_string("
@@ -116,8 +116,6 @@ def command_table(segments, steps: int, slew: float = 0.0) -> np.ndarray:
     """The command [steps, 3] of each policy step ``t`` (at t / 50 s): the last segment started
     by then, followed at most ``slew`` per second per component when ``slew`` > 0 (as
     ``urma eval --command-slew``)."""
-    from .evaluation import slew_limited
-
     if isinstance(segments, np.ndarray) or not isinstance(segments[0], tuple):  # one VX,VY,YAW
         segments = [(0.0, np.asarray(segments, dtype=np.float64))]
     t = np.arange(steps) / CONTROL_HZ
@@ -274,8 +272,7 @@ def render_video(policy, robot, out: Path, seconds: float = 5.0, command=DEFAULT
     and the per-step commands the policy saw."""
     out = Path(out)
     validate_video(out, seconds, fps, width, height)
-    if not (math.isfinite(command_slew) and command_slew >= 0):
-        raise UrmaError(f"--command-slew must be >= 0 (got {command_slew})")
+    check_command_slew(command_slew)
     backend = select_backend()
     # MuJoCo reads MUJOCO_GL when first imported: the env (which imports it) only after select_backend
     from ..env import EnvConfig, MultiRobotEnv
