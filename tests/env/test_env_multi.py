@@ -202,6 +202,55 @@ def test_fall_penalty_and_signed_reward_change_only_the_training_reward(a1, tmp_
         MultiRobotEnv([a1], _only(envs_per_robot=1, fall_penalty=-1.0), seed=0)
 
 
+def test_reward_command_slew_scores_tracking_against_a_rate_limited_command(a1, tmp_path, monkeypatch):
+    """``reward_command_slew`` R: after a command change the tracking terms follow a copy of the
+    command that moves at most R per second per component (R * dt per policy step), while the
+    observation and the reported xy/yaw errors keep the raw command and every penalty term is
+    the paper's; a new episode starts the copy at its own command."""
+    monkeypatch.chdir(tmp_path)              # MuJoCo writes its warnings to ./MUJOCO_LOG.TXT
+    R, steps = 2.0, 8
+
+    def run(rate):
+        cfg = _only(envs_per_robot=2, command_resample_prob=0.0, threads=1, reward_command_slew=rate)
+        with MultiRobotEnv([a1], cfg, seed=0) as env:
+            env.reset()
+            np.testing.assert_array_equal(env.tracked_command, env.command)   # reset: no lag
+            start = env.command.copy()
+            env.set_commands([[0.0, -1.0, 0.0], [0.9, 0.6, -1.0]])
+            rows = []
+            for _ in range(steps):
+                r = env.step(np.zeros((2, env.J_max), np.float32))
+                rows.append((r, env.tracked_command.copy(), env.command.copy()))
+            qpos, _ = env.physics_state(0)
+            qpos[2], qpos[3:7] = 0.04, [0.0, 1.0, 0.0, 0.0]   # upside down: row 0 falls and is reset
+            env.set_physics_state(0, qpos=qpos)
+            fell = env.step(np.zeros((2, env.J_max), np.float32))
+            return start, rows, fell, env.tracked_command.copy(), env.command.copy()
+
+    start, paper, _, _, _ = run(0.0)
+    start2, slewed, fell, tracked_after, command_after = run(R)
+    np.testing.assert_array_equal(start, start2)
+    new = np.array([[0.0, -1.0, 0.0], [0.9, 0.6, -1.0]])
+    dt = 0.02
+    for k, ((r0, _, _), (r1, tracked, command)) in enumerate(zip(paper, slewed), start=1):
+        np.testing.assert_allclose(tracked, start + np.clip(new - start, -k * R * dt, k * R * dt), atol=1e-12)
+        np.testing.assert_array_equal(command, new)
+        np.testing.assert_array_equal(r1.obs.general[:, 3:6], new.astype(np.float32))   # raw in the observation
+        np.testing.assert_allclose(r1.info["xy_error"], r0.info["xy_error"])   # errors against the raw command
+        for term in r0.info["reward_terms"]:
+            if term not in ("xy_velocity", "yaw_rate"):
+                np.testing.assert_allclose(r1.info["reward_terms"][term], r0.info["reward_terms"][term])
+    # the lag shows in the tracking terms (the start commands are far from the new ones)
+    assert not np.allclose(slewed[0][0].info["reward_terms"]["xy_velocity"],
+                           paper[0][0].info["reward_terms"]["xy_velocity"])
+    assert np.abs(slewed[-1][1] - new).max() > 0.5          # still on its way after 8 steps
+    assert fell.terminated[0] and not fell.terminated[1]
+    np.testing.assert_array_equal(tracked_after[0], command_after[0])   # the new episode: no lag
+    assert np.abs(tracked_after[1] - new[1]).max() > 0      # the other row keeps following
+    with pytest.raises(UrmaError, match="reward_command_slew"):
+        MultiRobotEnv([a1], _only(envs_per_robot=1, reward_command_slew=-1.0), seed=0)
+
+
 def test_standing_robot_feet_touch_and_nothing_else(a1):
     with MultiRobotEnv([a1], _only(envs_per_robot=2), seed=0) as env:
         env.reset()

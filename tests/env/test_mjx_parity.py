@@ -17,6 +17,10 @@ observations 5e-2, rewards 1e-2; foot contact flags must agree. The episode retu
 sinusoidal actions after the commands became keyed by robot name (env/streams.py): 5 %.
 
 A 51st step truncates both (episodes of 51 steps) and their ``final_obs`` must agree too.
+
+Both run with the rate-limited tracking reward (``reward_command_slew`` 2) and reverse their
+commands half-way: the rate-limited copy of the command must agree at every step (the
+physics does not depend on it; the rewards do).
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from urma_cli.registry import load_robot, robot_names
 
 ROBOT = "unitree_a1"
 STEPS = 50
+SLEW = 2.0   # reward_command_slew of both envs (per second; 0.04 per policy step)
 
 
 def _need(name: str):
@@ -44,7 +49,8 @@ def envs():
 
     robot = _need(ROBOT)
     # episodes of STEPS + 1 steps: the step after the compared ones truncates (final_obs check)
-    cfg = EnvConfig.evaluation(envs_per_robot=2, command_resample_prob=0.0, threads=1, episode_steps=STEPS + 1)
+    cfg = EnvConfig.evaluation(envs_per_robot=2, command_resample_prob=0.0, threads=1, episode_steps=STEPS + 1,
+                               reward_command_slew=SLEW)
     cpu = MultiRobotEnv([robot], cfg, seed=0)
     mjx = MjxMultiRobotEnv([robot], cfg, seed=0)
     yield cpu, mjx
@@ -58,15 +64,26 @@ def _mjx_q_pos(env):
 
 
 def _run(cpu, mjx, actions):
-    """Reset both, align the commands, step both; returns per-step max differences."""
+    """Reset both, align the commands (and the tracking reward's copy of them), step both,
+    reversing the commands half-way; returns per-step max differences."""
+    import jax.numpy as jnp
+
     o_cpu = cpu.reset()
     mjx.reset()
     mjx.set_commands(cpu.command)
+    n = cpu.cfg.envs_per_robot
+    mjx.state = mjx.state._replace(robots=tuple(
+        rs._replace(tracked_command=jnp.asarray(cpu.tracked_command[i * n:(i + 1) * n], jnp.float32))
+        for i, rs in enumerate(mjx.state.robots)))
     o_mjx = mjx.state.obs
     assert np.abs(o_cpu.joint_obs - np.asarray(o_mjx.joint_obs)).max() < 1e-5
     assert np.abs(o_cpu.general - np.asarray(o_mjx.general)).max() < 1e-5
     rows = []
-    for a in actions:
+    for k, a in enumerate(actions):
+        if k == len(actions) // 2:
+            reversed_ = -cpu.command
+            cpu.set_commands(reversed_)
+            mjx.set_commands(reversed_)
         r1, r2 = cpu.step(a), mjx.step(a)
         q, pos = _mjx_q_pos(mjx)
         rows.append({
@@ -80,6 +97,8 @@ def _run(cpu, mjx, actions):
             "contact_mismatch": float(np.mean(r1.obs.foot_obs[..., 0] != r2.obs.foot_obs[..., 0])),
             "height": float(cpu.trunk_pos[:, 2].min()),
             "moved": float(np.abs(cpu.q - cpu.q_nominal).max()),
+            "tracked": float(np.abs(cpu.tracked_command - mjx.tracked_command).max()),
+            "lag": float(np.abs(cpu.tracked_command - cpu.command).max()),
         })
     # one more step: both truncate and return the pre-reset observation for bootstrapping
     a = actions[-1]
@@ -104,6 +123,8 @@ def test_zero_actions_match_cpu_over_50_steps(envs):
     assert worst["joint_pos_obs"] < 1e-2, worst
     assert worst["general"] < 5e-2, worst
     assert worst["reward"] < 1e-2, worst
+    assert max(r["tracked"] for r in rows) < 1e-6            # the rate-limited command, float32 vs 64
+    assert rows[STEPS // 2 - 1]["lag"] == 0 and rows[STEPS // 2]["lag"] > 0.5   # it lags after the reversal
     assert rows[-1]["final_joint_pos_obs"] < 1e-2 and rows[-1]["final_general"] < 5e-2, rows[-1]
     assert not any(r["terminated"] for r in rows)
     assert all(r["contact_mismatch"] == 0.0 for r in rows), [r["contact_mismatch"] for r in rows]

@@ -61,6 +61,11 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert (cfg.reward_clip, cfg.fall_penalty) == (src.reward_clip, src.fall_penalty) == (True, 0.0)
     signed, _ = plan_finetune(parent, ["unitree_go1"], reward_clip=False, fall_penalty=None)
     assert (signed.reward_clip, signed.fall_penalty) == (False, 0.0)
+    assert cfg.reward_command_slew == src.reward_command_slew == 0.0
+    slewed, _ = plan_finetune(parent, ["unitree_go1"], reward_command_slew=2.0)
+    assert slewed.reward_command_slew == 2.0 and slewed.reward_clip == src.reward_clip
+    with pytest.raises(UrmaError, match="--reward-command-slew must be a finite number >= 0"):
+        plan_finetune(parent, ["unitree_go1"], reward_command_slew=float("inf"))
     # so is GAE's lambda; the learning rate stays the parent's / 3 whatever PPO option is given
     assert cfg.ppo.gae_lambda == src.ppo.gae_lambda
     longer, _ = plan_finetune(parent, ["unitree_go1"], gae_lambda=0.95)

@@ -226,16 +226,19 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     run = tmp_path / "run"
     # (the reward options ride along: recorded like it and given to the training env)
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(run), "--command-resample-prob", "1",
-                  "--no-reward-clip", "--fall-penalty", "3", "--gae-lambda", "0.95", "--max-iterations", "1", *SMALL)
+                  "--no-reward-clip", "--fall-penalty", "3", "--reward-command-slew", "2", "--gae-lambda", "0.95",
+                  "--max-iterations", "1", *SMALL)
     assert res.exit_code == 0, res.output
     text = (run / "config.yaml").read_text()
     assert "command_resample_prob: 1.0" in text and text.count("command_resample_prob: 1.0") == 2
     assert text.count("reward_clip: false") == 2 and text.count("fall_penalty: 3.0") == 2
+    assert text.count("reward_command_slew: 2.0") == 2
     assert "gae_lambda: 0.95" in text
     tr = Trainer(load_run_config(run), run, resume=True)
     assert tr.cfg.ppo.gae_lambda == 0.95
     assert tr.env.cfg.command_resample_prob == 1.0
     assert tr.env.cfg.reward_clip is False and tr.env.cfg.fall_penalty == 3.0
+    assert tr.env.cfg.reward_command_slew == 2.0
     before = tr.env.command.copy()
     tr.train(max_iterations=1)
     assert np.all(tr.env.command != before)  # redrawn every step: no env keeps its command
@@ -284,7 +287,7 @@ def test_every_env_field_of_a_train_config_reaches_both_backends_envs():
 
     shared = {f.name for f in fields(TrainConfig)} & {f.name for f in fields(EnvConfig)}
     cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=3, command_resample_prob=0.25,
-                         reward_clip=False, fall_penalty=2.0)
+                         reward_clip=False, fall_penalty=2.0, reward_command_slew=3.0)
     options = cfg.env_options()
     assert set(options) == shared
     env_cfg = replace(EnvConfig(), **options)  # the MJX trainer's factory

@@ -11,7 +11,7 @@ from rich.console import Console
 from ..errors import UrmaError
 from ..evaluate.runs import CHECKPOINT_HELP, resolve_run
 from ..learn.stop import STOP
-from .train import FALL_PENALTY_HELP, REWARD_CLIP_HELP
+from .train import FALL_PENALTY_HELP, REWARD_CLIP_HELP, REWARD_COMMAND_SLEW_HELP
 from .training_view import live_progress, report_end
 
 console = Console()
@@ -83,6 +83,8 @@ def register(app: typer.Typer) -> None:
             None, "--gae-lambda", help="GAE lambda (default: the parent's; paper: 0.9)"),
         fall_penalty: float | None = typer.Option(None, "--fall-penalty",
                                                   help=FALL_PENALTY_HELP + "; default: the parent's"),
+        reward_command_slew: float | None = typer.Option(None, "--reward-command-slew", metavar="R",
+                                                         help=REWARD_COMMAND_SLEW_HELP + "; default: the parent's"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -121,7 +123,7 @@ def register(app: typer.Typer) -> None:
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after,
                                             reward_clip=reward_clip, fall_penalty=fall_penalty,
-                                            gae_lambda=gae_lambda)
+                                            reward_command_slew=reward_command_slew, gae_lambda=gae_lambda)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
                 console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
                               f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",
@@ -146,11 +148,15 @@ def register(app: typer.Typer) -> None:
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot"),
                     highlight=False)
-                if not cfg.reward_clip or cfg.fall_penalty:  # not the paper's reward: say so (it may be inherited)
+                if not cfg.reward_clip or cfg.fall_penalty or cfg.reward_command_slew:
+                    # not the paper's reward: say so (it may be inherited)
                     console.print("training reward: " + ("signed (not clipped at 0)" if not cfg.reward_clip else
                                                          "clipped at 0") +
                                   (f", {cfg.fall_penalty:g} off on a fall" if cfg.fall_penalty else "") +
-                                  (" (the parent's)" if (reward_clip, fall_penalty) == (None, None) else ""),
+                                  (f", tracking a command rate-limited to {cfg.reward_command_slew:g}/s"
+                                   if cfg.reward_command_slew else "") +
+                                  (" (the parent's)" if (reward_clip, fall_penalty, reward_command_slew) ==
+                                   (None, None, None) else ""),
                                   highlight=False)
                 console.print(f"run folder: {run_dir} ({'mjx' if hasattr(trainer, 'mesh') else 'cpu'} backend)",
                               highlight=False)

@@ -35,6 +35,11 @@ REWARD_CLIP_HELP = ("the step's reward clipped at 0 from below (paper and defaul
 FALL_PENALTY_HELP = ("subtracted from the reward of the step that ends in a fall (trunk contact or height; not an "
                      "unstable reset); paper and default 0; per-step rewards are about 0.02-0.05. 10 on top of "
                      "--no-reward-clip gave 72 falls of 1,024 against 60 without it (session 15)")
+REWARD_COMMAND_SLEW_HELP = (
+    "R > 0: the tracking reward (T1, T2) follows a copy of the command rate-limited to R per second per "
+    "component (m/s or rad/s per s), so that a step change of the command pays for a gradual change of "
+    "the gait, not an abrupt one; the policy still sees the raw command and `urma eval` scores against it "
+    "(its --command-slew filters what the policy sees instead); paper and default 0")
 
 
 def register(app: typer.Typer) -> None:
@@ -110,6 +115,8 @@ def register(app: typer.Typer) -> None:
                  "session 10)"),
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip", help=REWARD_CLIP_HELP),
         fall_penalty: float | None = typer.Option(None, "--fall-penalty", help=FALL_PENALTY_HELP),
+        reward_command_slew: float | None = typer.Option(None, "--reward-command-slew", metavar="R",
+                                                         help=REWARD_COMMAND_SLEW_HELP),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -142,7 +149,7 @@ def register(app: typer.Typer) -> None:
                      gae_lambda=gae_lambda, seed=seed, layer_norm=False if no_layer_norm else None,
                      decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
                      actor_lin_vel=actor_lin_vel, init_temperature=init_temperature, randomize_ramp=randomize_ramp,
-                     reward_clip=reward_clip, fall_penalty=fall_penalty)
+                     reward_clip=reward_clip, fall_penalty=fall_penalty, reward_command_slew=reward_command_slew)
         if resume:
             plan = run.resume_run(run_dir, arch, **changeable,
                                   same=dict(robots=robots, exclude=exclude, preset=preset, **fixed))

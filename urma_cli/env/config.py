@@ -52,6 +52,9 @@ class EnvConfig:
     curriculum_scale: float = 1.0     # multiplies every robot's ramp length T (rewards.yaml)
     reward_clip: bool = True          # the step's reward clipped at 0 from below (SPEC §6); False: signed
     fall_penalty: float = 0.0         # subtracted from the reward of a step that ends in a fall (paper: 0)
+    # > 0: the tracking terms T1, T2 follow the command at most this much per second per component
+    # (m/s or rad/s per s; the observation keeps the raw command); 0, the paper: the raw command
+    reward_command_slew: float = 0.0
     # randomisation groups (see GROUPS)
     terrain: bool = True
     trunk: bool = True
@@ -114,3 +117,5 @@ def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
         raise UrmaError(f"randomization_strength must be in [0, 1] (got {cfg.randomization_strength})")
     if not (math.isfinite(cfg.fall_penalty) and cfg.fall_penalty >= 0):
         raise UrmaError(f"fall_penalty must be a finite number >= 0 (got {cfg.fall_penalty})")
+    if not (math.isfinite(cfg.reward_command_slew) and cfg.reward_command_slew >= 0):
+        raise UrmaError(f"reward_command_slew must be a finite number >= 0 (got {cfg.reward_command_slew})")

@@ -124,6 +124,7 @@ class MultiRobotEnv:
         self.lin_vel_world, self.ang_vel = self.trunk_qvel[:, :3], self.trunk_qvel[:, 3:6]
         self.last_action = np.zeros((B, J))
         self.command = np.zeros((B, 3))
+        self.tracked_command = np.zeros((B, 3))   # what the tracking reward follows (reward_command_slew)
         self.contact = np.zeros((B, F), bool)
         self.air_time = np.zeros((B, F))
         self.episode_step = np.zeros(B, np.int64)
@@ -170,9 +171,11 @@ class MultiRobotEnv:
                                     self.delay)
         a, target = task.actions_to_targets(np, a, self.joint_mask, params, self.last_action)
         phys = self._physics(target)
-        prev = task.TaskState(self.command, self.last_action, self.air_time, self.episode_step, self.episode_return)
+        prev = task.TaskState(self.command, self.last_action, self.air_time, self.episode_step, self.episode_return,
+                              self.tracked_command)
         out = task.step_outcome(np, self.static, params, phys, prev, a, self.curriculum(), self.dt, cfg.episode_steps,
-                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty)
+                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty,
+                                reward_command_slew=cfg.reward_command_slew)
         info = step_info(weighted=out.weighted, xy_error=out.xy_error, yaw_error=out.yaw_error,
                          unstable=phys.unstable, done=out.done,
                          episode_return=out.episode_return, episode_length=out.episode_step,
@@ -181,6 +184,7 @@ class MultiRobotEnv:
         # bookkeeping for the next step
         self.last_action, self.contact, self.air_time = a, out.contact, out.air_time
         self.episode_step, self.episode_return = out.episode_step, out.episode_return
+        self.tracked_command[:] = out.tracked_command   # a copy: out's may be self.command itself
         if out.truncated.any():
             # observation of the final states before the automatic reset (value bootstrapping)
             info["final_obs"] = self._observe()
@@ -370,6 +374,7 @@ class MultiRobotEnv:
         self.episode_step[idx] = 0
         self.episode_return[idx] = 0.0
         self.command[idx] = 2.0 * self.streams.rows(idx).random((len(idx), 3)) - 1.0
+        self.tracked_command[idx] = self.command[idx]
 
     def _observe(self) -> Observation:
         B, J = self.num_envs, self.J_max

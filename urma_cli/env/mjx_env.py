@@ -72,6 +72,7 @@ class RobotState(NamedTuple):
     air_time: Any             # [n, F_max]
     episode_step: Any         # [n] int32
     episode_return: Any       # [n]
+    tracked_command: Any      # [n, 3] what the tracking reward follows (EnvConfig.reward_command_slew)
 
 
 class EnvState(NamedTuple):
@@ -225,6 +226,14 @@ class MjxMultiRobotEnv:
         return c
 
     @property
+    def tracked_command(self) -> np.ndarray:
+        """[B, 3] the rate-limited copy of the commands the tracking reward follows
+        (EnvConfig.reward_command_slew; the CPU env's attribute of the same name): a read-only copy."""
+        c = np.concatenate([np.asarray(rs.tracked_command) for rs in self.state.robots])
+        c.flags.writeable = False
+        return c
+
+    @property
     def episode_return(self) -> np.ndarray:
         """[B] return so far of every environment's current episode (read-only copy)."""
         r = np.concatenate([np.asarray(rs.episode_return) for rs in self.state.robots]) \
@@ -288,11 +297,11 @@ class MjxMultiRobotEnv:
             data = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (n,) + x.shape), d0)
             idx = jax.random.randint(ki, (n,), 0, p.K) if p.random_init else jnp.zeros(n, jnp.int32)
             data = data.replace(qpos=p.init_qpos[idx], qvel=p.init_qvel[idx])
+            command = 2.0 * jax.random.uniform(kc, (n, 3)) - 1.0
             parts.append(RobotState(
-                data=data, pidx=pidx, last_action=jnp.zeros((n, J)),
-                command=2.0 * jax.random.uniform(kc, (n, 3)) - 1.0,
+                data=data, pidx=pidx, last_action=jnp.zeros((n, J)), command=command,
                 contact=jnp.zeros((n, F), bool), air_time=jnp.zeros((n, F)),
-                episode_step=jnp.zeros(n, jnp.int32), episode_return=jnp.zeros(n)))
+                episode_step=jnp.zeros(n, jnp.int32), episode_return=jnp.zeros(n), tracked_command=command))
         state = EnvState(robots=tuple(parts), obs=None)
         return self._refresh_obs(state, keys[-1])
 
@@ -313,7 +322,8 @@ class MjxMultiRobotEnv:
         robots, phys, tr = self._physics(robots, prm, target)
         curriculum = task.curriculum(jnp, cfg.curriculum, global_step, self.static.curriculum_steps)
         out = task.step_outcome(jnp, self.static, params, phys, prev, a, curriculum, self.dt, cfg.episode_steps,
-                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty)
+                                reward_clip=cfg.reward_clip, fall_penalty=cfg.fall_penalty,
+                                reward_command_slew=cfg.reward_command_slew)
         done = out.done
         pre = self._split(robots, last_action=a, contact=out.contact, air_time=out.air_time)
         result = StepOut(reward=out.reward, terminated=out.terminated, truncated=out.truncated, done=done,
@@ -331,7 +341,8 @@ class MjxMultiRobotEnv:
             command=task.resample_commands(jnp, command, u_cmd, new_cmd, cfg.command_resample_prob),
             last_action=jnp.where(done[:, None], 0.0, a), air_time=jnp.where(done[:, None], 0.0, out.air_time),
             episode_step=jnp.where(done, 0, out.episode_step).astype(jnp.int32),
-            episode_return=jnp.where(done, 0.0, out.episode_return))
+            episode_return=jnp.where(done, 0.0, out.episode_return),
+            tracked_command=jnp.where(done[:, None], reset_cmd, out.tracked_command))
         contact = jnp.where(done[:, None], False, out.contact)
         robots = tuple(self._next_physics(i, p, rs, done, k_push, k_reset, k_par)
                        for i, (p, rs) in enumerate(zip(self.parts, robots)))

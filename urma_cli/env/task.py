@@ -127,6 +127,12 @@ def resample_commands(xp, command, u_resample, u_new, prob):
     return xp.where((u_resample < prob)[:, None], new, command)
 
 
+def slew_toward(xp, current, target, max_step):
+    """``current`` moved toward ``target`` by at most ``max_step`` per component (a rate
+    limiter's one step; ``max_step`` = rate * dt)."""
+    return current + xp.clip(target - current, -max_step, max_step)
+
+
 def update_air_time(xp, contact, air_time, dt):
     """Time since last contact per foot after this step, and the air time before it.
 
@@ -340,6 +346,7 @@ class TaskState(NamedTuple):
     air_time: Any           # [B, F] time since the last contact
     episode_step: Any       # [B] int
     episode_return: Any     # [B]
+    tracked_command: Any    # [B, 3] the command the tracking reward followed at the last step
 
 
 class StepOutcome(NamedTuple):
@@ -357,6 +364,7 @@ class StepOutcome(NamedTuple):
     episode_step: Any       # [B] steps of the episode including this one
     episode_return: Any     # [B] return of the episode including this step
     curriculum: Any         # [B] penalty factor used
+    tracked_command: Any    # [B, 3] the command the tracking terms T1, T2 were scored against
 
 
 def actions_to_targets(xp, actions, joint_mask, params: SampledParams, last_action):
@@ -373,7 +381,7 @@ def actions_to_targets(xp, actions, joint_mask, params: SampledParams, last_acti
 
 def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsResult, prev: TaskState,
                  action, curriculum, dt: float, episode_steps: int, reward_clip: bool = True,
-                 fall_penalty: float = 0.0) -> StepOutcome:
+                 fall_penalty: float = 0.0, reward_command_slew: float = 0.0) -> StepOutcome:
     """Rewards, terminations and truncations of one policy step (paper table 2, SPEC §6).
 
     Unstable rows count as terminated with reward 0 and zero weighted terms and errors; their
@@ -381,7 +389,11 @@ def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsRes
     :func:`actions_to_targets`, ``curriculum`` [B] the penalty factor (:func:`curriculum`).
     ``reward_clip`` False leaves the total unclipped; ``fall_penalty`` is subtracted from the
     reward of a step that ends in a fall (a termination, not an unstable reset), after the
-    clip (EnvConfig; both off in the paper)."""
+    clip (EnvConfig; both off in the paper). ``reward_command_slew`` R > 0 scores the tracking
+    terms T1, T2 against a rate-limited copy of the command, which follows it at most R per
+    second per component from ``prev.tracked_command`` (a new episode starts it at its command);
+    the observation keeps the raw command and ``xy_error``/``yaw_error`` are measured against it
+    (EnvConfig.reward_command_slew; 0, the paper: the raw command)."""
     bad = phys.unstable
     contact = phys.contact & ~bad[:, None] & static.foot_real
     qd_prev = xp.where(bad[:, None], 0.0, phys.qd_prev)
@@ -390,8 +402,10 @@ def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsRes
     lin_vel = quat_rotate_inverse(xp, phys.trunk_quat, phys.lin_vel_world)
     height = phys.trunk_pos[:, 2]
     new_air, air_prev = update_air_time(xp, contact, prev.air_time, dt)
+    tracked = (slew_toward(xp, prev.tracked_command, prev.command, reward_command_slew * dt)
+               if reward_command_slew > 0 else prev.command)
     terms = reward_terms(
-        xp, lin_vel=lin_vel, ang_vel=phys.ang_vel, command=prev.command, rp=roll_pitch(xp, phys.trunk_quat),
+        xp, lin_vel=lin_vel, ang_vel=phys.ang_vel, command=tracked, rp=roll_pitch(xp, phys.trunk_quat),
         q=phys.q, q_nominal=params.q_nominal, range_lo=params.range_lo, range_hi=params.range_hi,
         qd=phys.qd, qd_prev=qd_prev, tau_sq=tau_sq, action=action, last_action=prev.last_action,
         joint_mask=static.joint_mask, height=height, nominal_height=static.nominal_height,
@@ -411,7 +425,7 @@ def step_outcome(xp, static: TaskStatic, params: SampledParams, phys: PhysicsRes
         reward=reward, weighted=xp.where(bad[:, None], 0.0, weighted), terminated=terminated,
         truncated=truncated, done=terminated | truncated, xy_error=xp.where(bad, 0.0, xy_err),
         yaw_error=xp.where(bad, 0.0, yaw_err), contact=contact, air_time=new_air, episode_step=episode_step,
-        episode_return=prev.episode_return + reward, curriculum=curriculum)
+        episode_return=prev.episode_return + reward, curriculum=curriculum, tracked_command=tracked)
 
 
 # --------------------------------------------------------------------------- one observation

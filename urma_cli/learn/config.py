@@ -128,6 +128,9 @@ class TrainConfig:
     # Training only: `urma eval` scores every run with the paper's reward
     reward_clip: bool = True
     fall_penalty: float = 0.0
+    # > 0: the tracking reward follows a copy of the command rate-limited to this much per second
+    # (the observation keeps the raw command; EnvConfig.reward_command_slew); training only too
+    reward_command_slew: float = 0.0
     env_threads: int = 0  # 0 = all cores
     ppo: PPOConfig = field(default_factory=PPOConfig)
 
@@ -153,7 +156,7 @@ class TrainConfig:
         what every backend's env factory passes on, in one place."""
         return {"envs_per_robot": self.envs_per_robot, "curriculum_scale": self.curriculum_scale,
                 "command_resample_prob": self.command_resample_prob, "reward_clip": self.reward_clip,
-                "fall_penalty": self.fall_penalty}
+                "fall_penalty": self.fall_penalty, "reward_command_slew": self.reward_command_slew}
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -282,6 +285,8 @@ def validate(cfg: TrainConfig) -> None:
         raise UrmaError(f"--command-resample-prob must be in [0, 1] (got {cfg.command_resample_prob})")
     if not (finite_number(cfg.fall_penalty) and cfg.fall_penalty >= 0):
         raise UrmaError(f"--fall-penalty must be a finite number >= 0 (got {cfg.fall_penalty})")
+    if not (finite_number(cfg.reward_command_slew) and cfg.reward_command_slew >= 0):
+        raise UrmaError(f"--reward-command-slew must be a finite number >= 0 (got {cfg.reward_command_slew})")
     if not cfg.curriculum_scale > 0:
         raise UrmaError(f"curriculum_scale must be positive (got {cfg.curriculum_scale})")
     if cfg.ppo.epochs <= 0 or cfg.ppo.minibatches <= 0:
