@@ -48,12 +48,12 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert rec["parent_learning_rate"] == src.ppo.learning_rate
     # a target new to the source run gets the measured recipe by default ...
     assert (rec["curriculum"], rec["curriculum_offset"], rec["init_std"]) == ("restart", 0, 1.0)
-    assert rec["auto"] == ["curriculum", "init_std"]
+    assert rec["auto"] == ["curriculum", "init_std", "lr_scale"]
     # ... one it trained on the paper's fine-tuning; both choices can be given explicitly
     _, own = plan_finetune(parent, ["unitree_go1"])
     assert (own["curriculum"], own["init_std"], own["unseen_targets"]) == ("continue", None, [])
     assert own["curriculum_offset"] == own["parent_steps_per_robot"]
-    _, mine = plan_finetune(parent, ["unitree_a1"], curriculum="continue", init_std=None)
+    _, mine = plan_finetune(parent, ["unitree_a1"], curriculum="continue", init_std=None, lr_scale="fresh")
     assert (mine["curriculum"], mine["init_std"], mine["auto"]) == ("continue", None, [])
     with pytest.raises(UrmaError, match="--init-std 'wide'"):
         plan_finetune(parent, ["unitree_a1"], init_std="wide")
@@ -111,7 +111,7 @@ def test_finetune_cli_new_run_records_parent_and_lr(parent, tmp_path, monkeypatc
     assert "training reward: signed (not clipped at 0)" in text and "(the parent's)" not in text
     conf = load_yaml(out / "config.yaml")
     ft, train = conf["finetune"], conf["train"]
-    assert (ft["curriculum"], ft["init_std"], ft["auto"]) == ("restart", 1.0, ["curriculum", "init_std"])
+    assert (ft["curriculum"], ft["init_std"], ft["auto"]) == ("restart", 1.0, ["curriculum", "init_std", "lr_scale"])
     assert ft["parent_run"] == str(parent.path.resolve()) and ft["parent_checkpoint"] == parent.checkpoint.name
     assert train["robots"] == ["unitree_a1"] and train["steps"] == 64
     assert train["reward_clip"] is False and conf["env"]["reward_clip"] is False
@@ -172,6 +172,41 @@ def test_finetuning_continues_the_parents_randomisation_schedule(parent, tmp_pat
             assert any(m is not phys.model for m in phys.models) is want
         finally:
             trainer.close()
+
+
+def test_kl_adaptive_lr_factor_starts_at_the_parents_on_its_own_robots(parent, tmp_path):
+    """--lr-scale: on robots the source run trained on (auto) the KL-adaptive learning-rate
+    factor starts at the parent's, read from its checkpoint; a target new to it, or ``fresh``,
+    starts at 1; the trainer starts with the recorded factor."""
+    import json
+    import shutil
+
+    from urma_cli.evaluate.finetune import plan_finetune, start_finetune
+    from urma_cli.evaluate.runs import resolve_run
+
+    src = tmp_path / "src"
+    shutil.copytree(parent.path, src)
+    side = src / "checkpoints" / parent.checkpoint.name
+    meta = json.loads(side.read_text())
+    meta["lr_scale"] = 0.25          # as a KL-adaptive parent ends (the shipped one: 0.039)
+    side.write_text(json.dumps(meta))
+    src_run = resolve_run(src)
+    small = dict(steps=64, envs_per_robot=2, rollout_steps=16, env_threads=1)
+    cfg, rec = plan_finetune(src_run, ["unitree_go1"], **small)
+    assert (rec["lr_scale"], rec["parent_lr_scale"], rec["lr_scale_start"]) == ("parent", 0.25, 0.25)
+    assert "lr_scale" in rec["auto"]
+    _, new = plan_finetune(src_run, ["unitree_a1"], **small)
+    assert (new["lr_scale"], new["lr_scale_start"]) == ("fresh", 1.0)
+    _, fresh = plan_finetune(src_run, ["unitree_go1"], lr_scale="fresh", **small)
+    assert fresh["lr_scale_start"] == 1.0 and "lr_scale" not in fresh["auto"]
+    with pytest.raises(UrmaError, match="unknown --lr-scale 'half'"):
+        plan_finetune(src_run, ["unitree_go1"], lr_scale="half", **small)
+    trainer = start_finetune(src_run, cfg, rec, tmp_path / "ft")
+    try:
+        assert trainer.lr_scale == 0.25
+        assert load_yaml(tmp_path / "ft" / "config.yaml")["finetune"]["lr_scale_start"] == 0.25
+    finally:
+        trainer.close()
 
 
 def test_finetuning_continues_or_restarts_the_penalty_curriculum(tiny_run, tmp_path):

@@ -255,11 +255,14 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     assert str(res.exception) == (f"{run / 'config.yaml'}: --resume keeps the run's settings: --no-layer-norm "
                                   "(the run's: layer norm on); --reward-clip (the run's: --no-reward-clip)")
     res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--randomize-after", "123456",
-                  "--robots", "unitree_go2", "--no-reward-clip", "--max-iterations", "1", "-q")
+                  "--reward-command-slew", "0.5", "--robots", "unitree_go2", "--no-reward-clip",
+                  "--max-iterations", "1", "-q")
     assert res.exit_code == 0, res.output  # a resume may change these: config.yaml records the new values
     resumed = load_run_config(run)
     assert resumed.command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (run / "config.yaml").read_text()
     assert resumed.randomize_after == 123456 and resumed.ppo.gae_lambda == 0.95
+    assert resumed.reward_command_slew == 0.5
+    assert (run / "config.yaml").read_text().count("reward_command_slew: 0.5") == 2
     # (SMALL's sizes: the learner compiled for the CLI runs above is reused)
     cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=2,
                          minibatches=2, command_resample_prob=0.0)

@@ -77,6 +77,11 @@ def register(app: typer.Typer) -> None:
             help="start every joint's action std at S (action units; a run from scratch starts at 1), the "
                  "parent's mean kept: more exploration and, under the KL-adaptive learning rate, larger steps; "
                  "parent: the parent's std; auto: 1 when a target is new to the source run, else parent"),
+        lr_scale: str = typer.Option(
+            "auto", "--lr-scale", metavar="parent|fresh|auto",
+            help="where the KL-adaptive factor on the learning rate (cpu preset) starts: parent: the parent's "
+                 "at its checkpoint (continue at its last step size); fresh: 1 (lr_parent / 3 as the schedule "
+                 "says); auto: fresh when a target is new to the source run, else parent"),
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip",
                                                 help=REWARD_CLIP_HELP + "; default: the parent's"),
         gae_lambda: float | None = typer.Option(
@@ -119,6 +124,7 @@ def register(app: typer.Typer) -> None:
                                                                            highlight=False), checkpoint=checkpoint)
                 targets = [r.name for r in resolve_robot_set(target)]
                 cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=parse_init_std(init_std),
+                                            lr_scale=lr_scale,
                                             envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after,
@@ -133,6 +139,10 @@ def register(app: typer.Typer) -> None:
                                                                      if unseen else ""), highlight=False)
                 console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
                               f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
+                if cfg.ppo.adaptive_kl:
+                    console.print(f"KL-adaptive factor starts at {record['lr_scale_start']:.3g} (" +
+                                  ("the parent's" if record["lr_scale"] == "parent" else "fresh") +
+                                  (", auto" if "lr_scale" in record["auto"] else "") + ")", highlight=False)
                 trainer = start_finetune(parent, cfg, record, run_dir, backend=backend)
                 why = {k: " (auto: " + ("a target is new to the source run" if unseen else
                                         "the source run trained on every target") + ")"

@@ -40,6 +40,7 @@ REWARD_COMMAND_SLEW_HELP = (
     "component (m/s or rad/s per s), so that a step change of the command pays for a gradual change of "
     "the gait, not an abrupt one; the policy still sees the raw command and `urma eval` scores against it "
     "(its --command-slew filters what the policy sees instead); paper and default 0")
+TRAIN_REWARD_COMMAND_SLEW_HELP = REWARD_COMMAND_SLEW_HELP + "; with --resume: replaces the run's"
 
 
 def register(app: typer.Typer) -> None:
@@ -116,7 +117,7 @@ def register(app: typer.Typer) -> None:
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip", help=REWARD_CLIP_HELP),
         fall_penalty: float | None = typer.Option(None, "--fall-penalty", help=FALL_PENALTY_HELP),
         reward_command_slew: float | None = typer.Option(None, "--reward-command-slew", metavar="R",
-                                                         help=REWARD_COMMAND_SLEW_HELP),
+                                                         help=TRAIN_REWARD_COMMAND_SLEW_HELP),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -143,13 +144,14 @@ def register(app: typer.Typer) -> None:
         # the options a resume may change, and those only a new run takes (a resume refuses them
         # when they differ from the run's config.yaml: learn/run.py resume_run)
         changeable = dict(steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
-                          command_resample_prob=command_resample_prob, randomize_after=randomize_after)
+                          command_resample_prob=command_resample_prob, randomize_after=randomize_after,
+                          reward_command_slew=reward_command_slew)
         fixed = dict(envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, epochs=epochs,
                      minibatches=minibatches, learning_rate=learning_rate, entropy_coef=entropy_coef,
                      gae_lambda=gae_lambda, seed=seed, layer_norm=False if no_layer_norm else None,
                      decoder_readout=readout, std_head=std_head, desc_contrast=desc_contrast,
                      actor_lin_vel=actor_lin_vel, init_temperature=init_temperature, randomize_ramp=randomize_ramp,
-                     reward_clip=reward_clip, fall_penalty=fall_penalty, reward_command_slew=reward_command_slew)
+                     reward_clip=reward_clip, fall_penalty=fall_penalty)
         if resume:
             plan = run.resume_run(run_dir, arch, **changeable,
                                   same=dict(robots=robots, exclude=exclude, preset=preset, **fixed))

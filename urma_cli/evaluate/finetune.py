@@ -32,6 +32,14 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   preset a small std also means small steps (the KL of a mean change grows as 1/std^2). On the
   parent's own robots the reset costs falls (0.5 on the four shipped quadrupeds: 63 falls in
   512 episodes against 41 without, session 12), hence only for new targets by default.
+- The KL-adaptive factor on the learning rate (the cpu preset's ``adaptive_kl``; the paper
+  preset's schedule is fixed and the factor stays 1) starts at the parent's (``lr_scale=
+  "parent"``, recorded in its checkpoint) or at 1 (``"fresh"``). ``"auto"``: the parent's on
+  robots it trained on, 1 when a target is new to it. The shipped quadruped policy ended at
+  x0.039, so a fresh factor starts its continuation at 9x its last effective learning rate:
+  on its four robots that took the falls of 1,024 episodes from 14 to 46 after 800k steps
+  (docs/results, twenty-first session); the controller lowers the factor within ~10
+  iterations, but the policy is kicked by then. A new target needs the larger steps.
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
   for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
   cores), so a CPU fine-tune finishes in a sitting.
@@ -73,7 +81,8 @@ from .runs import RunInfo, curriculum_position, refuse_pretrained_output
 
 LR_DIVISOR = 3.0
 CURRICULA = ("continue", "restart")
-AUTO = "auto"  # curriculum / init_std: decided by whether the source run saw the targets
+AUTO = "auto"  # curriculum / init_std / lr_scale: decided by whether the source run saw the targets
+LR_SCALES = ("parent", "fresh")  # where the KL-adaptive lr factor starts: the parent's, or 1
 UNSEEN_CURRICULUM = "restart"  # the measured recipe for targets new to the source run
 UNSEEN_INIT_STD = 1.0
 DEFAULT_STEPS = {"paper": 20_000_000, "cpu": 1_000_000}
@@ -123,12 +132,14 @@ class FinetuneEnv:
 
 
 def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = AUTO,
-                  init_std: float | str | None = AUTO, **overrides):
+                  init_std: float | str | None = AUTO, lr_scale: str = AUTO, **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
     ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero;
     ``init_std``: the action std every joint starts with (None: the parent's). ``"auto"`` (both
     defaults): ``restart`` and ``UNSEEN_INIT_STD`` when a target is new to the source run, else
-    ``continue`` and the parent's std; the record's ``auto`` lists what was so decided."""
+    ``continue`` and the parent's std; ``lr_scale``: the KL-adaptive learning-rate factor
+    starts at the ``parent``'s or ``fresh`` at 1 (auto: fresh for a new target, else the
+    parent's); the record's ``auto`` lists what was so decided."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
@@ -145,6 +156,12 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         auto.append("init_std")
     elif isinstance(init_std, str):
         raise UrmaError(f"--init-std {init_std!r}: give a number, {AUTO} or parent")
+    if lr_scale == AUTO:
+        lr_scale = "fresh" if unseen else "parent"
+        auto.append("lr_scale")
+    if lr_scale not in LR_SCALES:
+        raise UrmaError(f"unknown --lr-scale {lr_scale!r} (choose {AUTO}, {' or '.join(LR_SCALES)})")
+    parent_lr_scale = float(meta.get("lr_scale", 1.0))
     if curriculum not in CURRICULA:
         raise UrmaError(f"unknown --curriculum {curriculum!r} (choose {AUTO}, {' or '.join(CURRICULA)})")
     if init_std is not None and not (INIT_STD_RANGE[0] <= init_std <= INIT_STD_RANGE[1]):
@@ -193,7 +210,10 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "curriculum_offset": parent_curriculum if curriculum == "continue" else 0,
         "randomize_after": int(cfg.randomize_after),
         "init_std": None if init_std is None else float(init_std),
-        "auto": auto,  # which of curriculum / init_std followed from unseen_targets
+        "lr_scale": lr_scale,
+        "parent_lr_scale": parent_lr_scale,
+        "lr_scale_start": parent_lr_scale if lr_scale == "parent" else 1.0,
+        "auto": auto,  # which of curriculum / init_std / lr_scale followed from unseen_targets
     }
     if parent.pretrained:  # a shipped run: its folder depends on the installation, its name does not
         record["parent_pretrained"] = parent.pretrained
@@ -255,6 +275,7 @@ def start_finetune(parent: RunInfo, cfg, record: dict[str, Any], run_dir: Path, 
         if record.get("init_std") is not None:  # exploration reset: the mean stays the parent's
             params = networks.reset_action_std(params, record["init_std"])
         trainer.state = ppo.TrainState(params, trainer.optimizer.init(params))
+        trainer.lr_scale = float(record.get("lr_scale_start", 1.0))  # the KL-adaptive factor's start
         if getattr(trainer, "mesh", None) is not None:  # MjxTrainer: parameters replicated over its devices
 
             trainer.state = distributed.put_replicated(trainer.state, trainer.mesh)

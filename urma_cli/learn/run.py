@@ -80,11 +80,11 @@ def new_run(robots: str, exclude: str | None = None, arch: str | None = None, pr
 def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: int | None = None,
                checkpoint_every: int | None = None, env_threads: int | None = None,
                command_resample_prob: float | None = None, randomize_after: int | None = None,
-               same: dict | None = None) -> RunPlan:
+               reward_command_slew: float | None = None, same: dict | None = None) -> RunPlan:
     """Continue the run in ``run_dir`` (default: the newest under runs/ with a checkpoint) with
     its config.yaml; ``steps`` extends or shortens the budget (the lr anneals over it),
-    ``checkpoint_every``, ``env_threads``, ``command_resample_prob`` and ``randomize_after``
-    replace the run's (None keeps them; config.yaml then records the new value; a run already
+    ``checkpoint_every``, ``env_threads``, ``command_resample_prob``, ``randomize_after`` and
+    ``reward_command_slew`` (what the training commands and their reward are) replace the run's (None keeps them; config.yaml then records the new value; a run already
     past its old ``randomize_after`` trains unrandomised again until the new one). ``arch``, when
     given, must be the run's, and so must the options in ``same`` (``robots``/``exclude`` as
     :func:`new_run` takes them, TrainConfig fields and PPO_OPTIONS; None: not given): a resume
@@ -107,7 +107,8 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
     if differing:
         raise UrmaError(f"--resume keeps the run's settings: {'; '.join(differing)}", path=folder / "config.yaml")
     cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=env_threads,
-                         command_resample_prob=command_resample_prob, randomize_after=randomize_after)
+                         command_resample_prob=command_resample_prob, randomize_after=randomize_after,
+                         reward_command_slew=reward_command_slew)
     return RunPlan(cfg, folder, resume=True)
 
 
