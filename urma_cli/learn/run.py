@@ -84,8 +84,9 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
     """Continue the run in ``run_dir`` (default: the newest under runs/ with a checkpoint) with
     its config.yaml; ``steps`` extends or shortens the budget (the lr anneals over it),
     ``checkpoint_every``, ``env_threads``, ``command_resample_prob``, ``randomize_after`` and
-    ``reward_command_slew`` (what the training commands and their reward are) replace the run's (None keeps them; config.yaml then records the new value; a run already
-    past its old ``randomize_after`` trains unrandomised again until the new one). ``arch``, when
+    ``reward_command_slew`` replace the run's (None keeps them; config.yaml then records the new
+    value; a run already past its old ``randomize_after`` trains unrandomised again until the
+    new one). ``arch``, when
     given, must be the run's, and so must the options in ``same`` (``robots``/``exclude`` as
     :func:`new_run` takes them, TrainConfig fields and PPO_OPTIONS; None: not given): a resume
     does not change them, so one that differs is refused rather than ignored."""
