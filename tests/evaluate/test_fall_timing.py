@@ -70,6 +70,25 @@ def test_the_script_prints_the_tables_and_draws_them(tmp_path):
     assert "'seed'" in res.stderr and "Traceback" not in res.stderr
 
 
+def test_compare_falls_puts_policies_side_by_side(tmp_path):
+    """scripts/compare_falls.py: the files of one label are pooled, falls counted per robot and
+    in all; a malformed argument or file is one line, exit 1, no traceback."""
+    script = str(ROOT / "scripts" / "compare_falls.py")
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    a.write_text(json.dumps([ROW]))
+    b.write_text(json.dumps([{**ROW, "robot": "anymal_c", "fall_episodes": []}]))
+    png = tmp_path / "cmp.png"
+    res = subprocess.run([sys.executable, script, f"one={a},{b}", f"two={a}", "--out", str(png)],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert res.returncode == 0, res.stderr
+    assert "one: anymal_c 0, unitree_a1 2; all 2 of 6 episodes" in res.stdout
+    assert "two: anymal_c 0, unitree_a1 2; all 2 of 3 episodes" in res.stdout
+    assert png.stat().st_size > 10_000
+    for arg, msg in (("nolabel", "give LABEL=FILE"), (f"x={tmp_path / 'missing.json'}", "missing.json")):
+        res = subprocess.run([sys.executable, script, arg], capture_output=True, text=True, cwd=ROOT)
+        assert res.returncode == 1 and msg in res.stderr and "Traceback" not in res.stderr
+
+
 def test_falls_along_training_pool_the_seeds_of_each_checkpoint(tmp_path):
     """scripts/falls_vs_steps.py: the rows of one checkpoint and robot are pooled over files
     (seeds), placed at the checkpoint's steps per robot (read from its side file), ordered by
