@@ -215,7 +215,8 @@ class MultiRobotEnv:
 
     def set_commands(self, command) -> None:
         """Overwrite the commands [B, 3] (or [3] for all rows) used from the next step on (the
-        interface shared with the MJX backend; the current observation is not recomputed)."""
+        interface shared with the MJX backend; the current observation is not recomputed). With
+        ``reward_command_slew`` the tracking reward's copy then follows them at the rate limit."""
         self.command[:] = np.asarray(command, dtype=np.float64)
 
     def set_physics_state(self, row: int, qpos=None, qvel=None) -> None:

@@ -203,7 +203,8 @@ class MjxMultiRobotEnv:
 
     def set_commands(self, command) -> None:
         """Overwrite the commands [B, 3] (or [3] for all rows) of the current state (tests,
-        evaluation scripts); the current observation is recomputed with them."""
+        evaluation scripts); the current observation is recomputed with them. With
+        ``reward_command_slew`` the tracking reward's copy then follows them at the rate limit."""
         import jax.numpy as jnp
 
         c = jnp.broadcast_to(jnp.asarray(np.asarray(command, np.float32)), (self.num_envs, 3))

@@ -36,10 +36,11 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   preset's schedule is fixed and the factor stays 1) starts at the parent's (``lr_scale=
   "parent"``, recorded in its checkpoint) or at 1 (``"fresh"``). ``"auto"``: the parent's on
   robots it trained on, 1 when a target is new to it. The shipped quadruped policy ended at
-  x0.039, so a fresh factor starts its continuation at 9x its last effective learning rate:
-  on its four robots that took the falls of 1,024 episodes from 14 to 46 after 800k steps
-  (docs/results, twenty-first session); the controller lowers the factor within ~10
-  iterations, but the policy is kicked by then. A new target needs the larger steps.
+  x0.039, so a fresh factor starts its continuation at 9x its last effective learning rate
+  (the controller brings it down within ~10 iterations): 800k steps on its four robots then
+  fell in 46 of 1,024 episodes, against 28 with the parent's factor (the parent: 14;
+  docs/results, twenty-first session). A new target keeps 1, as in the recipe measured on
+  silver_badger and honey_badger.
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
   for the ``cpu`` preset (about 500 iterations, a few tens of minutes for one robot on two
   cores), so a CPU fine-tune finishes in a sitting.
