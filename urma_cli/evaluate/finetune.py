@@ -38,7 +38,7 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
   robots it trained on, 1 when a target is new to it. The shipped quadruped policy ended at
   x0.039, so a fresh factor starts its continuation at 9x its last effective learning rate
   (the controller brings it down within ~10 iterations): 800k steps on its four robots then
-  fell in 46 of 1,024 episodes, against 28 with the parent's factor (the parent: 14;
+  fell in 77 of 2,048 episodes, against 50 with the parent's factor (the parent: 30;
   docs/results, twenty-first session). A new target keeps 1, as in the recipe measured on
   silver_badger and honey_badger.
 - Default budget: the paper's 20M steps per robot for the ``paper`` preset; 1M steps per robot
