@@ -13,7 +13,14 @@ import argparse
 import sys
 from pathlib import Path
 
-from urma_cli.evaluate.fall_timing import episodes_of, hazard_by_time_since_change, per_thousand, read_eval_rows
+from urma_cli.evaluate.fall_timing import (
+    TIME_BINS,
+    bin_labels,
+    episodes_of,
+    hazard_by_time_since_change,
+    per_thousand,
+    read_eval_rows,
+)
 
 
 def _group(arg: str) -> tuple[str, list[dict]]:
@@ -64,15 +71,12 @@ def main(argv: list[str] | None = None) -> int:
         a.bar(x + (i - (len(groups) - 1) / 2) * width, [falls[rb] for rb in robots], width,
               label=f"{label} ({sum(falls.values())})")
         h = hazards[label]
-        bins = list(h["bins"])
-        b.plot(range(len(bins)), per_thousand(h["falls"], h["steps"]), marker="o", label=label)
+        b.plot(range(len(TIME_BINS)), per_thousand(h["falls"], h["steps"]), marker="o", label=label)
     a.set_xticks(x, robots)
     a.set_ylabel("falls")
     a.set_title("falls per robot (all in the legend)")
     a.legend(fontsize=8)
-    bins = list(next(iter(hazards.values()))["bins"])
-    b.set_xticks(range(len(bins)), [f"{bins[i]}-{bins[i + 1]}" for i in range(len(bins) - 1)] + [f">={bins[-1]}"],
-                 fontsize=8)
+    b.set_xticks(range(len(TIME_BINS)), bin_labels(TIME_BINS), fontsize=8)
     b.set_xlabel("policy steps since the last mid-episode command change")
     b.set_ylabel("falls per 1,000 steps")
     b.set_title("fall hazard after a command change")

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from urma_cli.evaluate.evaluation import CHANGE_WINDOW_S
 from urma_cli.evaluate.fall_timing import (
+    bin_labels,
     episodes_of,
     hazard_by_time_since_change,
     per_thousand,
@@ -40,10 +41,6 @@ def _load(paths: list[Path]) -> tuple[list[dict], list]:
     return rows, episodes
 
 
-def _bin_labels(bins, unit: str = "") -> list[str]:
-    return [f"{bins[i]:g}-{bins[i + 1]:g}{unit}" for i in range(len(bins) - 1)] + [f">={bins[-1]:g}{unit}"]
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("evals", nargs="+", type=Path, help="`urma eval --json` output files")
@@ -58,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     first_rate = 1000 * h["first_falls"] / max(h["first_steps"], 1)
     print("\nfalls per 1,000 policy steps, by steps since the last mid-episode command change")
     print(f"  {'on the first command':>22}: {first_rate:6.3f}  ({h['first_falls']} in {h['first_steps']} steps)")
-    for lab, r, f, s in zip(_bin_labels(h["bins"]), rate, h["falls"], h["steps"]):
+    for lab, r, f, s in zip(bin_labels(h["bins"]), rate, h["falls"], h["steps"]):
         print(f"  {lab:>22}: {r:6.3f}  ({f} in {s} steps)")
 
     risks = {c: risk_per_change(episodes, c) for c in ("vx", "vy", "yaw")}
@@ -66,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
           "per component")
     for c, r in risks.items():
         cells = [f"{lab} {100 * f / n:4.1f}% ({f}/{n})" if n else f"{lab} -" for lab, f, n in
-                 zip(_bin_labels(r["bins"]), r["falls"], r["changes"])]
+                 zip(bin_labels(r["bins"]), r["falls"], r["changes"])]
         print(f"  |d{c}|: " + ", ".join(cells))
 
     if args.out is not None:
@@ -75,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         import matplotlib.pyplot as plt
 
         fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
-        labels = ["first\ncommand"] + [s.replace("-", "-\n") for s in _bin_labels(h["bins"])]
+        labels = ["first\ncommand"] + [s.replace("-", "-\n") for s in bin_labels(h["bins"])]
         a.bar(range(len(labels)), [first_rate] + rate,
               color=["0.6"] + ["tab:red"] * len(rate))
         a.set_xticks(range(len(labels)), labels, fontsize=8)
@@ -86,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
         for i, (c, r) in enumerate(risks.items()):
             pct = [100 * f / n if n else 0.0 for f, n in zip(r["falls"], r["changes"])]
             b.bar([x + (i - 1) * width for x in range(len(pct))], pct, width, label=f"|d{c}|")
-        b.set_xticks(range(len(r["bins"])), _bin_labels(r["bins"]))
+        b.set_xticks(range(len(r["bins"])), bin_labels(r["bins"]))
         b.set_xlabel("size of the change in one component (m/s, rad/s)")
         b.set_ylabel(f"% of changes followed by a fall within {CHANGE_WINDOW_S:g} s")
         b.set_title("risk per command change")

@@ -118,7 +118,14 @@ def per_thousand(falls, steps) -> list[float]:
     return [1000.0 * f / s if s else float("nan") for f, s in zip(falls, steps)]
 
 
-__all__ = ["Episode", "episodes_of", "hazard_by_time_since_change", "risk_per_change", "per_thousand"]
+def bin_labels(bins, unit: str = "") -> list[str]:
+    """Labels of the bins of :func:`hazard_by_time_since_change` / :func:`risk_per_change`:
+    "0-25", ..., ">=200" (the last bin is open)."""
+    return [f"{bins[i]:g}-{bins[i + 1]:g}{unit}" for i in range(len(bins) - 1)] + [f">={bins[-1]:g}{unit}"]
+
+
+__all__ = ["Episode", "bin_labels", "episodes_of", "hazard_by_time_since_change", "risk_per_change",
+           "per_thousand"]
 
 
 def read_eval_rows(path) -> list[dict]:
