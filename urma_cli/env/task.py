@@ -55,6 +55,7 @@ from __future__ import annotations
 
 from typing import Any, NamedTuple
 
+from urma_cli.rate_limit import slew_toward
 from urma_cli.registry import REWARD_TERMS
 
 TRACKING_TERMS = REWARD_TERMS[:2]
@@ -125,12 +126,6 @@ def resample_commands(xp, command, u_resample, u_new, prob):
     """New command U[-1, 1]^3 where ``u_resample`` [B] < prob; ``u_new`` [B, 3] uniform [0, 1)."""
     new = 2.0 * u_new - 1.0
     return xp.where((u_resample < prob)[:, None], new, command)
-
-
-def slew_toward(xp, current, target, max_step):
-    """``current`` moved toward ``target`` by at most ``max_step`` per component (a rate
-    limiter's one step; ``max_step`` = rate * dt)."""
-    return current + xp.clip(target - current, -max_step, max_step)
 
 
 def update_air_time(xp, contact, air_time, dt):

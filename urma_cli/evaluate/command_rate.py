@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from ..errors import UrmaError
+from ..rate_limit import slew_toward
 
 CONTROL_HZ = 50  # policy steps per second
 
@@ -29,5 +30,5 @@ def slew_limited(sched: np.ndarray, rate: float, dt: float = 1.0 / CONTROL_HZ) -
     out[:, 0] = sched[:, 0]
     step = rate * dt
     for t in range(1, sched.shape[1]):
-        out[:, t] = out[:, t - 1] + np.clip(sched[:, t] - out[:, t - 1], -step, step)
+        out[:, t] = slew_toward(np, out[:, t - 1], sched[:, t], step)
     return out
