@@ -143,7 +143,7 @@ def test_command_schedule_steps_and_slew():
     assert np.allclose(slewed[:25], [0, 0.8, 0])
     assert np.allclose(np.diff(slewed[24:], axis=0)[:80, 1], -0.02)
     assert np.allclose(slewed[105:], [0, -0.8, 0.5]) and not np.allclose(slewed[100], [0, -0.8, 0.5])
-    assert np.allclose(command_table(np.array([0.3, 0.0, 0.1]), 5), [0.3, 0.0, 0.1])
+    assert np.allclose(command_table(parse_command("0.3,0,0.1"), 5), [0.3, 0.0, 0.1])
     assert np.allclose(parse_command(None)[0][1], [0.5, 0.0, 0.0])
     assert describe_command(segs, 1.0) == ("commands 0, 0.8, 0 from 0 s; 0, -0.8, 0.5 from 0.5 s, "
                                            "followed at most 1 per s")

@@ -112,12 +112,10 @@ def parse_command(text: str | None) -> list[tuple[float, np.ndarray]]:
     return segments
 
 
-def command_table(segments, steps: int, slew: float = 0.0) -> np.ndarray:
-    """The command [steps, 3] of each policy step ``t`` (at t / 50 s): the last segment started
-    by then, followed at most ``slew`` per second per component when ``slew`` > 0 (as
-    ``urma eval --command-slew``)."""
-    if isinstance(segments, np.ndarray) or not isinstance(segments[0], tuple):  # one VX,VY,YAW
-        segments = [(0.0, np.asarray(segments, dtype=np.float64))]
+def command_table(segments: list[tuple[float, np.ndarray]], steps: int, slew: float = 0.0) -> np.ndarray:
+    """The command [steps, 3] of each policy step ``t`` (at t / 50 s) for :func:`parse_command`'s
+    segments: the last segment started by then, followed at most ``slew`` per second per
+    component when ``slew`` > 0 (as ``urma eval --command-slew``)."""
     t = np.arange(steps) / CONTROL_HZ
     starts = np.array([s for s, _ in segments])
     which = np.searchsorted(starts, t + 1e-9, side="right") - 1
@@ -265,12 +263,15 @@ class RenderScene:
         self.renderer.close()
 
 
-def render_video(policy, robot, out: Path, seconds: float = 5.0, command=DEFAULT_COMMAND, fps: int = 25,
-                 width: int = 640, height: int = 480, seed: int = 0, progress=None, command_slew: float = 0.0) -> dict:
-    """Write the video; ``command`` is one VX,VY,YAW or :func:`parse_command`'s segments, the
-    policy's command at each step :func:`command_table`'s. Returns the file, frame count, falls
-    and the per-step commands the policy saw."""
+def render_video(policy, robot, out: Path, seconds: float = 5.0, command: list[tuple[float, np.ndarray]] | None = None,
+                 fps: int = 25, width: int = 640, height: int = 480, seed: int = 0, progress=None,
+                 command_slew: float = 0.0) -> dict:
+    """Write the video; ``command`` is :func:`parse_command`'s segments (None: DEFAULT_COMMAND
+    throughout), the policy's command at each step :func:`command_table`'s. Returns the file,
+    frame count, falls and the per-step commands the policy saw."""
     out = Path(out)
+    if command is None:
+        command = parse_command(None)
     validate_video(out, seconds, fps, width, height)
     check_command_slew(command_slew)
     backend = select_backend()
