@@ -14,7 +14,6 @@ import sys
 from pathlib import Path
 
 from urma_cli.evaluate.fall_timing import (
-    TIME_BINS,
     bin_labels,
     episodes_of,
     hazard_by_time_since_change,
@@ -71,12 +70,13 @@ def main(argv: list[str] | None = None) -> int:
         a.bar(x + (i - (len(groups) - 1) / 2) * width, [falls[rb] for rb in robots], width,
               label=f"{label} ({sum(falls.values())})")
         h = hazards[label]
-        b.plot(range(len(TIME_BINS)), per_thousand(h["falls"], h["steps"]), marker="o", label=label)
+        b.plot(range(len(h["bins"])), per_thousand(h["falls"], h["steps"]), marker="o", label=label)
     a.set_xticks(x, robots)
     a.set_ylabel("falls")
     a.set_title("falls per robot (all in the legend)")
     a.legend(fontsize=8)
-    b.set_xticks(range(len(TIME_BINS)), bin_labels(TIME_BINS), fontsize=8)
+    bins = next(iter(hazards.values()))["bins"]  # every label's hazard is binned alike
+    b.set_xticks(range(len(bins)), bin_labels(bins), fontsize=8)
     b.set_xlabel("policy steps since the last mid-episode command change")
     b.set_ylabel("falls per 1,000 steps")
     b.set_title("fall hazard after a command change")
