@@ -291,6 +291,11 @@ def test_randomize_only_switches_on_the_named_groups(run_dir):
     res = _invoke(*base, "--randomize-only", "joints,gravity_well")
     assert res.exit_code != 0 and isinstance(res.exception, UrmaError)
     assert "unknown group 'gravity_well'" in str(res.exception)
+    # its help names every group there is
+    from urma_cli.env import GROUPS
+
+    help_text = _invoke("eval", "--help").stdout
+    assert all(g in help_text for g in GROUPS)
 
 
 def test_eval_compare_plot_and_table(run_dir, tmp_path):

@@ -156,7 +156,7 @@ def test_randomization_starts_after_randomize_after(tmp_path):
     tr.close()
     with pytest.raises(UrmaError, match="--randomize-only: unknown group 'joint' "):
         with_overrides(cfg, randomize_groups=("joint",))
-    # the option's help lists the groups by hand (the commands do not import the env at start-up)
+    # the options' help names every group (read from robot_records, without importing the env)
     from urma_cli.commands.train import RANDOMIZE_ONLY_HELP
 
     assert all(g in RANDOMIZE_ONLY_HELP for g in GROUPS)

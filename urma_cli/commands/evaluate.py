@@ -11,6 +11,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
+from ..robot_records import RANDOMIZATION_GROUPS
 
 console = Console()
 err = Console(stderr=True)
@@ -129,8 +130,7 @@ def register(app: typer.Typer) -> None:
         randomize: bool = typer.Option(False, "--randomize", help="keep the robots' domain randomisation on"),
         randomize_only: str | None = typer.Option(
             None, "--randomize-only",
-            help="randomise only these groups (comma-separated: terrain, trunk, feet, joints, control, "
-                 "control_unseen, delay, pushes, initial_state, observation_noise, observation_dropout); "
+            help=f"randomise only these groups (comma-separated: {', '.join(RANDOMIZATION_GROUPS)}); "
                  "one at a time shows which makes a policy fall"),
         compare: Path | None = typer.Option(None, "--compare",
                                             help="a second run (folder, runs/NAME or pretrained[:NAME]) "

@@ -11,6 +11,7 @@ from rich.console import Console
 
 from ..evaluate.runs import refuse_pretrained_output
 from ..learn.stop import STOP
+from ..robot_records import RANDOMIZATION_GROUPS
 from .training_view import live_progress, report_end
 
 console = Console()
@@ -42,9 +43,8 @@ REWARD_COMMAND_SLEW_HELP = (
     "(its --command-slew filters what the policy sees instead); paper and default 0")
 TRAIN_REWARD_COMMAND_SLEW_HELP = REWARD_COMMAND_SLEW_HELP + "; with --resume: replaces the run's"
 RANDOMIZE_ONLY_HELP = (
-    "once randomisation starts, randomise only these groups (comma-separated: terrain, trunk, feet, joints, "
-    "control, control_unseen, delay, pushes, initial_state, observation_noise, observation_dropout; each still "
-    "needs enabled in the robot's randomization.yaml); default: all of them (the paper); `urma eval "
+    f"once randomisation starts, randomise only these groups (comma-separated: {', '.join(RANDOMIZATION_GROUPS)}; "
+    "each still needs enabled in the robot's randomization.yaml); default: all of them (the paper); `urma eval "
     "--randomize-only` measures one group at a time")
 
 

@@ -13,25 +13,26 @@ import os
 from dataclasses import dataclass, fields, replace
 
 from urma_cli.errors import UrmaError
+from urma_cli.robot_records import RANDOMIZATION_GROUPS
 
 # Observation value used for dropped (missing) observations: "set to 0" (paper, SPEC §7).
 # `urma eval --drop feet` writes this into the foot observations.
 MISSING = 0.0
 
-# The randomisation groups an EnvConfig can switch; the names of randomization.yaml's groups.
-GROUPS = (
-    "terrain",              # ground friction, contact stiffness/damping, gravity      (unseen)
-    "trunk",                # added trunk mass (seen), CoM shift (unseen)
-    "feet",                 # foot geom size (unseen)
-    "joints",               # torque/velocity limits, nominal, range, damping, armature, stiffness, friction (seen)
-    "control",              # kp, kd, sigma_a offsets (seen)
-    "control_unseen",       # trunk mass, kp, kd, motor strength scales, joint position offsets (unseen)
-    "delay",                # action delay of 0 or 1 policy step
-    "pushes",               # trunk velocity set or added
-    "initial_state",        # random orientation, joint positions and velocities
-    "observation_noise",
-    "observation_dropout",
-)
+# The randomisation groups an EnvConfig can switch: the groups of randomization.yaml, in its
+# order (robot_records.RANDOMIZATION_GROUPS, which the commands' help texts read without
+# importing this package and MuJoCo with it):
+#   terrain             ground friction, contact stiffness/damping, gravity      (unseen)
+#   trunk               added trunk mass (seen), CoM shift (unseen)
+#   feet                foot geom size (unseen)
+#   joints              torque/velocity limits, nominal, range, damping, armature, stiffness, friction (seen)
+#   control             kp, kd, sigma_a offsets (seen)
+#   control_unseen      trunk mass, kp, kd, motor strength scales, joint position offsets (unseen)
+#   delay               action delay of 0 or 1 policy step
+#   pushes              trunk velocity set or added
+#   initial_state       random orientation, joint positions and velocities
+#   observation_noise, observation_dropout
+GROUPS = RANDOMIZATION_GROUPS
 
 # The groups that change MjModel parameters (every environment then has its own model copy).
 MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen")
