@@ -72,6 +72,13 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     assert longer.ppo.gae_lambda == 0.95 and longer.ppo.learning_rate == src.ppo.learning_rate / 3
     with pytest.raises(UrmaError, match="--gae-lambda must be in"):
         plan_finetune(parent, ["unitree_go1"], gae_lambda=1.5)
+    # --lr-divisor D: the parent's / D instead (recorded, so that a resume keeps it)
+    same, rec1 = plan_finetune(parent, ["unitree_go1"], lr_divisor=1.0)
+    assert same.ppo.learning_rate == src.ppo.learning_rate and rec1["learning_rate_divisor"] == 1.0
+    assert rec["learning_rate_divisor"] == 3.0
+    for bad in (0.0, -3.0, float("nan")):
+        with pytest.raises(UrmaError, match="--lr-divisor must be a finite number > 0"):
+            plan_finetune(parent, ["unitree_go1"], lr_divisor=bad)
     # and the randomisation groups (--randomize-only): the parent's, every group, unless given
     assert cfg.randomize_groups == src.randomize_groups == ()
     joints, _ = plan_finetune(parent, ["unitree_go1"], randomize_after=0, randomize_groups=("joints",))

@@ -88,6 +88,10 @@ def register(app: typer.Typer) -> None:
             help="where the KL-adaptive factor on the learning rate (cpu preset) starts: parent: the parent's "
                  "at its checkpoint (continue at its last step size); fresh: 1 (lr_parent / 3 as the schedule "
                  "says); auto: fresh when a target is new to the source run, else parent"),
+        lr_divisor: float = typer.Option(
+            3.0, "--lr-divisor", metavar="D",
+            help="the learning rate is the parent's divided by D, then annealed to 0 over --steps (the paper: 3; "
+                 "each fine-tune of a fine-tune divides again)"),
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip",
                                                 help=REWARD_CLIP_HELP + "; default: the parent's"),
         gae_lambda: float | None = typer.Option(
@@ -132,7 +136,7 @@ def register(app: typer.Typer) -> None:
                                                                            highlight=False), checkpoint=checkpoint)
                 targets = [r.name for r in resolve_robot_set(target)]
                 cfg, record = plan_finetune(parent, targets, steps, curriculum, init_std=parse_init_std(init_std),
-                                            lr_scale=lr_scale,
+                                            lr_scale=lr_scale, lr_divisor=lr_divisor,
                                             envs_per_robot=envs_per_robot,
                                             rollout_steps=rollout_steps, checkpoint_every=checkpoint_every, seed=seed,
                                             env_threads=threads, randomize_after=randomize_after,
@@ -146,7 +150,8 @@ def register(app: typer.Typer) -> None:
                 unseen = record["unseen_targets"]
                 console.print(f"targets: {', '.join(cfg.robots)}" + (f" (not in the source run: {', '.join(unseen)})"
                                                                      if unseen else ""), highlight=False)
-                console.print(f"learning rate: {record['parent_learning_rate']:.4g} / 3 = {cfg.ppo.learning_rate:.4g} "
+                console.print(f"learning rate: {record['parent_learning_rate']:.4g} / {record['learning_rate_divisor']:g} = "
+                              f"{cfg.ppo.learning_rate:.4g} "
                               f"(annealed to 0 over {cfg.steps} steps/robot)", highlight=False)
                 if cfg.ppo.adaptive_kl:
                     console.print(f"KL-adaptive factor starts at {record['lr_scale_start']:.3g} (" +

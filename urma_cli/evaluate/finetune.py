@@ -6,7 +6,8 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
 - The new run starts from the parent's newest checkpoint **parameters**; the Adam moments are
   fresh (they were estimated on the parent's batch of robots) and the step counter of the new
   run starts at 0, so its learning rate anneals linearly from ``lr_parent / 3`` to 0 over the
-  fine-tuning budget (the paper's "learning rate divided by 3").
+  fine-tuning budget (the paper's "learning rate divided by 3"; ``--lr-divisor D`` divides by
+  ``D`` instead, recorded so that a resume keeps it).
 - Two choices depend on whether the source run saw the targets (``"auto"``, the default of
   both): on robots it trained on, the paper's fine-tuning (only the learning rate changes);
   when a target is new to it, the recipe measured to walk on the two held-out quadrupeds
@@ -62,6 +63,7 @@ Choices where the paper is silent (documented in ``urma finetune --help``):
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from datetime import datetime
 from pathlib import Path
@@ -133,14 +135,16 @@ class FinetuneEnv:
 
 
 def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = AUTO,
-                  init_std: float | str | None = AUTO, lr_scale: str = AUTO, **overrides):
+                  init_std: float | str | None = AUTO, lr_scale: str = AUTO, lr_divisor: float = LR_DIVISOR,
+                  **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
     ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero;
     ``init_std``: the action std every joint starts with (None: the parent's). ``"auto"`` (both
     defaults): ``restart`` and ``UNSEEN_INIT_STD`` when a target is new to the source run, else
     ``continue`` and the parent's std; ``lr_scale``: the KL-adaptive learning-rate factor
     starts at the ``parent``'s or ``fresh`` at 1 (auto: fresh for a new target, else the
-    parent's); the record's ``auto`` lists what was so decided."""
+    parent's); ``lr_divisor``: the learning rate is the parent's divided by it (the paper: 3);
+    the record's ``auto`` lists what was so decided."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
     arch = str(meta.get("arch", pcfg.arch))
@@ -177,7 +181,10 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         targets = parent_robots  # the one-hot order of the parent
     if arch == "single" and len(targets) != 1:
         raise UrmaError("a single-robot run is fine-tuned on one target robot", path=parent.path)
-    lr = pcfg.ppo.learning_rate / LR_DIVISOR
+    if not (math.isfinite(lr_divisor) and lr_divisor > 0):
+        raise UrmaError(f"--lr-divisor must be a finite number > 0 (got {lr_divisor:g}; the paper divides by "
+                        f"{LR_DIVISOR:g})")
+    lr = pcfg.ppo.learning_rate / lr_divisor
     if steps is None:
         steps = DEFAULT_STEPS.get(pcfg.preset, DEFAULT_STEPS["cpu"])
     kw = {k: v for k, v in overrides.items() if v is not None}
@@ -199,7 +206,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         "parent_robots": parent_robots,
         "parent_steps_per_robot": int(meta.get("steps_per_robot", 0)),
         "parent_learning_rate": pcfg.ppo.learning_rate,
-        "learning_rate_divisor": LR_DIVISOR,
+        "learning_rate_divisor": float(lr_divisor),
         "learning_rate": lr,
         "targets": list(targets),
         "unseen_targets": unseen,
