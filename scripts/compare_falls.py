@@ -66,15 +66,19 @@ def main(argv: list[str] | None = None) -> int:
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.2))
     width = 0.8 / len(groups)
     x = np.arange(len(robots))
+    # one colour per label: matplotlib's default cycle repeats after 10, tab20 holds 20
+    colours = plt.get_cmap("tab10" if len(groups) <= 10 else "tab20").colors
     for i, (label, falls) in enumerate(table.items()):
+        c = colours[i % len(colours)]
         a.bar(x + (i - (len(groups) - 1) / 2) * width, [falls[rb] for rb in robots], width,
-              label=f"{label} ({sum(falls.values())})")
+              label=f"{label} ({sum(falls.values())})", color=c)
         h = hazards[label]
-        b.plot(range(len(h["bins"])), per_thousand(h["falls"], h["steps"]), marker="o", label=label)
+        b.plot(range(len(h["bins"])), per_thousand(h["falls"], h["steps"]), marker="o", label=label, color=c)
     a.set_xticks(x, robots)
     a.set_ylabel("falls")
     a.set_title("falls per robot (all in the legend)")
-    a.legend(fontsize=8)
+    a.set_ylim(top=a.get_ylim()[1] * (1.0 + 0.06 * len(groups)))  # room for the legend above the bars
+    a.legend(fontsize=8, ncol=2 if len(groups) > 6 else 1)
     bins = next(iter(hazards.values()))["bins"]  # every label's hazard is binned alike
     b.set_xticks(range(len(bins)), bin_labels(bins), fontsize=8)
     b.set_xlabel("policy steps since the last mid-episode command change")
