@@ -384,5 +384,7 @@ def test_checkpoint_picks_another_checkpoint_than_the_newest(run_dir, tiny_run, 
     assert record["parent_checkpoint"] == initial.name
     res = _invoke("finetune", "--resume", "--run-dir", str(run), "--checkpoint", iteration)
     assert isinstance(res.exception, UrmaError) and "--checkpoint picks the parent" in str(res.exception)
+    res = _invoke("finetune", "--resume", "--run-dir", str(run), "--lr-divisor", "1")
+    assert isinstance(res.exception, UrmaError) and "--resume keeps the run's" in str(res.exception)
     res = _invoke("eval", "--from", str(run), "--checkpoint", "\u00b2", *QUICK)  # a digit, not an iteration
     assert isinstance(res.exception, UrmaError) and "give an iteration number" in str(res.exception)

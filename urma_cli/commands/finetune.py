@@ -126,6 +126,9 @@ def register(app: typer.Typer) -> None:
                                     "in --run-dir from its newest checkpoint")
                 if run_dir is None:
                     raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
+                if lr_divisor != 3.0:
+                    raise UrmaError("--lr-divisor sets a new fine-tune's learning rate; --resume keeps the run's "
+                                    "(config.yaml finetune.learning_rate_divisor)")
                 trainer = resume_finetune(run_dir, backend=backend)
                 console.print(f"resuming fine-tuning run {run_dir} at {trainer.steps_per_robot} steps/robot",
                               highlight=False)
