@@ -372,3 +372,16 @@ class Randomization(Record):
 
 
 RANDOMIZATION_GROUPS = tuple(f.name for f in fields(Randomization) if f.name != "resample_probability")
+
+
+def parse_groups(text: str | None) -> tuple[str, ...]:
+    """The groups of a comma-separated ``--randomize-only`` list, in its order, each once
+    (names are checked by :func:`check_groups`)."""
+    return tuple(dict.fromkeys(g.strip() for g in (text or "").split(",") if g.strip()))
+
+
+def check_groups(groups, option: str = "--randomize-only") -> None:
+    """Refuse a name that is not one of :data:`RANDOMIZATION_GROUPS`, naming ``option`` and the groups."""
+    unknown = [g for g in groups if g not in RANDOMIZATION_GROUPS]
+    if unknown:
+        raise UrmaError(f"{option}: unknown group '{unknown[0]}' (groups: {', '.join(RANDOMIZATION_GROUPS)})")

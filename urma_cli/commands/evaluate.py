@@ -11,7 +11,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from ..evaluate.runs import CHECKPOINT_HELP, refuse_pretrained_output, resolve_run
-from ..robot_records import RANDOMIZATION_GROUPS
+from ..robot_records import RANDOMIZATION_GROUPS, parse_groups
 
 console = Console()
 err = Console(stderr=True)
@@ -147,7 +147,6 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         # the evaluation loads JAX and MuJoCo (about 3 s, measured with python -X importtime):
         # imported when the command runs, so that `urma --help` does not pay it
-        from ..env.config import parse_groups
         from ..env.factory import resolve_backend
         from ..evaluate.compare import Comparison
         from ..evaluate.evaluation import EvalConfig

@@ -88,10 +88,10 @@ def register(app: typer.Typer) -> None:
             help="where the KL-adaptive factor on the learning rate (cpu preset) starts: parent: the parent's "
                  "at its checkpoint (continue at its last step size); fresh: 1 (lr_parent / 3 as the schedule "
                  "says); auto: fresh when a target is new to the source run, else parent"),
-        lr_divisor: float = typer.Option(
-            3.0, "--lr-divisor", metavar="D",
-            help="the learning rate is the parent's divided by D, then annealed to 0 over --steps (the paper: 3; "
-                 "each fine-tune of a fine-tune divides again)"),
+        lr_divisor: float | None = typer.Option(
+            None, "--lr-divisor", metavar="D",
+            help="the learning rate is the parent's divided by D, then annealed to 0 over --steps (default and "
+                 "the paper: 3; each fine-tune of a fine-tune divides again)"),
         reward_clip: bool | None = typer.Option(None, "--reward-clip/--no-reward-clip",
                                                 help=REWARD_CLIP_HELP + "; default: the parent's"),
         gae_lambda: float | None = typer.Option(
@@ -126,7 +126,7 @@ def register(app: typer.Typer) -> None:
                                     "in --run-dir from its newest checkpoint")
                 if run_dir is None:
                     raise UrmaError("--resume needs --run-dir (the fine-tuning run to continue)")
-                if lr_divisor != 3.0:
+                if lr_divisor is not None:
                     raise UrmaError("--lr-divisor sets a new fine-tune's learning rate; --resume keeps the run's "
                                     "(config.yaml finetune.learning_rate_divisor)")
                 trainer = resume_finetune(run_dir, backend=backend)

@@ -11,7 +11,7 @@ from rich.console import Console
 
 from ..evaluate.runs import refuse_pretrained_output
 from ..learn.stop import STOP
-from ..robot_records import RANDOMIZATION_GROUPS
+from ..robot_records import RANDOMIZATION_GROUPS, parse_groups
 from .training_view import live_progress, report_end
 
 console = Console()
@@ -52,11 +52,7 @@ def randomize_groups_option(text: str | None) -> tuple[str, ...] | None:
     """``--randomize-only`` as TrainConfig.randomize_groups: None when not given (the preset's, the
     parent's or the run's), else the named groups (an empty list: all groups; the config's
     validation refuses an unknown one)."""
-    if text is None:
-        return None
-    from ..env.config import parse_groups  # the env package loads MuJoCo: only when given
-
-    return parse_groups(text)
+    return None if text is None else parse_groups(text)
 
 
 def register(app: typer.Typer) -> None:

@@ -20,8 +20,8 @@ from urma_cli.robot_records import RANDOMIZATION_GROUPS
 MISSING = 0.0
 
 # The randomisation groups an EnvConfig can switch: the groups of randomization.yaml, in its
-# order (robot_records.RANDOMIZATION_GROUPS, which the commands' help texts read without
-# importing this package and MuJoCo with it):
+# order (robot_records.RANDOMIZATION_GROUPS; the commands read it, parse_groups and
+# check_groups there without importing this package and MuJoCo with it):
 #   terrain             ground friction, contact stiffness/damping, gravity      (unseen)
 #   trunk               added trunk mass (seen), CoM shift (unseen)
 #   feet                foot geom size (unseen)
@@ -36,19 +36,6 @@ GROUPS = RANDOMIZATION_GROUPS
 
 # The groups that change MjModel parameters (every environment then has its own model copy).
 MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen")
-
-
-def parse_groups(text: str | None) -> tuple[str, ...]:
-    """The groups of a comma-separated ``--randomize-only`` list, in its order, each once
-    (names are checked by :func:`check_groups`)."""
-    return tuple(dict.fromkeys(g.strip() for g in (text or "").split(",") if g.strip()))
-
-
-def check_groups(groups, option: str = "--randomize-only") -> None:
-    """Refuse a name that is not one of :data:`GROUPS`, naming ``option`` and the groups."""
-    unknown = [g for g in groups if g not in GROUPS]
-    if unknown:
-        raise UrmaError(f"{option}: unknown group '{unknown[0]}' (groups: {', '.join(GROUPS)})")
 
 
 @dataclass(frozen=True)

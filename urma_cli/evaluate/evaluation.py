@@ -57,12 +57,13 @@ import numpy as np
 from scipy.stats import binomtest
 
 from ..env import EnvConfig
-from ..env.config import GROUPS, check_groups
+from ..env.config import GROUPS
 from ..env.factory import make_env as make_backend_env
 from ..env.factory import resolve_backend
 from ..env.task import OBS_SCALES
 from ..env.types import critic_columns, general_columns
 from ..errors import UrmaError
+from ..robot_records import check_groups
 from .command_rate import CONTROL_HZ, check_command_slew, slew_limited
 from .transforms import ObservationTransform, TransformConfig
 

@@ -135,7 +135,7 @@ class FinetuneEnv:
 
 
 def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None, curriculum: str = AUTO,
-                  init_std: float | str | None = AUTO, lr_scale: str = AUTO, lr_divisor: float = LR_DIVISOR,
+                  init_std: float | str | None = AUTO, lr_scale: str = AUTO, lr_divisor: float | None = None,
                   **overrides):
     """The fine-tuning ``TrainConfig`` and its ``finetune`` record (for config.yaml).
     ``curriculum``: ``continue`` the parent's penalty ramp or ``restart`` it at zero;
@@ -143,7 +143,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
     defaults): ``restart`` and ``UNSEEN_INIT_STD`` when a target is new to the source run, else
     ``continue`` and the parent's std; ``lr_scale``: the KL-adaptive learning-rate factor
     starts at the ``parent``'s or ``fresh`` at 1 (auto: fresh for a new target, else the
-    parent's); ``lr_divisor``: the learning rate is the parent's divided by it (the paper: 3);
+    parent's); ``lr_divisor``: the learning rate is the parent's divided by it (None: the paper's 3);
     the record's ``auto`` lists what was so decided."""
     pcfg = TrainConfig.from_dict(parent.train)
     meta = read_meta(parent.checkpoint)
@@ -181,6 +181,7 @@ def plan_finetune(parent: RunInfo, targets: list[str], steps: int | None = None,
         targets = parent_robots  # the one-hot order of the parent
     if arch == "single" and len(targets) != 1:
         raise UrmaError("a single-robot run is fine-tuned on one target robot", path=parent.path)
+    lr_divisor = LR_DIVISOR if lr_divisor is None else lr_divisor
     if not (math.isfinite(lr_divisor) and lr_divisor > 0):
         raise UrmaError(f"--lr-divisor must be a finite number > 0 (got {lr_divisor:g}; the paper divides by "
                         f"{LR_DIVISOR:g})")

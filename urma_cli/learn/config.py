@@ -80,9 +80,10 @@ from typing import Any
 
 import jax
 
-from ..env.config import GROUPS, check_groups
+from ..env.config import GROUPS
 from ..errors import UrmaError
 from ..registry import robot_names
+from ..robot_records import check_groups
 from ..robot_schema import finite_number
 from .networks import ARCHS, STD_HEADS
 from .ppo import PPOConfig
