@@ -86,6 +86,11 @@ def test_two_devices_match_one_device(tmp_path: Path):
         pytest.skip("robot 'unitree_a1' is not in the registry")
     env = dict(os.environ)
     env["XLA_FLAGS"] = (env.get("XLA_FLAGS", "") + " --xla_force_host_platform_device_count=2").strip()
+    if "xla_backend_optimization_level" not in env["XLA_FLAGS"]:
+        # LLVM's optimisation of the CPU code off: the script runs each compiled program for two
+        # iterations, and compiling the MJX trainer's iteration is its cost (measured for the
+        # one-device program: 91 s, 70 s without the optimisation; the runs take under 1 s)
+        env["XLA_FLAGS"] += " --xla_backend_optimization_level=0"
     env["JAX_PLATFORMS"] = "cpu"
     proc = subprocess.run([sys.executable, "-c", SCRIPT], env=env, cwd=tmp_path, capture_output=True, text=True,
                           timeout=900)
