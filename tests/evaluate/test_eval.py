@@ -298,6 +298,27 @@ def test_randomize_only_switches_on_the_named_groups(run_dir):
     assert all(g in help_text for g in GROUPS)
 
 
+def test_randomize_strength_moves_the_randomised_robot_toward_the_nominal(run_dir):
+    """--randomize-strength S moves every randomised value toward the nominal robot: at 0 the
+    joints and control groups (parameters nominal + S x (draw - nominal)) give the nominal
+    robot's episode, at 1 they do not; S is recorded in the JSON; outside [0, 1] or without
+    randomisation it is a one-line error."""
+    base = ["eval", "--from", str(run_dir), "--robots", "unitree_a1", "--json", *QUICK]
+    groups = ["--randomize-only", "joints,control"]
+    plain = json.loads(_invoke(*base).stdout)[0]
+    zero = json.loads(_invoke(*base, *groups, "--randomize-strength", "0").stdout)[0]
+    full = json.loads(_invoke(*base, *groups).stdout)[0]
+    assert (plain["randomize_strength"], zero["randomize_strength"], full["randomize_strength"]) == (None, 0.0, 1.0)
+    for key in ("mean_abs_action", "mean_return", "xy_error"):
+        assert zero[key] == pytest.approx(plain[key], rel=1e-5, abs=1e-7), key
+    assert full["mean_abs_action"] != pytest.approx(plain["mean_abs_action"], rel=1e-5)
+    for args, message in ((["--randomize", "--randomize-strength", "1.5"], "must be in [0, 1] (got 1.5)"),
+                          (["--randomize-strength", "0.5"], "needs --randomize or --randomize-only")):
+        res = _invoke(*base, *args)
+        assert res.exit_code != 0 and isinstance(res.exception, UrmaError), res.output
+        assert message in str(res.exception)
+
+
 def test_eval_compare_plot_and_table(run_dir, tmp_path):
     png = tmp_path / "eval.png"
     res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",

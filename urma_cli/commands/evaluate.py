@@ -132,6 +132,13 @@ def register(app: typer.Typer) -> None:
             None, "--randomize-only",
             help=f"randomise only these groups (comma-separated: {', '.join(RANDOMIZATION_GROUPS)}); "
                  "one at a time shows which makes a policy fall"),
+        randomize_strength: float = typer.Option(
+            1.0, "--randomize-strength", metavar="S",
+            help="with --randomize or --randomize-only: how far each randomised value moves from the nominal "
+                 "robot, 0 to 1: a sampled parameter is nominal + S x (draw - nominal), the per-episode ranges "
+                 "(pushes, initial state) are S times as wide and the push, noise and dropout rates S times "
+                 "as large (default 1: the robots' randomization.yaml as written); a few values of S give a "
+                 "policy's robustness curve"),
         compare: Path | None = typer.Option(None, "--compare",
                                             help="a second run (folder, runs/NAME or pretrained[:NAME]) "
                                                  "evaluated the same way, side by side"),
@@ -165,7 +172,8 @@ def register(app: typer.Typer) -> None:
         groups = parse_groups(randomize_only)
         randomize = randomize or bool(groups)
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, randomize_groups=groups,
-                         transform=tcfg, threads=threads, backend=backend, command_slew=command_slew)
+                         randomize_strength=randomize_strength, transform=tcfg, threads=threads, backend=backend,
+                         command_slew=command_slew)
         comparison = Comparison.build(runs, cfg, robots, exclude, final_penalties=final_penalties)
         cfg, labels, names = comparison.cfg, list(comparison.labels), [x.name for x in comparison.robots]
         summaries: list[dict] = []
@@ -185,6 +193,7 @@ def register(app: typer.Typer) -> None:
                  "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
                  "shuffled descriptions" if shuffle else "",
                  f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else "",
+                 f"randomisation strength {randomize_strength:g}" if randomize and randomize_strength != 1.0 else "",
                  f"commands slewed at {command_slew:g}/s" if command_slew > 0 else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))

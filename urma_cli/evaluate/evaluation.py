@@ -78,6 +78,9 @@ class EvalConfig:
     seed: int = 0
     randomize: bool = False
     randomize_groups: tuple[str, ...] = ()  # with randomize: only these groups (EnvConfig GROUPS); () = all
+    # with randomize: EnvConfig.randomization_strength, every randomised value moved toward the
+    # nominal robot (env/randomization.py's module docs; 1: the files' full ranges, 0: nominal)
+    randomize_strength: float = 1.0
     transform: TransformConfig = field(default_factory=TransformConfig)
     threads: int = 0
     command_resample_prob: float = 0.002
@@ -100,6 +103,10 @@ class EvalConfig:
             raise UrmaError("--seconds must be positive")
         check_command_slew(self.command_slew)
         check_groups(self.randomize_groups)
+        if not 0.0 <= self.randomize_strength <= 1.0:  # also false for nan
+            raise UrmaError(f"--randomize-strength must be in [0, 1] (got {self.randomize_strength:g})")
+        if self.randomize_strength != 1.0 and not self.randomize:
+            raise UrmaError("--randomize-strength needs --randomize or --randomize-only (nothing is randomised)")
 
         resolve_backend(self.backend)  # an unknown name is the user's error
 
@@ -232,6 +239,8 @@ def make_env(robots, cfg: EvalConfig):
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
     ramp = cfg.curriculum_steps is not None
     groups = (cfg.randomize_groups or GROUPS) if cfg.randomize else ()
+    if cfg.randomize:
+        kw["randomization_strength"] = float(cfg.randomize_strength)
     env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(groups, True), **kw)
     env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)
     if ramp:
@@ -327,6 +336,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress, on_step=None) -> list[R
     settings = {"seed": cfg.seed, "seconds": cfg.seconds, "command_resample_prob": cfg.command_resample_prob,
                 "command_slew": cfg.command_slew, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
+                "randomize_strength": float(cfg.randomize_strength) if cfg.randomize else None,
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
                 **cfg.transform.describe()}
     out = []
