@@ -193,7 +193,7 @@ def register(app: typer.Typer) -> None:
                  "perturb " + ",".join(f"{a}={f:g}" for a, f in tcfg.perturb) if tcfg.perturb else "",
                  "shuffled descriptions" if shuffle else "",
                  f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else "",
-                 f"randomisation strength {randomize_strength:g}" if randomize and randomize_strength != 1.0 else "",
+                 f"randomisation strength {randomize_strength:g}" if randomize_strength != 1.0 else "",
                  f"commands slewed at {command_slew:g}/s" if command_slew > 0 else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))

@@ -235,12 +235,12 @@ def command_changes(sched: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np
 
 def make_env(robots, cfg: EvalConfig):
     """The evaluation env of ``cfg.backend`` (CPU ``MultiRobotEnv`` or ``MjxMultiRobotEnv``)."""
+    # the strength is 1 unless randomised (EvalConfig.validate)
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
-              command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale)
+              command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale,
+              randomization_strength=float(cfg.randomize_strength))
     ramp = cfg.curriculum_steps is not None
     groups = (cfg.randomize_groups or GROUPS) if cfg.randomize else ()
-    if cfg.randomize:
-        kw["randomization_strength"] = float(cfg.randomize_strength)
     env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(groups, True), **kw)
     env = make_backend_env(list(robots), env_cfg, seed=cfg.seed, backend=cfg.backend)
     if ramp:
