@@ -115,8 +115,47 @@ def test_bad_teachers_are_refused_in_one_line(teacher, tiny_run, tmp_path, monke
         (["--teacher", str(teacher / "config.yaml")], "a --teacher is a run folder or a checkpoint"),
         (["--teacher", str(teacher / "checkpoints" / "ckpt_00000777.json")], "no such checkpoint"),
         (["--teacher", str(teacher), "--teacher-decay", "2"], "--teacher-decay must be in [0, 1]"),
+        (["--teacher", str(teacher), "--teacher-command-slew"], "it needs --reward-command-slew R > 0"),
     ]:
         code, o, e = run_cli(["distill", *args, "--steps", "32", "--run-dir", str(tmp_path / "r"), *SMALL],
                              monkeypatch, capsys)
         assert code == 2 and msg in e and "Traceback" not in e + o, (args, o, e)
     assert not (tmp_path / "r").exists() or not any((tmp_path / "r").glob("checkpoints/*"))
+
+
+def test_teacher_command_slew_shows_the_teachers_the_rate_limited_command(teacher, tmp_path):
+    """``--teacher-command-slew`` (with ``--reward-command-slew 2``): after a step in the command
+    the student sees the new command at once, the teachers the tracking reward's copy of it,
+    which moves toward it by at most 2 per second per component (0.04 a step at 50 Hz)."""
+    from contextlib import closing
+
+    from urma_cli.env.task import OBS_SCALES
+    from urma_cli.env.types import critic_columns, general_columns
+    from urma_cli.learn import run
+    from urma_cli.learn.distill import DistillTrainer, load_teachers
+
+    plan = run.new_distill_run(["unitree_a1"], 64, 64, "cpu", tmp_path / "r", envs_per_robot=2, rollout_steps=4,
+                               env_threads=1, reward_command_slew=2.0, command_resample_prob=0.0)
+    trainer = DistillTrainer(plan.cfg, plan.run_dir, load_teachers([teacher]), 64, teacher_command_slew=True)
+    with closing(trainer):
+        env, zeros = trainer.env, np.zeros((trainer.env.num_envs, trainer.env.J_max))
+        seen = lambda o: np.asarray(o.general)[:, general_columns("command")] / OBS_SCALES["command"]  # noqa: E731
+        before = np.array([[0.0, 1.0, 0.0], [0.5, -0.5, 0.2]])
+        after = np.array([[0.0, -1.0, 0.0], [0.5, 0.5, 0.2]])
+        env.set_commands(before)
+        for _ in range(60):  # the reward's copy reaches ``before`` from the episodes' first commands
+            obs = env.step(zeros).obs
+        np.testing.assert_allclose(seen(trainer.teacher_observation(obs)), before, atol=1e-5)
+        env.set_commands(after)
+        obs = env.step(zeros).obs
+        teacher_obs = trainer.teacher_observation(obs)
+        np.testing.assert_allclose(seen(obs), after, atol=1e-5)  # the student: the raw command
+        # the teachers: two steps of 0.04 toward it (the step just taken, and the one to come)
+        np.testing.assert_allclose(seen(teacher_obs), before + np.clip(after - before, -0.08, 0.08), atol=1e-5)
+        critic = np.asarray(teacher_obs.critic_general)[:, critic_columns("command")] / OBS_SCALES["command"]
+        np.testing.assert_allclose(critic, seen(teacher_obs), atol=1e-6)
+        for _ in range(60):
+            obs = env.step(zeros).obs
+        np.testing.assert_allclose(seen(trainer.teacher_observation(obs)), after, atol=1e-5)
+        trainer.teacher_command_slew = False  # without the option the teachers see what the student sees
+        assert trainer.teacher_observation(obs) is obs

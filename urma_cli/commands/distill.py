@@ -59,6 +59,11 @@ def register(app: typer.Typer) -> None:
         reward_command_slew: float | None = typer.Option(
             None, "--reward-command-slew", metavar="R",
             help="for the PPO that continues the run: " + REWARD_COMMAND_SLEW_HELP),
+        teacher_command_slew: bool = typer.Option(
+            False, "--teacher-command-slew",
+            help="the teachers act on the command rate-limited as --reward-command-slew R says (which this "
+                 "needs), the student on the raw one: it learns the teachers' gradual response to a step in "
+                 "the command (urma_cli/learn/distill.py)"),
         randomize_only: str | None = typer.Option(None, "--randomize-only", metavar="GROUP,...",
                                                   help=RANDOMIZE_ONLY_HELP + " (distillation and its PPO)"),
         epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
@@ -90,6 +95,9 @@ def register(app: typer.Typer) -> None:
             raise UrmaError(f"--teacher-decay must be in [0, 1] (got {teacher_decay})")
         if steps <= 0 or epochs <= 0 or minibatches <= 0:
             raise UrmaError("--steps, --epochs and --minibatches must be positive")
+        if teacher_command_slew and not (reward_command_slew or 0) > 0:
+            raise UrmaError("--teacher-command-slew feeds the teachers the command the tracking reward follows: "
+                            "it needs --reward-command-slew R > 0")
         refuse_pretrained_output(run_dir, "run")
         teachers = load_teachers(teacher)
         names = list(teachers)
@@ -103,7 +111,8 @@ def register(app: typer.Typer) -> None:
                                    randomize_groups=randomize_groups_option(randomize_only))
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():
-            trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches)
+            trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches,
+                                     teacher_command_slew=teacher_command_slew)
             with closing(trainer):
                 console.print(f"[bold]urma distill[/] {len(names)} teacher(s) -> urma on {', '.join(names)}: "
                               f"{steps} steps/robot, batch {cfg.batch_size}, {epochs} epochs x {minibatches} "

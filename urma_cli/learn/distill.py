@@ -21,6 +21,14 @@ scratch); it exists because on a 2-core CPU URMA trained from scratch stands but
 learn to track within the hours a session has (issue 10), while the single MLP learns to walk
 in ~15 minutes per robot, and supervised regression teaches URMA a joint-specific function
 of the state in hundreds of gradient steps (benchmarks/probe_joint_function.py).
+
+``--teacher-command-slew`` labels every state with what the teacher does when it is fed the
+command that the tracking reward follows (``--reward-command-slew R``: the command rate-limited
+to R per second per component) while the student sees the raw command, as at deployment. The
+student is taught the teacher behind a rate limiter, i.e. a gradual change of gait after a step
+in the command. Why: the default ``pretrained`` student falls in 30 of 2,048 evaluation episodes
+on raw step commands, every one within 4 s of a change, and in none behind ``urma eval
+--command-slew 2`` (docs/results, sessions 20 and 22).
 """
 
 from __future__ import annotations
@@ -35,8 +43,10 @@ import numpy as np
 import optax
 
 from ..errors import UrmaError
+from ..evaluate.evaluation import with_command
 from ..evaluate.policy import Policy
 from ..evaluate.runs import RunInfo, resolve_run
+from ..rate_limit import slew_toward
 from ..registry import load_robot
 from ..yamlio import write_yaml
 from .config import TrainConfig
@@ -97,21 +107,29 @@ class DistillTrainer(Trainer):
     """The PPO trainer's run folder, env, network, logs and checkpoints; ``iterate`` distils."""
 
     def __init__(self, cfg: TrainConfig, run_dir: Path, teachers: dict[str, Teacher], steps: int,
-                 teacher_decay: float = 0.5, epochs: int = DISTILL_EPOCHS, minibatches: int = DISTILL_MINIBATCHES):
+                 teacher_decay: float = 0.5, epochs: int = DISTILL_EPOCHS, minibatches: int = DISTILL_MINIBATCHES,
+                 teacher_command_slew: bool = False):
         """``cfg`` is the run's configuration for the PPO that continues it (config.yaml);
         ``steps`` (per robot), ``teacher_decay`` (fraction of them) and ``epochs`` x
-        ``minibatches`` regression steps per iteration are the distillation's own."""
+        ``minibatches`` regression steps per iteration are the distillation's own;
+        ``teacher_command_slew``: the teachers see the rate-limited command (module docs)."""
         if cfg.arch != "urma":
             raise UrmaError("the distillation student is URMA (--arch urma)")
+        if teacher_command_slew and not cfg.reward_command_slew > 0:
+            raise UrmaError("--teacher-command-slew feeds the teachers the command the tracking reward follows: "
+                            "it needs --reward-command-slew R > 0")
         self.teachers = teachers
         self.distill_steps = int(steps)
         self.teacher_decay = float(teacher_decay)
+        self.teacher_command_slew = bool(teacher_command_slew)
         super().__init__(cfg, run_dir)
         self.distill_update = make_distill_update_fn(self.net, self.optimizer, cfg.ppo, int(epochs), int(minibatches))
         write_yaml(self.run_dir / DISTILL_FILE, {
             "method": "DAgger: student URMA regresses its teachers' mean actions on the states it visits",
             "teachers": {t.robot: t.run for t in teachers.values()}, "steps": self.distill_steps,
             "teacher_decay": self.teacher_decay,
+            "teacher_command": (f"rate-limited to {cfg.reward_command_slew:g} per s (the tracking reward's)"
+                                if self.teacher_command_slew else "raw (the student's)"),
             "epochs": int(epochs), "minibatches": int(minibatches), "log_std_coef": LOG_STD_COEF,
             "continue_with": f"urma train --resume --run-dir {self.run_dir} --steps N  (PPO)"})
         self._rows = {name: np.flatnonzero(self.robot_index == i) for i, name in enumerate(self.robot_names)}
@@ -142,6 +160,16 @@ class DistillTrainer(Trainer):
         horizon = self.teacher_decay * self.distill_steps
         return max(0.0, 1.0 - self.steps_per_robot / horizon) if horizon > 0 else 0.0
 
+    def teacher_observation(self, obs):
+        """What the teachers see: ``obs`` itself, or with ``teacher_command_slew`` its command
+        replaced by the one this step's tracking reward follows (the env's rate-limited copy,
+        which a new episode starts at its command, one more step toward the current command)."""
+        if not self.teacher_command_slew:
+            return obs
+        step = self.cfg.reward_command_slew * self.env.dt
+        return with_command(obs, slew_toward(np, np.asarray(self.env.tracked_command),
+                                             np.asarray(self.env.command), step))
+
     def teacher_means(self, obs) -> np.ndarray:
         """Each row's teacher mean action [B, J_max] (0 on padding)."""
         out = np.zeros((self.env.num_envs, self.j_max), np.float32)
@@ -165,7 +193,7 @@ class DistillTrainer(Trainer):
 
         def act(params, obs, key, *rest):  # the rollout's policy: teacher or student per env, labels recorded
             a, logp, v = student_act(params, obs, key, *rest)
-            mu = self.teacher_means(obs)
+            mu = self.teacher_means(self.teacher_observation(obs))
             labels.append(mu)
             if teacher_rows.any():
                 noise = np.asarray(jax.random.normal(jax.random.fold_in(key, 1), mu.shape))
