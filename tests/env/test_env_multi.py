@@ -324,6 +324,39 @@ def test_descriptions_follow_randomised_kp_and_torque_limit(a1):
         np.testing.assert_allclose(obs.joint_desc[:, :, KP_COL], float(a1.control.kp) / 50.0 - 1.0, atol=1e-6)
 
 
+def test_randomized_part_sends_the_seen_values_to_the_physics_or_to_the_descriptions_only(a1):
+    """EnvConfig.randomized_part (`urma eval --randomize-part`): with the joints and control groups
+    on and one seed, "physics" writes the same draws into the models as "both" while the
+    descriptions show the nominal robot, "descriptions" shows the same descriptions as "both"
+    while the models keep the nominal values; an unknown part is refused."""
+    def sample(part=None):
+        cfg = _only("control", "joints", envs_per_robot=6) if part else EnvConfig.evaluation(envs_per_robot=6)
+        if part:
+            cfg = dataclasses.replace(cfg, randomized_part=part)
+        with MultiRobotEnv([a1], cfg, seed=5) as env:
+            obs = env.reset()
+            phys = env.slots[0].phys
+            models = phys.models if phys.per_env_models else [phys.model] * 6
+            model = np.array([np.concatenate([m.dof_frictionloss[phys.dadr], m.actuator_gainprm[:, 0],
+                                              m.actuator_forcerange[:, 1]]) for m in models])
+            general = np.asarray(obs.general)[:, general_columns("general_vector")]
+            return np.asarray(obs.joint_desc), general, model, env.q_nominal.copy()
+
+    import dataclasses
+
+    from urma_cli.env.types import general_columns
+
+    nominal, both, physics, descriptions = sample(), sample("both"), sample("physics"), sample("descriptions")
+    assert np.ptp(both[2], axis=0).max() > 0.1 and np.abs(both[0] - nominal[0]).max() > 0.05  # randomised
+    for got, desc_like, model_like in ((physics, nominal, both), (descriptions, both, nominal)):
+        np.testing.assert_allclose(got[0], desc_like[0], atol=1e-6)   # joint descriptions
+        np.testing.assert_allclose(got[1], desc_like[1], atol=1e-6)   # kp, kd, sigma_a, mass, size
+        np.testing.assert_allclose(got[2], model_like[2], atol=1e-9)  # friction loss, kp, torque limit
+        np.testing.assert_allclose(got[3], model_like[3], atol=1e-9)  # the PD targets' nominal pose
+    with pytest.raises(UrmaError, match="randomized_part must be one of both, physics, descriptions"):
+        MultiRobotEnv([a1], EnvConfig(envs_per_robot=1, randomized_part="desc"), seed=0)
+
+
 def test_a_robot_altered_with_replace_reaches_the_env(a1):
     """Robot records are frozen; ``dataclasses.replace`` makes a variant (here kp 40 instead of
     the file's 20) whose values the env reads, and the loaded robot is left as it was."""

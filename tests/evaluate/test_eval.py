@@ -319,6 +319,24 @@ def test_randomize_strength_moves_the_randomised_robot_toward_the_nominal(run_di
         assert message in str(res.exception)
 
 
+def test_randomize_part_is_recorded_and_checked(run_dir):
+    """--randomize-part descriptions: the policy sees the sampled joints and control values while
+    the physics stays nominal, so its actions differ from the nominal episode's; the part is
+    recorded in the JSON (null unrandomised); a bad part or one without randomisation is a
+    one-line error (the env's split: tests/env/test_env_multi.py)."""
+    base = ["eval", "--from", str(run_dir), "--robots", "unitree_a1", "--json", *QUICK]
+    plain = json.loads(_invoke(*base).stdout)[0]
+    groups = ["--randomize-only", "joints,control"]
+    seen = json.loads(_invoke(*base, *groups, "--randomize-part", "descriptions").stdout)[0]
+    assert (plain["randomize_part"], seen["randomize_part"]) == (None, "descriptions")
+    assert seen["mean_abs_action"] != pytest.approx(plain["mean_abs_action"], rel=1e-5)
+    for args, message in ((["--randomize", "--randomize-part", "desc"], "must be one of both, physics, descriptions"),
+                          (["--randomize-part", "physics"], "--randomize-part needs --randomize or --randomize-only")):
+        res = _invoke(*base, *args)
+        assert res.exit_code != 0 and isinstance(res.exception, UrmaError), res.output
+        assert message in str(res.exception)
+
+
 def test_eval_compare_plot_and_table(run_dir, tmp_path):
     png = tmp_path / "eval.png"
     res = _invoke("eval", "--from", str(run_dir), "--compare", str(run_dir), "--perturb", "kp=3",

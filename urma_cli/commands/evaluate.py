@@ -139,6 +139,14 @@ def register(app: typer.Typer) -> None:
                  "(pushes, initial state) are S times as wide and the push, noise and dropout rates S times "
                  "as large (default 1: the robots' randomization.yaml as written); a few values of S give a "
                  "policy's robustness curve"),
+        randomize_part: str = typer.Option(
+            "both", "--randomize-part", metavar="PART",
+            help="with --randomize or --randomize-only: where the sampled values the descriptions show (limits, "
+                 "damping, armature, stiffness, friction loss, nominal pose, range, kp, kd, sigma_a, added mass) "
+                 "go: both (default, the paper: the physics, and the descriptions show them), physics (the "
+                 "descriptions keep the nominal robot's values) or descriptions (the physics keeps them); "
+                 "tells falls that come from how the policy reads its descriptions from falls the physics "
+                 "causes. Unseen parameters are randomised in all three"),
         compare: Path | None = typer.Option(None, "--compare",
                                             help="a second run (folder, runs/NAME or pretrained[:NAME]) "
                                                  "evaluated the same way, side by side"),
@@ -172,7 +180,8 @@ def register(app: typer.Typer) -> None:
         groups = parse_groups(randomize_only)
         randomize = randomize or bool(groups)
         cfg = EvalConfig(episodes=episodes, seconds=seconds, seed=seed, randomize=randomize, randomize_groups=groups,
-                         randomize_strength=randomize_strength, transform=tcfg, threads=threads, backend=backend,
+                         randomize_strength=randomize_strength, randomize_part=randomize_part, transform=tcfg,
+                         threads=threads, backend=backend,
                          command_slew=command_slew)
         comparison = Comparison.build(runs, cfg, robots, exclude, final_penalties=final_penalties)
         cfg, labels, names = comparison.cfg, list(comparison.labels), [x.name for x in comparison.robots]
@@ -194,6 +203,7 @@ def register(app: typer.Typer) -> None:
                  "shuffled descriptions" if shuffle else "",
                  f"randomised: {','.join(groups)}" if groups else "randomised" if randomize else "",
                  f"randomisation strength {randomize_strength:g}" if randomize_strength != 1.0 else "",
+                 f"randomised {randomize_part} only" if randomize_part != "both" else "",
                  f"commands slewed at {command_slew:g}/s" if command_slew > 0 else ""]
         if as_json:
             print(json.dumps(summaries, indent=1))

@@ -37,6 +37,13 @@ GROUPS = RANDOMIZATION_GROUPS
 # The groups that change MjModel parameters (every environment then has its own model copy).
 MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen")
 
+# Where a sampled *seen* parameter (one the descriptions show: randomization.SEEN_PARAMETERS)
+# goes: "both" (SPEC §3, the paper: the physics, and the descriptions show it), "physics" (the
+# descriptions keep the nominal robot's value) or "descriptions" (the physics keeps it). The
+# last two tell a policy's falls from reading the descriptions apart from the physics
+# (`urma eval --randomize-part`); unseen parameters are randomised as usual in all three.
+RANDOMIZED_PARTS = ("both", "physics", "descriptions")
+
 
 @dataclass(frozen=True)
 class EnvConfig:
@@ -72,6 +79,7 @@ class EnvConfig:
     unstable_threshold: float = 1.0e3
     # ranges narrowed about their midpoints, magnitudes scaled (randomization.scaled): 1 = as written
     randomization_strength: float = 1.0
+    randomized_part: str = "both"     # RANDOMIZED_PARTS
 
     @property
     def dt(self) -> float:
@@ -116,6 +124,8 @@ def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
         raise UrmaError("first_env must be >= 0")
     if not 0.0 <= cfg.randomization_strength <= 1.0:
         raise UrmaError(f"randomization_strength must be in [0, 1] (got {cfg.randomization_strength})")
+    if cfg.randomized_part not in RANDOMIZED_PARTS:
+        raise UrmaError(f"randomized_part must be one of {', '.join(RANDOMIZED_PARTS)} (got {cfg.randomized_part!r})")
     if not (math.isfinite(cfg.fall_penalty) and cfg.fall_penalty >= 0):
         raise UrmaError(f"fall_penalty must be a finite number >= 0 (got {cfg.fall_penalty})")
     if not (math.isfinite(cfg.reward_command_slew) and cfg.reward_command_slew >= 0):

@@ -40,7 +40,12 @@ Choices where SPEC is silent:
     scales their magnitudes (push probability, noise scales, dropout probabilities) by ``s``.
     Measured: the midpoints themselves are not nominal, the joints group's (friction loss 0.33,
     damping 0.1, stiffness 0.25) made a policy trained without them fall in 88 % of Go2
-    episodes.
+    episodes;
+  * ``EnvConfig.randomized_part`` (``urma eval --randomize-part``) sends the sampled values of
+    the :data:`SEEN_PARAMETERS` to the physics and the descriptions (``both``, the paper), to
+    the physics only (``physics``: the descriptions show the nominal robot) or to the
+    descriptions only (``descriptions``: the physics is the nominal robot's); see
+    :func:`split_seen`.
 """
 
 from __future__ import annotations
@@ -54,6 +59,10 @@ from urma_cli.robot_records import RANDOMIZATION_GROUPS, Randomization
 
 # groups drawn per episode or per step, with ranges centred on the nominal state
 EPISODE_GROUPS = ("pushes", "initial_state", "observation_noise", "observation_dropout")
+
+# the sampled parameters that the descriptions show (sampling.describe; SPEC §3)
+SEEN_PARAMETERS = ("nominal", "torque_limit", "velocity_limit", "range_lo", "range_hi", "damping", "armature",
+                   "stiffness", "friction", "kp", "kd", "sigma_a", "added_mass")
 
 
 def _check_strength(strength: float) -> float:
@@ -99,6 +108,7 @@ class RandomizationSpec:
     ranges: Randomization
     active: Mapping[str, bool]
     strength: float = 1.0  # parameters nominal + strength * (draw - nominal); module docs
+    part: str = "both"     # EnvConfig.randomized_part: where the seen parameters go (split_seen)
 
     @classmethod
     def from_robot(cls, robot, cfg) -> RandomizationSpec:
@@ -106,7 +116,8 @@ class RandomizationSpec:
         active = {name: rec.group(name).enabled and cfg.group_on(name) for name in RANDOMIZATION_GROUPS}
         prob = cfg.randomization_resample_prob if rec.resample_probability is None else rec.resample_probability
         strength = _check_strength(cfg.randomization_strength)
-        return cls(resample_probability=float(prob), ranges=scaled(rec, strength), active=active, strength=strength)
+        return cls(resample_probability=float(prob), ranges=scaled(rec, strength), active=active, strength=strength,
+                   part=cfg.randomized_part)
 
     def on(self, group: str) -> bool:
         return self.active[group]
@@ -231,10 +242,26 @@ def sample_parameters(rng: np.random.Generator, n: int, nom: Nominal, spec: Rand
     return p if spec.strength == 1.0 else _toward_nominal(p, n, nom, spec)
 
 
+def nominal_parameters(n: int, nom: Nominal, spec: RandomizationSpec) -> dict[str, np.ndarray]:
+    """The parameters of ``n`` environments of the nominal robot (every group off)."""
+    return sample_parameters(None, n, nom, replace(spec, active=dict.fromkeys(spec.active, False), strength=1.0))
+
+
+def split_seen(p: dict[str, np.ndarray], nom: Nominal, spec: RandomizationSpec):
+    """(what the physics gets, what the descriptions show) of the sampled parameters ``p``:
+    both ``p`` (``spec.part`` "both"), or ``p`` with its :data:`SEEN_PARAMETERS` put back to the
+    nominal robot's on the descriptions' side ("physics") or on the physics' side ("descriptions")."""
+    if spec.part == "both":
+        return p, p
+    base = nominal_parameters(len(p["sigma_a"]), nom, spec)
+    mixed = {**p, **{k: base[k] for k in SEEN_PARAMETERS}}
+    return (p, mixed) if spec.part == "physics" else (mixed, p)
+
+
 def _toward_nominal(p: dict[str, np.ndarray], n: int, nom: Nominal, spec: RandomizationSpec) -> dict[str, np.ndarray]:
     """The draws ``p`` moved towards the nominal values at ``spec.strength`` (module docs)."""
     s = spec.strength
-    base = sample_parameters(None, n, nom, replace(spec, active=dict.fromkeys(spec.active, False), strength=1.0))
+    base = nominal_parameters(n, nom, spec)
     for key in ("contact_stiffness", "contact_damping"):  # nan = the model's solref: no nominal value
         base[key] = np.full(n, 0.5 * sum(getattr(spec.ranges.terrain, key)))
     out = {k: base[k] + s * (v - base[k]) for k, v in p.items() if k != "delay"}

@@ -18,7 +18,7 @@ import descriptors
 from . import task
 from .config import MODEL_GROUPS
 from .cpu_physics import RobotPhysics
-from .randomization import RandomizationSpec, sample_parameters
+from .randomization import RandomizationSpec, sample_parameters, split_seen
 from .robot_table import RobotTable
 
 
@@ -39,11 +39,14 @@ def model_randomized(spec: RandomizationSpec) -> bool:
 def sample_environments(rng, rows: np.ndarray, phys: RobotPhysics, table: RobotTable,
                         spec: RandomizationSpec) -> Sample:
     """Sample new parameters for the local ``rows`` of one robot, write the physical ones into
-    ``phys``'s per-environment models and describe the seen ones (SPEC §3, §7)."""
+    ``phys``'s per-environment models and describe the seen ones (SPEC §3, §7); with
+    ``spec.part`` other than "both" one side keeps the nominal robot's seen values
+    (randomization.split_seen). ``Sample.params`` are the physics' values."""
     p = sample_parameters(rng, len(rows), table.nominal, spec)
-    phys.apply_parameters(rows, p)
-    joint_desc, foot_desc, general_vec = describe(table, p)
-    return Sample(p, joint_desc, foot_desc, general_vec)
+    p_phys, p_desc = split_seen(p, table.nominal, spec)
+    phys.apply_parameters(rows, p_phys)
+    joint_desc, foot_desc, general_vec = describe(table, p_desc)
+    return Sample(p_phys, joint_desc, foot_desc, general_vec)
 
 
 def describe(table: RobotTable, p: dict[str, np.ndarray]):

@@ -57,7 +57,7 @@ import numpy as np
 from scipy.stats import binomtest
 
 from ..env import EnvConfig
-from ..env.config import GROUPS
+from ..env.config import GROUPS, RANDOMIZED_PARTS
 from ..env.factory import make_env as make_backend_env
 from ..env.factory import resolve_backend
 from ..env.task import OBS_SCALES
@@ -81,6 +81,9 @@ class EvalConfig:
     # with randomize: EnvConfig.randomization_strength, every randomised value moved toward the
     # nominal robot (env/randomization.py's module docs; 1: the files' full ranges, 0: nominal)
     randomize_strength: float = 1.0
+    # with randomize: EnvConfig.randomized_part, where the sampled seen parameters go ("both":
+    # physics and descriptions, the paper; "physics" or "descriptions" only)
+    randomize_part: str = "both"
     transform: TransformConfig = field(default_factory=TransformConfig)
     threads: int = 0
     command_resample_prob: float = 0.002
@@ -107,6 +110,11 @@ class EvalConfig:
             raise UrmaError(f"--randomize-strength must be in [0, 1] (got {self.randomize_strength:g})")
         if self.randomize_strength != 1.0 and not self.randomize:
             raise UrmaError("--randomize-strength needs --randomize or --randomize-only (nothing is randomised)")
+        if self.randomize_part not in RANDOMIZED_PARTS:
+            raise UrmaError(f"--randomize-part must be one of {', '.join(RANDOMIZED_PARTS)} "
+                            f"(got {self.randomize_part!r})")
+        if self.randomize_part != "both" and not self.randomize:
+            raise UrmaError("--randomize-part needs --randomize or --randomize-only (nothing is randomised)")
 
         resolve_backend(self.backend)  # an unknown name is the user's error
 
@@ -235,10 +243,10 @@ def command_changes(sched: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np
 
 def make_env(robots, cfg: EvalConfig):
     """The evaluation env of ``cfg.backend`` (CPU ``MultiRobotEnv`` or ``MjxMultiRobotEnv``)."""
-    # the strength is 1 unless randomised (EvalConfig.validate)
+    # the strength is 1 and the part "both" unless randomised (EvalConfig.validate)
     kw = dict(envs_per_robot=cfg.episodes, episode_steps=cfg.max_steps, threads=cfg.threads,
               command_resample_prob=0.0, curriculum_scale=cfg.curriculum_scale,
-              randomization_strength=float(cfg.randomize_strength))
+              randomization_strength=float(cfg.randomize_strength), randomized_part=cfg.randomize_part)
     ramp = cfg.curriculum_steps is not None
     groups = (cfg.randomize_groups or GROUPS) if cfg.randomize else ()
     env_cfg = EnvConfig.evaluation(curriculum=ramp, **dict.fromkeys(groups, True), **kw)
@@ -337,6 +345,7 @@ def _run(policy, env, robots, cfg: EvalConfig, progress, on_step=None) -> list[R
                 "command_slew": cfg.command_slew, "randomize": cfg.randomize,
                 "randomize_groups": list(cfg.randomize_groups if cfg.randomize else ()),
                 "randomize_strength": float(cfg.randomize_strength) if cfg.randomize else None,
+                "randomize_part": cfg.randomize_part if cfg.randomize else None,
                 "curriculum_steps": cfg.curriculum_steps, "backend": resolve_backend(cfg.backend),
                 **cfg.transform.describe()}
     out = []
