@@ -28,7 +28,9 @@ to R per second per component) while the student sees the raw command, as at dep
 student is taught the teacher behind a rate limiter, i.e. a gradual change of gait after a step
 in the command. Why: the default ``pretrained`` student falls in 30 of 2,048 evaluation episodes
 on raw step commands, every one within 4 s of a change, and in none behind ``urma eval
---command-slew 2`` (docs/results, sessions 20 and 22).
+--command-slew 2`` (docs/results, sessions 20 and 22). Measured with the default's recipe
+(docs/results, session 26): 59 falls of 2,048 against the default's 30, go1's teacher falling
+behind the rate limit as often as without it; the default recipe does not use it.
 """
 
 from __future__ import annotations
