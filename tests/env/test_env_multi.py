@@ -329,6 +329,10 @@ def test_randomized_part_sends_the_seen_values_to_the_physics_or_to_the_descript
     on and one seed, "physics" writes the same draws into the models as "both" while the
     descriptions show the nominal robot, "descriptions" shows the same descriptions as "both"
     while the models keep the nominal values; an unknown part is refused."""
+    import dataclasses
+
+    from urma_cli.env.types import general_columns
+
     def sample(part=None):
         cfg = _only("control", "joints", envs_per_robot=6) if part else EnvConfig.evaluation(envs_per_robot=6)
         if part:
@@ -341,10 +345,6 @@ def test_randomized_part_sends_the_seen_values_to_the_physics_or_to_the_descript
                                               m.actuator_forcerange[:, 1]]) for m in models])
             general = np.asarray(obs.general)[:, general_columns("general_vector")]
             return np.asarray(obs.joint_desc), general, model, env.q_nominal.copy()
-
-    import dataclasses
-
-    from urma_cli.env.types import general_columns
 
     nominal, both, physics, descriptions = sample(), sample("both"), sample("physics"), sample("descriptions")
     assert np.ptp(both[2], axis=0).max() > 0.1 and np.abs(both[0] - nominal[0]).max() > 0.05  # randomised
