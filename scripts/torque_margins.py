@@ -27,16 +27,6 @@ from urma_cli.registry import resolve_robot_set
 KINDS = 3  # joints per leg on the quadrupeds; other robots are reported in groups of three too
 
 
-def limits(robots, n: int, j_max: int) -> tuple[np.ndarray, np.ndarray]:
-    """[B, J_max] torque and velocity limits of the env's rows (robot r owns rows r*n .. r*n+n-1)."""
-    torque, velocity = np.ones((len(robots) * n, j_max)), np.ones((len(robots) * n, j_max))
-    for i, robot in enumerate(robots):
-        for j, joint in enumerate(robot.description.joints):
-            torque[i * n:(i + 1) * n, j] = joint.torque_limit
-            velocity[i * n:(i + 1) * n, j] = joint.velocity_limit
-    return torque, velocity
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--from", dest="run", default="pretrained")
@@ -79,7 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         evaluation.make_env = make_env
     env = made["env"]
-    torque_limit, velocity_limit = limits(robots, args.episodes, env.J_max)
+    torque_limit, velocity_limit = np.ones((env.num_envs, env.J_max)), np.ones((env.num_envs, env.J_max))
+    for s in env.slots:  # each robot's rows, with its nominal limits (the env's robot table)
+        torque_limit[s.rows, :s.J] = s.table.nominal.torque_limit
+        velocity_limit[s.rows, :s.J] = s.table.nominal.velocity_limit
     tau = np.stack(tau_rows) / torque_limit      # [T, B, J]
     qd = np.stack(qd_rows) / velocity_limit
     live = np.stack(alive)                       # [T, B]
