@@ -95,9 +95,6 @@ def register(app: typer.Typer) -> None:
             raise UrmaError(f"--teacher-decay must be in [0, 1] (got {teacher_decay})")
         if steps <= 0 or epochs <= 0 or minibatches <= 0:
             raise UrmaError("--steps, --epochs and --minibatches must be positive")
-        if teacher_command_slew and not (reward_command_slew or 0) > 0:
-            raise UrmaError("--teacher-command-slew feeds the teachers the command the tracking reward follows: "
-                            "it needs --reward-command-slew R > 0")
         refuse_pretrained_output(run_dir, "run")
         teachers = load_teachers(teacher)
         names = list(teachers)
