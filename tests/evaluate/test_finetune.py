@@ -82,8 +82,15 @@ def test_plan_divides_the_learning_rate_by_exactly_three(parent):
     # and the randomisation groups (--randomize-only): the parent's, every group, unless given
     assert cfg.randomize_groups == src.randomize_groups == ()
     joints, _ = plan_finetune(parent, ["unitree_go1"], randomize_after=0, randomize_groups=("joints",))
-    assert joints.randomize_groups == ("joints",) and joints.group_switches()["joints"]
-    assert not any(on for g, on in joints.group_switches().items() if g != "joints")
+    switches = joints.randomized_env_options()
+    assert joints.randomize_groups == ("joints",) and switches["joints"]
+    assert not any(on for g, on in switches.items() if g not in ("joints", "randomized_part"))
+    # and where the sampled values go (--randomize-part): the parent's, "both", unless given
+    assert cfg.randomize_part == src.randomize_part == "both" and switches["randomized_part"] == "both"
+    physics, _ = plan_finetune(parent, ["unitree_go1"], randomize_part="physics")
+    assert physics.randomize_part == "physics" and physics.randomized_env_options()["randomized_part"] == "physics"
+    with pytest.raises(UrmaError, match="--randomize-part must be one of both, physics, descriptions"):
+        plan_finetune(parent, ["unitree_go1"], randomize_part="trunk")
     with pytest.raises(UrmaError, match="--randomize-only: unknown group 'friction'"):
         plan_finetune(parent, ["unitree_go1"], randomize_groups=("friction",))
     from urma_cli.commands.finetune import parse_init_std

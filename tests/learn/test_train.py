@@ -144,16 +144,23 @@ def test_randomization_starts_after_randomize_after(tmp_path):
         with_overrides(cfg, randomize_after=-1)
     # --randomize-only: once randomised, only the named groups are on (the unrandomised phase
     # keeps every group off), and config.yaml carries them into a resume
-    only = with_overrides(cfg, randomize_groups=("joints", "pushes"))
+    # (and --randomize-part: the sampled values go into the physics only, the descriptions
+    # keep the nominal robot's; the first runs above randomised both, as the paper)
+    assert tr.env.cfg.randomized_part == "both"
+    only = with_overrides(cfg, randomize_groups=("joints", "pushes"), randomize_part="physics")
     tr = Trainer(only, tmp_path / "only")
     assert not tr.randomized and not any(tr.env.cfg.group_on(g) for g in GROUPS)
     tr.train(max_iterations=2)
     assert tr.randomized and [g for g in GROUPS if tr.env.cfg.group_on(g)] == ["joints", "pushes"]
+    assert tr.env.cfg.randomized_part == "physics"
     tr.close()
     assert load_run_config(tmp_path / "only").randomize_groups == ("joints", "pushes")
     tr = Trainer(load_run_config(tmp_path / "only"), tmp_path / "only", resume=True)
     assert [g for g in GROUPS if tr.env.cfg.group_on(g)] == ["joints", "pushes"]
+    assert tr.env.cfg.randomized_part == "physics"
     tr.close()
+    with pytest.raises(UrmaError, match="--randomize-part must be one of both, physics, descriptions"):
+        with_overrides(cfg, randomize_part="trunk")
     with pytest.raises(UrmaError, match="--randomize-only: unknown group 'joint' "):
         with_overrides(cfg, randomize_groups=("joint",))
     # the options' help names every group (read from robot_records, without importing the env)
@@ -245,13 +252,14 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     # (the reward options ride along: recorded like it and given to the training env)
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(run), "--command-resample-prob", "1",
                   "--no-reward-clip", "--fall-penalty", "3", "--reward-command-slew", "2", "--gae-lambda", "0.95",
-                  "--randomize-only", "joints, terrain", "--max-iterations", "1", *SMALL)
+                  "--randomize-only", "joints, terrain", "--randomize-part", "physics", "--max-iterations", "1", *SMALL)
     assert res.exit_code == 0, res.output
     text = (run / "config.yaml").read_text()
     assert "command_resample_prob: 1.0" in text and text.count("command_resample_prob: 1.0") == 2
     assert text.count("reward_clip: false") == 2 and text.count("fall_penalty: 3.0") == 2
     assert text.count("reward_command_slew: 2.0") == 2
     assert "gae_lambda: 0.95" in text and "randomize_groups: [joints, terrain]" in text
+    assert "randomize_part: physics" in text
     tr = Trainer(load_run_config(run), run, resume=True)
     assert tr.cfg.ppo.gae_lambda == 0.95
     assert tr.env.cfg.command_resample_prob == 1.0
@@ -273,13 +281,14 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     assert str(res.exception) == (f"{run / 'config.yaml'}: --resume keeps the run's settings: --no-layer-norm "
                                   "(the run's: layer norm on); --reward-clip (the run's: --no-reward-clip)")
     res = _invoke("--resume", "--run-dir", str(run), "--command-resample-prob", "0", "--randomize-after", "123456",
-                  "--reward-command-slew", "0.5", "--randomize-only", "", "--robots", "unitree_go2",
-                  "--no-reward-clip", "--max-iterations", "1", "-q")
+                  "--reward-command-slew", "0.5", "--randomize-only", "", "--randomize-part", "both",
+                  "--robots", "unitree_go2", "--no-reward-clip", "--max-iterations", "1", "-q")
     assert res.exit_code == 0, res.output  # a resume may change these: config.yaml records the new values
     resumed = load_run_config(run)
     assert resumed.command_resample_prob == 0.0 and "command_resample_prob: 0.0" in (run / "config.yaml").read_text()
     assert resumed.randomize_after == 123456 and resumed.ppo.gae_lambda == 0.95
     assert resumed.reward_command_slew == 0.5 and resumed.randomize_groups == ()  # "": every group again
+    assert resumed.randomize_part == "both"
     assert (run / "config.yaml").read_text().count("reward_command_slew: 0.5") == 2
     # (SMALL's sizes: the learner compiled for the CLI runs above is reused)
     cfg = with_overrides(preset_config("cpu", ["unitree_go2"]), envs_per_robot=4, rollout_steps=32, epochs=2,
@@ -298,6 +307,10 @@ def test_command_resample_prob_sets_how_often_the_training_command_changes(tmp_p
     res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad3"), "--randomize-only", "joints,wind",
                   *SMALL)
     assert isinstance(res.exception, UrmaError) and "unknown group 'wind'" in str(res.exception)
+    res = _invoke("--robots", "unitree_go2", "--run-dir", str(tmp_path / "bad4"), "--randomize-part", "trunk",
+                  *SMALL)
+    assert isinstance(res.exception, UrmaError) and "--randomize-part must be one of" in str(res.exception)
+    assert not (tmp_path / "bad4").exists()
     assert not (tmp_path / "bad3").exists()
 
 

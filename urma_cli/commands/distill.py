@@ -14,6 +14,7 @@ from ..learn.stop import STOP
 from .train import (
     FALL_PENALTY_HELP,
     RANDOMIZE_ONLY_HELP,
+    RANDOMIZE_PART_HELP,
     REWARD_CLIP_HELP,
     REWARD_COMMAND_SLEW_HELP,
     randomize_groups_option,
@@ -66,6 +67,8 @@ def register(app: typer.Typer) -> None:
                  "the command (urma_cli/learn/distill.py)"),
         randomize_only: str | None = typer.Option(None, "--randomize-only", metavar="GROUP,...",
                                                   help=RANDOMIZE_ONLY_HELP + " (distillation and its PPO)"),
+        randomize_part: str | None = typer.Option(None, "--randomize-part", metavar="PART",
+                                                  help=RANDOMIZE_PART_HELP + " (distillation and its PPO)"),
         epochs: int = typer.Option(4, "--epochs", help="regression epochs per iteration"),
         minibatches: int = typer.Option(4, "--minibatches", help="regression minibatches per epoch"),
         envs_per_robot: int | None = typer.Option(None, "--envs-per-robot", help="default: the preset's"),
@@ -105,7 +108,8 @@ def register(app: typer.Typer) -> None:
                                    randomize_after=randomize_after,
                                    command_resample_prob=command_resample_prob, reward_clip=reward_clip,
                                    fall_penalty=fall_penalty, reward_command_slew=reward_command_slew,
-                                   randomize_groups=randomize_groups_option(randomize_only))
+                                   randomize_groups=randomize_groups_option(randomize_only),
+                                   randomize_part=randomize_part)
         cfg, run_dir = plan.cfg, plan.run_dir
         with STOP.catching():
             trainer = DistillTrainer(cfg, run_dir, teachers, steps, teacher_decay, epochs, minibatches,

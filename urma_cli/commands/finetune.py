@@ -14,6 +14,7 @@ from ..learn.stop import STOP
 from .train import (
     FALL_PENALTY_HELP,
     RANDOMIZE_ONLY_HELP,
+    RANDOMIZE_PART_HELP,
     REWARD_CLIP_HELP,
     REWARD_COMMAND_SLEW_HELP,
     randomize_groups_option,
@@ -102,6 +103,8 @@ def register(app: typer.Typer) -> None:
                                                          help=REWARD_COMMAND_SLEW_HELP + "; default: the parent's"),
         randomize_only: str | None = typer.Option(None, "--randomize-only", metavar="GROUP,...",
                                                   help=RANDOMIZE_ONLY_HELP + "; default: the parent's"),
+        randomize_part: str | None = typer.Option(None, "--randomize-part", metavar="PART",
+                                                  help=RANDOMIZE_PART_HELP + "; default: the parent's"),
         threads: int | None = typer.Option(None, "--threads", help="physics threads (default: all cores)"),
         resume: bool = typer.Option(False, "--resume", help="continue the interrupted fine-tuning run in --run-dir"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
@@ -145,7 +148,8 @@ def register(app: typer.Typer) -> None:
                                             env_threads=threads, randomize_after=randomize_after,
                                             reward_clip=reward_clip, fall_penalty=fall_penalty,
                                             reward_command_slew=reward_command_slew, gae_lambda=gae_lambda,
-                                            randomize_groups=randomize_groups_option(randomize_only))
+                                            randomize_groups=randomize_groups_option(randomize_only),
+                                            randomize_part=randomize_part)
                 run_dir = run_dir or default_finetune_dir(cfg.arch)
                 console.print(f"[bold]urma finetune[/] {cfg.arch} from {parent.path} ({parent.checkpoint.name}, "
                               f"{record['parent_steps_per_robot']} steps/robot on {', '.join(record['parent_robots'])})",
@@ -175,6 +179,8 @@ def register(app: typer.Typer) -> None:
                     "from the first step" if trainer.randomized else
                     "none" if cfg.randomize_after >= cfg.steps else f"after {cfg.randomize_after} steps/robot")
                     + (f", only {', '.join(cfg.randomize_groups)}" if cfg.randomize_groups and
+                       cfg.randomize_after < cfg.steps else "")
+                    + (f", the sampled values in the {cfg.randomize_part} only" if cfg.randomize_part != "both" and
                        cfg.randomize_after < cfg.steps else ""),
                     highlight=False)
                 if not cfg.reward_clip or cfg.fall_penalty or cfg.reward_command_slew:

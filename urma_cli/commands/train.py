@@ -48,6 +48,14 @@ RANDOMIZE_ONLY_HELP = (
     "--randomize-only` measures one group at a time")
 
 
+RANDOMIZE_PART_HELP = (
+    "once randomisation starts, where the sampled values the descriptions show (limits, damping, armature, "
+    "stiffness, friction loss, nominal pose, range, kp, kd, sigma_a, added mass) go: both (default, the paper: "
+    "the physics, and the descriptions show them), physics (the descriptions keep the nominal robot's values, "
+    "as a deployed robot's model does) or descriptions; unseen parameters are randomised in all three; `urma "
+    "eval --randomize-part` measures each")
+
+
 def randomize_groups_option(text: str | None) -> tuple[str, ...] | None:
     """``--randomize-only`` as TrainConfig.randomize_groups: None when not given (the preset's, the
     parent's or the run's), else the named groups (an empty list: all groups; the config's
@@ -132,6 +140,8 @@ def register(app: typer.Typer) -> None:
                                                          help=TRAIN_REWARD_COMMAND_SLEW_HELP),
         randomize_only: str | None = typer.Option(None, "--randomize-only", metavar="GROUP,...",
                                                   help=RANDOMIZE_ONLY_HELP + "; with --resume: replaces the run's"),
+        randomize_part: str | None = typer.Option(None, "--randomize-part", metavar="PART",
+                                                  help=RANDOMIZE_PART_HELP + "; with --resume: replaces the run's"),
         max_iterations: int | None = typer.Option(None, "--max-iterations", hidden=True),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no live view; summary at the end only"),
         backend: str | None = typer.Option(None, "--backend",
@@ -160,7 +170,7 @@ def register(app: typer.Typer) -> None:
         changeable = dict(steps=steps, checkpoint_every=checkpoint_every, env_threads=threads,
                           command_resample_prob=command_resample_prob, randomize_after=randomize_after,
                           reward_command_slew=reward_command_slew,
-                          randomize_groups=randomize_groups_option(randomize_only))
+                          randomize_groups=randomize_groups_option(randomize_only), randomize_part=randomize_part)
         fixed = dict(envs_per_robot=envs_per_robot, rollout_steps=rollout_steps, epochs=epochs,
                      minibatches=minibatches, learning_rate=learning_rate, entropy_coef=entropy_coef,
                      gae_lambda=gae_lambda, seed=seed, layer_norm=False if no_layer_norm else None,

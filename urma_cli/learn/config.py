@@ -80,7 +80,7 @@ from typing import Any
 
 import jax
 
-from ..env.config import GROUPS
+from ..env.config import GROUPS, RANDOMIZED_PARTS
 from ..errors import UrmaError
 from ..registry import robot_names
 from ..robot_records import check_groups
@@ -124,6 +124,10 @@ class TrainConfig:
     randomize_ramp: int = 0  # then steps per robot over which the ranges widen from 0 to 1 (0 = at once)
     # once randomised, only these groups (env.config GROUPS) are on; () = all of them, as the paper
     randomize_groups: tuple[str, ...] = ()
+    # once randomised, where the sampled seen parameters go (env.config RANDOMIZED_PARTS): "both"
+    # (the paper: the physics, and the descriptions show them), "physics" (the descriptions keep
+    # the nominal robot's values, as a deployed robot's model does) or "descriptions"
+    randomize_part: str = "both"
     # per env and step, the chance that the command is drawn anew (SPEC §2: twice per 1,000-step
     # episode on average); `urma eval` keeps the paper's 0.002 whatever a run trained with
     command_resample_prob: float = 0.002
@@ -158,15 +162,17 @@ class TrainConfig:
     def env_options(self) -> dict[str, Any]:
         """The EnvConfig fields a training run sets (the rest are the env's own defaults):
         what every backend's env factory passes on, in one place; a randomised env's factory
-        adds :meth:`group_switches` (an unrandomised one keeps every group off)."""
+        adds :meth:`randomized_env_options` (an unrandomised one keeps every group off)."""
         return {"envs_per_robot": self.envs_per_robot, "curriculum_scale": self.curriculum_scale,
                 "command_resample_prob": self.command_resample_prob, "reward_clip": self.reward_clip,
                 "fall_penalty": self.fall_penalty, "reward_command_slew": self.reward_command_slew}
 
-    def group_switches(self) -> dict[str, bool]:
-        """The EnvConfig group switches of a randomised env: only ``randomize_groups`` on when it
-        names some, {} (every group as EnvConfig has it) when it is empty."""
-        return {g: g in self.randomize_groups for g in GROUPS} if self.randomize_groups else {}
+    def randomized_env_options(self) -> dict[str, Any]:
+        """The EnvConfig fields of a randomised env: the group switches (only ``randomize_groups``
+        on when it names some, every group as EnvConfig has it when it is empty) and where the
+        sampled values go (``randomize_part``)."""
+        groups = {g: g in self.randomize_groups for g in GROUPS} if self.randomize_groups else {}
+        return {**groups, "randomized_part": self.randomize_part}
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -284,6 +290,8 @@ def validate(cfg: TrainConfig) -> None:
     if cfg.randomize_ramp < 0:
         raise UrmaError(f"--randomize-ramp must be >= 0 (got {cfg.randomize_ramp})")
     check_groups(cfg.randomize_groups)
+    if cfg.randomize_part not in RANDOMIZED_PARTS:
+        raise UrmaError(f"--randomize-part must be one of {', '.join(RANDOMIZED_PARTS)} (got {cfg.randomize_part!r})")
     for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
         if getattr(cfg, name) <= 0:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")

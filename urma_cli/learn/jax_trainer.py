@@ -134,7 +134,7 @@ class MjxTrainer(Trainer):
             base = env_cfg or EnvConfig()
 
             # every host builds the same (global) env description; each materialises its shard
-            return MjxMultiRobotEnv(robots, replace(base, **c.env_options(), **c.group_switches()), seed=seed,
+            return MjxMultiRobotEnv(robots, replace(base, **c.env_options(), **c.randomized_env_options()), seed=seed,
                                     mjx_cfg=mjx_cfg)
 
         # the fused MJX loop keeps one env for the whole run: randomisation from the first step

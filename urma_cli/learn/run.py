@@ -81,11 +81,11 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
                checkpoint_every: int | None = None, env_threads: int | None = None,
                command_resample_prob: float | None = None, randomize_after: int | None = None,
                reward_command_slew: float | None = None, randomize_groups: tuple[str, ...] | None = None,
-               same: dict | None = None) -> RunPlan:
+               randomize_part: str | None = None, same: dict | None = None) -> RunPlan:
     """Continue the run in ``run_dir`` (default: the newest under runs/ with a checkpoint) with
     its config.yaml; ``steps`` extends or shortens the budget (the lr anneals over it),
     ``checkpoint_every``, ``env_threads``, ``command_resample_prob``, ``randomize_after``,
-    ``reward_command_slew`` and ``randomize_groups`` replace the run's (None keeps them;
+    ``reward_command_slew``, ``randomize_groups`` and ``randomize_part`` replace the run's (None keeps them;
     config.yaml then records the new value; a run already past its old ``randomize_after``
     trains unrandomised again until the new one). ``arch``, when given, must be the run's, and
     so must the options in ``same`` (``robots``/``exclude`` as :func:`new_run` takes them,
@@ -110,7 +110,8 @@ def resume_run(run_dir: Path | None = None, arch: str | None = None, *, steps: i
         raise UrmaError(f"--resume keeps the run's settings: {'; '.join(differing)}", path=folder / "config.yaml")
     cfg = with_overrides(cfg, steps=steps, checkpoint_every=checkpoint_every, env_threads=env_threads,
                          command_resample_prob=command_resample_prob, randomize_after=randomize_after,
-                         reward_command_slew=reward_command_slew, randomize_groups=randomize_groups)
+                         reward_command_slew=reward_command_slew, randomize_groups=randomize_groups,
+                         randomize_part=randomize_part)
     return RunPlan(cfg, folder, resume=True)
 
 

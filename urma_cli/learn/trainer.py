@@ -658,7 +658,7 @@ def _default_env_factory(robots, cfg: TrainConfig, seed: int, randomize: bool = 
     (distributed.Shard): this process's share."""
     make = EnvConfig if randomize else EnvConfig.unrandomized
     n, first = (cfg.envs_per_robot, 0) if shard is None else (shard.local_envs, shard.first_env)
-    options = {**cfg.env_options(), **(cfg.group_switches() if randomize else {}), "envs_per_robot": n}
+    options = {**cfg.env_options(), **(cfg.randomized_env_options() if randomize else {}), "envs_per_robot": n}
     return MultiRobotEnv(robots, make(threads=cfg.env_threads, randomization_strength=strength, **options),
                          seed=seed, first_env=first)
 
