@@ -45,6 +45,12 @@ MODEL_GROUPS = ("terrain", "trunk", "feet", "joints", "control", "control_unseen
 RANDOMIZED_PARTS = ("both", "physics", "descriptions")
 
 
+def check_randomized_part(part: str, option: str = "--randomize-part") -> None:
+    """Refuse a ``part`` that is not one of :data:`RANDOMIZED_PARTS`, naming ``option``."""
+    if part not in RANDOMIZED_PARTS:
+        raise UrmaError(f"{option} must be one of {', '.join(RANDOMIZED_PARTS)} (got {part!r})")
+
+
 @dataclass(frozen=True)
 class EnvConfig:
     """Options of :class:`urma_cli.env.MultiRobotEnv` (defaults: SPEC §1, §6, §7)."""
@@ -124,8 +130,7 @@ def check_batch(robots, cfg: EnvConfig, first_env: int = 0) -> None:
         raise UrmaError("first_env must be >= 0")
     if not 0.0 <= cfg.randomization_strength <= 1.0:
         raise UrmaError(f"randomization_strength must be in [0, 1] (got {cfg.randomization_strength})")
-    if cfg.randomized_part not in RANDOMIZED_PARTS:
-        raise UrmaError(f"randomized_part must be one of {', '.join(RANDOMIZED_PARTS)} (got {cfg.randomized_part!r})")
+    check_randomized_part(cfg.randomized_part, "randomized_part")
     if not (math.isfinite(cfg.fall_penalty) and cfg.fall_penalty >= 0):
         raise UrmaError(f"fall_penalty must be a finite number >= 0 (got {cfg.fall_penalty})")
     if not (math.isfinite(cfg.reward_command_slew) and cfg.reward_command_slew >= 0):

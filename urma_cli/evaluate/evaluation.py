@@ -57,7 +57,7 @@ import numpy as np
 from scipy.stats import binomtest
 
 from ..env import EnvConfig
-from ..env.config import GROUPS, RANDOMIZED_PARTS
+from ..env.config import GROUPS, check_randomized_part
 from ..env.factory import make_env as make_backend_env
 from ..env.factory import resolve_backend
 from ..env.task import OBS_SCALES
@@ -110,9 +110,7 @@ class EvalConfig:
             raise UrmaError(f"--randomize-strength must be in [0, 1] (got {self.randomize_strength:g})")
         if self.randomize_strength != 1.0 and not self.randomize:
             raise UrmaError("--randomize-strength needs --randomize or --randomize-only (nothing is randomised)")
-        if self.randomize_part not in RANDOMIZED_PARTS:
-            raise UrmaError(f"--randomize-part must be one of {', '.join(RANDOMIZED_PARTS)} "
-                            f"(got {self.randomize_part!r})")
+        check_randomized_part(self.randomize_part)
         if self.randomize_part != "both" and not self.randomize:
             raise UrmaError("--randomize-part needs --randomize or --randomize-only (nothing is randomised)")
 

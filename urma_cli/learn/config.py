@@ -80,7 +80,7 @@ from typing import Any
 
 import jax
 
-from ..env.config import GROUPS, RANDOMIZED_PARTS
+from ..env.config import GROUPS, check_randomized_part
 from ..errors import UrmaError
 from ..registry import robot_names
 from ..robot_records import check_groups
@@ -290,8 +290,7 @@ def validate(cfg: TrainConfig) -> None:
     if cfg.randomize_ramp < 0:
         raise UrmaError(f"--randomize-ramp must be >= 0 (got {cfg.randomize_ramp})")
     check_groups(cfg.randomize_groups)
-    if cfg.randomize_part not in RANDOMIZED_PARTS:
-        raise UrmaError(f"--randomize-part must be one of {', '.join(RANDOMIZED_PARTS)} (got {cfg.randomize_part!r})")
+    check_randomized_part(cfg.randomize_part)
     for name in ("steps", "envs_per_robot", "rollout_steps", "checkpoint_every"):
         if getattr(cfg, name) <= 0:
             raise UrmaError(f"--{name.replace('_', '-')} must be positive (got {getattr(cfg, name)})")
